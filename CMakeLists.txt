@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.25)
+project(rlx VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# -O3 without -ffast-math: results must not depend on reassociation (DESIGN: determinism).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(RLX_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+option(RLX_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(RLX_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(muparser REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(RLX_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# One library per folder would over-split a small project; one static library holds
+# everything below cli/, and the folders keep the dependency direction visible
+# (core <- plants, rewards, learners <- scenarios <- results <- cli).
+file(GLOB_RECURSE RLX_LIB_SOURCES CONFIGURE_DEPENDS
+  core/*.cpp plants/*.cpp rewards/*.cpp learners/*.cpp scenarios/*.cpp results/*.cpp)
+add_library(rlx_lib STATIC ${RLX_LIB_SOURCES})
+target_include_directories(rlx_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rlx_lib PUBLIC
+  Eigen3::Eigen yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
+  SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json)
+
+file(GLOB RLX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(rlx ${RLX_CLI_SOURCES})
+target_link_libraries(rlx PRIVATE rlx_lib CLI11::CLI11)
+
+if(RLX_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  file(GLOB RLX_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(rlx_tests ${RLX_TEST_SOURCES})
+  target_link_libraries(rlx_tests PRIVATE rlx_lib Catch2::Catch2)
+  target_compile_definitions(rlx_tests PRIVATE
+    RLX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" RLX_BINARY="$<TARGET_FILE:rlx>")
+  add_dependencies(rlx_tests rlx)
+  # Default suite: everything except [slow]; `ctest -L slow` or `rlx_tests [slow]` runs the rest.
+  add_test(NAME rlx_tests COMMAND rlx_tests "~[slow]")
+  add_test(NAME rlx_tests_slow COMMAND rlx_tests "[slow]")
+  set_tests_properties(rlx_tests_slow PROPERTIES LABELS slow)
+endif()
+
+if(RLX_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB RLX_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+    foreach(src ${RLX_BENCH_SOURCES})
+      get_filename_component(name ${src} NAME_WE)
+      add_executable(${name} ${src})
+      target_link_libraries(${name} PRIVATE rlx_lib benchmark::benchmark)
+      target_compile_definitions(${name} PRIVATE RLX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    endforeach()
+  endif()
+endif()

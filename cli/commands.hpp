@@ -1,0 +1,15 @@
+#pragma once
+// One function per subcommand; each returns the process exit code
+// (0 success, 1 a difference or failed check, 2 bad input).
+#include <string>
+#include <vector>
+
+namespace rlx::cli {
+
+int run_list(const std::string& what, const std::string& name);
+int run_validate(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+int run_simulate(const std::string& file, const std::vector<std::string>& overrides,
+                 const std::string& policy, long steps, unsigned long long seed,
+                 const std::string& out);
+
+}  // namespace rlx::cli

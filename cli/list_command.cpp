@@ -1,0 +1,116 @@
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "core/expr/expression.hpp"
+#include "core/sim/integrator.hpp"
+#include "plants/registry.hpp"
+#include "rewards/registry.hpp"
+
+namespace rlx::cli {
+namespace {
+
+std::string range(double lo, double hi) {
+  if (!std::isfinite(lo) && !std::isfinite(hi)) return "unbounded";
+  return fmt::format("[{}, {}]", std::isfinite(lo) ? fmt::format("{}", lo) : "-inf",
+                     std::isfinite(hi) ? fmt::format("{}", hi) : "inf");
+}
+
+void print_quantities(const char* title, const std::vector<Quantity>& qs) {
+  std::cout << "  " << title << ":\n";
+  for (const auto& q : qs)
+    std::cout << fmt::format("    {:<10} [{}] {} {}\n", q.name, q.unit.empty() ? "-" : q.unit,
+                             range(q.lo, q.hi), q.doc);
+}
+
+void print_plant(const PlantInfo& p, bool full) {
+  std::cout << fmt::format("{:<18} {}\n", p.name, p.summary);
+  if (!full) return;
+  std::cout << "  implements: " << p.equation << "\n";
+  print_quantities("states", p.states);
+  print_quantities("inputs", p.inputs);
+  std::cout << "  params (plant.params.<name>):\n";
+  for (const auto& q : p.params)
+    std::cout << fmt::format("    {:<10} = {:<10} [{}] {}{}\n", q.name,
+                             q.is_flag ? (q.value != 0 ? "true" : "false") : fmt::format("{}", q.value),
+                             q.unit.empty() ? "-" : q.unit, q.doc,
+                             q.is_flag ? "" : " range " + range(q.lo, q.hi));
+  std::cout << fmt::format("  default: integrator {}{}, dt {} s\n", p.default_integrator,
+                           p.default_substeps > 1
+                               ? fmt::format(" ({} substeps)", p.default_substeps)
+                               : std::string(),
+                           p.default_dt);
+  if (!p.assumptions.empty()) std::cout << "  assumptions: " << p.assumptions << "\n";
+}
+
+void print_reward(const RewardSpec& r, bool full) {
+  std::cout << fmt::format("{:<20} {}\n", r.name, r.summary);
+  if (!full) return;
+  std::cout << "  formula: " << r.formula << "\n";
+  if (!r.seed.empty()) std::cout << "  seed: " << r.seed << "\n";
+  if (r.combinator) std::cout << "  takes: terms: [...], weights: [...]\n";
+  for (const auto& p : r.params)
+    std::cout << fmt::format("    {:<12} {:<10} default {:<12} {}\n", p.name,
+                             p.kind == RewardParam::Kind::number ? "number" : "formula",
+                             p.default_value.empty() ? "(required)" : p.default_value, p.doc);
+}
+
+template <class Entries, class NameOf>
+int unknown(const std::string& kind, const std::string& name, const Entries& entries, NameOf nm) {
+  std::vector<std::string> names;
+  for (const auto& e : entries) names.push_back(nm(e));
+  const std::string near = nearest_name(name, names);
+  std::cerr << fmt::format("unknown {} '{}'{}; available: {}\n", kind, name,
+                           near.empty() ? "" : " (did you mean '" + near + "'?)",
+                           fmt::join(names, ", "));
+  return 2;
+}
+
+}  // namespace
+
+int run_list(const std::string& what, const std::string& name) {
+  if (what == "plants") {
+    const auto& reg = plant_registry();
+    if (name.empty()) {
+      for (const auto& e : reg) print_plant(e.info(), false);
+      std::cout << "\n`rlx list plants NAME` shows states, inputs, parameters and equations.\n";
+      return 0;
+    }
+    for (const auto& e : reg)
+      if (e.info().name == name) {
+        print_plant(e.info(), true);
+        return 0;
+      }
+    return unknown("plant", name, reg, [](const PlantEntry& e) { return e.info().name; });
+  }
+  if (what == "rewards") {
+    const auto& reg = reward_registry();
+    for (const auto& r : reg)
+      if (name.empty() || r.name == name) print_reward(r, true);
+    if (!name.empty()) {
+      for (const auto& r : reg)
+        if (r.name == name) return 0;
+      return unknown("reward term", name, reg, [](const RewardSpec& r) { return r.name; });
+    }
+    return 0;
+  }
+  if (what == "integrators") {
+    const auto& reg = integrator_registry();
+    for (const auto& e : reg)
+      if (name.empty() || e.name == name)
+        std::cout << fmt::format("{:<12} {}\n             options: {}\n", e.name, e.summary,
+                                 e.options);
+    if (!name.empty()) {
+      for (const auto& e : reg)
+        if (e.name == name) return 0;
+      return unknown("integrator", name, reg, [](const IntegratorEntry& e) { return e.name; });
+    }
+    return 0;
+  }
+  // learners
+  std::cout << "No learners are registered in this version yet.\n";
+  return 0;
+}
+
+}  // namespace rlx::cli

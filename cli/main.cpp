@@ -1,0 +1,61 @@
+// rlx: train, compare and reproduce reinforcement-learning controllers from YAML scenarios.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "rlx " RLX_VERSION
+      ": reproducible reinforcement-learning control experiments from YAML scenarios.\n"
+      "Exit codes: 0 success, 1 a difference or failed check, 2 bad input."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("rlx ") + RLX_VERSION);
+
+  std::vector<std::string> overrides;
+  const char* set_help = "Override a scenario key, e.g. --set plant.dt=0.01 (repeatable)";
+
+  auto* list = app.add_subcommand(
+      "list", "Show what the registries hold: plants, rewards, integrators (with units, "
+              "defaults and the seed equation)");
+  std::string list_what, list_name;
+  list->add_option("what", list_what, "plants | rewards | integrators")
+      ->required()
+      ->check(CLI::IsMember({"plants", "rewards", "integrators", "learners"}));
+  list->add_option("name", list_name, "Show one entry in full");
+
+  auto* validate =
+      app.add_subcommand("validate", "Check scenario files without running them (exit 2 on error)");
+  std::vector<std::string> validate_files;
+  validate->add_option("files", validate_files, "Scenario YAML files")->required();
+  validate->add_option("--set", overrides, set_help);
+
+  auto* sim = app.add_subcommand(
+      "simulate", "Roll a scenario's plant out under a scripted controller and write the trajectory");
+  std::string sim_file, sim_policy = "zero", sim_out;
+  long sim_steps = 0;
+  unsigned long long sim_seed = 0;
+  sim->add_option("scenario", sim_file, "Scenario YAML file")->required();
+  sim->add_option("--policy", sim_policy, "zero | random | lqr | pd")
+      ->check(CLI::IsMember({"zero", "random", "lqr", "pd"}))
+      ->capture_default_str();
+  sim->add_option("--steps", sim_steps, "Control steps (default: env.max_steps)");
+  sim->add_option("--seed", sim_seed, "Seed of the initial-state and goal sampling")
+      ->capture_default_str();
+  sim->add_option("--out", sim_out, "Trajectory CSV to write (default: summary only)");
+  sim->add_option("--set", overrides, set_help);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  if (list->parsed()) return rlx::cli::run_list(list_what, list_name);
+  if (validate->parsed()) return rlx::cli::run_validate(validate_files, overrides);
+  if (sim->parsed())
+    return rlx::cli::run_simulate(sim_file, overrides, sim_policy, sim_steps, sim_seed, sim_out);
+  return 2;
+}

@@ -1,0 +1,26 @@
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "scenarios/build_env.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace rlx::cli {
+
+int run_validate(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+  int code = 0;
+  for (const auto& f : files) {
+    try {
+      const Scenario s = load_scenario(f, overrides);
+      // Building the env compiles every formula, so a typo in an observation is caught too.
+      auto env = make_env(s);
+      std::cout << f << ": ok (plant " << s.plant.type << ", " << env->obs_dim()
+                << " observations, " << env->act_dim() << " inputs)\n";
+    } catch (const ScenarioError& e) {
+      std::cerr << e.what() << "\n";
+      code = 2;
+    }
+  }
+  return code;
+}
+
+}  // namespace rlx::cli

@@ -1,0 +1,29 @@
+#pragma once
+// Settings of the scripted controllers used by `rlx simulate` (not used in training).
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rlx {
+
+// Scripted controllers for `rlx simulate` (not used in training).
+struct LqrConfig {
+  std::vector<double> q;  // diagonal of Q (one per state); empty = identity
+  std::vector<double> r;  // diagonal of R (one per input); empty = identity
+  // Set point: state name -> value (unnamed states 0). It must be an equilibrium with zero
+  // input (upright pendulums, the MEUR plants); the controller is u = -K (x - x_goal).
+  std::vector<std::pair<std::string, double>> goal;
+};
+struct PdConfig {
+  std::string input;  // plant input name; "" = the first input
+  std::string error;  // formula of the error to drive to zero, e.g. "theta"
+  std::string rate;   // formula of its rate, e.g. "omega"
+  double kp = 0.0;
+  double kd = 0.0;    // u = -(kp * error + kd * rate)
+};
+struct ControlConfig {
+  LqrConfig lqr;
+  std::vector<PdConfig> pd;
+};
+
+}  // namespace rlx

@@ -1,0 +1,250 @@
+#include "core/env/env.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/config_error.hpp"
+
+namespace rlx {
+namespace {
+
+int state_index(const PlantInfo& info, const std::string& name) {
+  for (std::size_t i = 0; i < info.states.size(); ++i)
+    if (info.states[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> state_names(const PlantInfo& info) {
+  std::vector<std::string> out;
+  for (const auto& s : info.states) out.push_back(s.name);
+  return out;
+}
+
+// Compiles a formula, turning a parse error into a ConfigError for `key`.
+Expression compile(const std::string& text, VarTable& vars, const std::string& key) {
+  try {
+    return Expression(text, vars);
+  } catch (const ExpressionError& e) {
+    throw ConfigError(key, e.what());
+  }
+}
+
+}  // namespace
+
+Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, double dt,
+         const EnvConfig& cfg)
+    : plant_(std::move(plant)), integrator_(std::move(integrator)), dt_(dt), cfg_(cfg) {
+  const PlantInfo& info = plant_->info();
+  if (!(dt_ > 0)) throw ConfigError("plant.dt", "the control period must be positive");
+  if (cfg_.max_steps < 1) throw ConfigError("env.max_steps", "must be at least 1");
+  x_.assign(info.states.size(), 0.0);
+  u_.assign(info.inputs.size(), 0.0);
+  u_command_ = u_;
+  x_measured_ = x_;
+
+  auto add = [&](const std::string& name, const std::string& key) {
+    if (vars_.find(name) >= 0)
+      throw ConfigError(key, "the name '" + name +
+                                 "' is already used by a state, input, goal or parameter");
+    return vars_.address(vars_.add(name));
+  };
+  for (const auto& s : info.states) state_slot_.push_back(add(s.name, "plant.type"));
+  for (const auto& in : info.inputs) input_slot_.push_back(add(in.name, "plant.type"));
+  for (std::size_t i = 0; i < cfg_.goals.size(); ++i)
+    goal_slot_.push_back(add(cfg_.goals[i].first, "env.goals." + cfg_.goals[i].first));
+  const auto params = plant_->param_values();
+  for (std::size_t i = 0; i < info.params.size(); ++i)
+    *add(info.params[i].name, "plant.params." + info.params[i].name) = params[i];
+  for (const auto& [name, formula] : cfg_.define)
+    define_slot_.push_back(add(name, "env.define." + name));
+  for (const auto& s : info.states) prev_state_slot_.push_back(add("prev_" + s.name, "plant.type"));
+  for (const auto& [name, formula] : cfg_.define)
+    prev_define_slot_.push_back(add("prev_" + name, "env.define." + name));
+  t_slot_ = add("t", "env");
+  step_slot_ = add("step", "env");
+
+  for (const auto& [name, dist] : cfg_.init) {
+    const int idx = state_index(info, name);
+    if (idx < 0) {
+      const std::string near = nearest_name(name, state_names(info));
+      throw ConfigError("env.init." + name,
+                        "'" + name + "' is not a state of plant '" + info.name + "'" +
+                            (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    init_index_.push_back(idx);
+  }
+
+  // Defined variables: each may use the ones before it.
+  for (const auto& [name, formula] : cfg_.define)
+    defines_.push_back(compile(formula, vars_, "env.define." + name));
+  for (std::size_t i = 0; i < cfg_.terminate_if.size(); ++i)
+    terminations_.push_back(compile(cfg_.terminate_if[i], vars_,
+                                    "env.terminate_if" + (cfg_.terminate_if.size() > 1
+                                                              ? "[" + std::to_string(i) + "]"
+                                                              : std::string())));
+  if (!cfg_.success_if.empty()) {
+    success_ = std::make_unique<Expression>(compile(cfg_.success_if, vars_, "env.success_if"));
+    has_success_ = true;
+  }
+
+  // Sensors measure states; observations then read the measured copy.
+  for (std::size_t i = 0; i < cfg_.sensors.size(); ++i) {
+    const auto& sc = cfg_.sensors[i];
+    const std::string key = "env.sensors[" + std::to_string(i) + "]";
+    SensorRuntime rt;
+    rt.var = state_index(info, sc.variable);
+    if (rt.var < 0) throw ConfigError(key + ".variable", "'" + sc.variable + "' is not a state");
+    if (sc.type == "gaussian") {
+      rt.kind = 0;
+      rt.sigma = sc.sigma;
+    } else if (sc.type == "encoder") {
+      rt.kind = 1;
+      rt.resolution = sc.resolution;
+      if (!(rt.resolution > 0)) throw ConfigError(key + ".resolution", "must be positive");
+      if (!sc.velocity.empty()) {
+        rt.velocity = state_index(info, sc.velocity);
+        if (rt.velocity < 0)
+          throw ConfigError(key + ".velocity", "'" + sc.velocity + "' is not a state");
+      }
+    } else {
+      throw ConfigError(key + ".type", "unknown sensor '" + sc.type +
+                                           "'; expected gaussian or encoder");
+    }
+    sensors_.push_back(rt);
+  }
+  has_sensors_ = !sensors_.empty();
+
+  std::vector<std::string> observe = cfg_.observe;
+  if (observe.empty()) observe = state_names(info);
+  obs_names_ = observe;
+  VarTable* obs_table = &vars_;
+  if (has_sensors_) {
+    for (int i = 0; i < vars_.size(); ++i) {
+      const int j = sensor_vars_.add(vars_.names()[static_cast<std::size_t>(i)]);
+      sensor_copy_from_.push_back(vars_.address(i));
+      sensor_copy_to_.push_back(sensor_vars_.address(j));
+    }
+    for (std::size_t i = 0; i < info.states.size(); ++i)
+      sensor_state_slot_.push_back(sensor_vars_.address(static_cast<int>(i)));
+    for (const auto& [name, formula] : cfg_.define)
+      sensor_defines_.push_back(compile(formula, sensor_vars_, "env.define." + name));
+    obs_table = &sensor_vars_;
+  }
+  for (std::size_t i = 0; i < observe.size(); ++i)
+    compile(observe[i], *obs_table, "env.observe[" + std::to_string(i) + "]");
+  observation_ = ExpressionList(observe, *obs_table);
+  obs_dim_ = observation_.size();
+}
+
+void Env::write_state_slots() {
+  for (std::size_t i = 0; i < x_.size(); ++i) *state_slot_[i] = x_[i];
+  *t_slot_ = t_;
+  *step_slot_ = step_;
+}
+
+void Env::evaluate_defines() {
+  for (std::size_t i = 0; i < defines_.size(); ++i) *define_slot_[i] = defines_[i].eval();
+}
+
+void Env::observe(Rng& rng, double* obs, bool first) {
+  if (!has_sensors_) {
+    observation_.eval(obs);
+    return;
+  }
+  x_measured_ = x_;
+  for (auto& s : sensors_) {
+    if (s.kind == 0) {
+      x_measured_[s.var] = x_[s.var] + s.sigma * rng.normal();
+    } else {
+      // Encoder (001 section 3.3.2): the position is quantised and the velocity is the
+      // backward difference of quantised positions, which amplifies the quantisation noise.
+      const double q = s.resolution * std::round(x_[s.var] / s.resolution);
+      x_measured_[s.var] = q;
+      if (s.velocity >= 0) x_measured_[s.velocity] = first ? 0.0 : (q - s.last_quantized) / dt_;
+      s.last_quantized = q;
+    }
+  }
+  for (std::size_t i = 0; i < sensor_copy_from_.size(); ++i)
+    *sensor_copy_to_[i] = *sensor_copy_from_[i];
+  for (std::size_t i = 0; i < x_.size(); ++i) *sensor_state_slot_[i] = x_measured_[i];
+  // Defined variables seen by observations are recomputed from the measurements.
+  const int first_define = static_cast<int>(x_.size() + u_.size() + goal_slot_.size() +
+                                            plant_->info().params.size());
+  for (std::size_t i = 0; i < sensor_defines_.size(); ++i)
+    sensor_vars_[first_define + static_cast<int>(i)] = sensor_defines_[i].eval();
+  observation_.eval(obs);
+}
+
+void Env::reset(Rng& rng, double* obs) {
+  t_ = 0.0;
+  step_ = 0;
+  std::fill(x_.begin(), x_.end(), 0.0);
+  std::fill(u_.begin(), u_.end(), 0.0);
+  for (std::size_t i = 0; i < cfg_.init.size(); ++i)
+    x_[init_index_[i]] = cfg_.init[i].second.sample(rng);
+  plant_->complete_state(x_.data());
+  for (std::size_t i = 0; i < cfg_.goals.size(); ++i) *goal_slot_[i] = cfg_.goals[i].second.sample(rng);
+  for (std::size_t i = 0; i < u_.size(); ++i) *input_slot_[i] = 0.0;
+  write_state_slots();
+  evaluate_defines();
+  for (std::size_t i = 0; i < x_.size(); ++i) *prev_state_slot_[i] = x_[i];
+  for (std::size_t i = 0; i < define_slot_.size(); ++i) *prev_define_slot_[i] = *define_slot_[i];
+  integrator_->reset();
+  observe(rng, obs, true);
+}
+
+void Env::action_to_input(const double* action, double* u) const {
+  const auto& inputs = plant_->info().inputs;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const double lo = inputs[i].lo, hi = inputs[i].hi;
+    double a = action[i];
+    if (cfg_.normalize_actions && std::isfinite(lo) && std::isfinite(hi)) {
+      a = std::clamp(a, -1.0, 1.0);
+      a = lo + 0.5 * (a + 1.0) * (hi - lo);
+    }
+    u[i] = a;
+  }
+}
+
+StepResult Env::step(const double* action, Rng& rng, double* obs) {
+  action_to_input(action, u_command_.data());
+  return step_input(u_command_.data(), rng, obs);
+}
+
+StepResult Env::step_input(const double* u, Rng& rng, double* obs) {
+  const auto& inputs = plant_->info().inputs;
+  for (std::size_t i = 0; i < u_.size(); ++i) {
+    // NaN actions are a learner failure, not something to integrate.
+    if (!std::isfinite(u[i]))
+      throw IntegrationError("non-finite input " + inputs[i].name + " at t=" + std::to_string(t_));
+    u_[i] = std::clamp(u[i], inputs[i].lo, inputs[i].hi);
+    *input_slot_[i] = u_[i];
+  }
+  for (std::size_t i = 0; i < x_.size(); ++i) *prev_state_slot_[i] = x_[i];
+  for (std::size_t i = 0; i < define_slot_.size(); ++i) *prev_define_slot_[i] = *define_slot_[i];
+
+  integrator_->advance(*plant_, t_, dt_, u_.data(), x_.data());
+  for (std::size_t i = 0; i < x_.size(); ++i)
+    if (!std::isfinite(x_[i]))
+      throw IntegrationError("state " + plant_->info().states[i].name +
+                             " became non-finite at t=" + std::to_string(t_ + dt_));
+  t_ += dt_;
+  ++step_;
+  write_state_slots();
+  evaluate_defines();
+
+  StepResult r;
+  r.reward = reward_ ? reward_->evaluate() : 0.0;
+  for (const auto& term : terminations_)
+    if (term.eval() != 0.0) {
+      r.terminated = true;
+      break;
+    }
+  r.truncated = !r.terminated && step_ >= cfg_.max_steps;
+  observe(rng, obs, false);
+  return r;
+}
+
+bool Env::success() const { return success_ && success_->eval() != 0.0; }
+
+}  // namespace rlx

@@ -1,0 +1,115 @@
+#pragma once
+// The env loop's state machine: a plant, its integrator, the scenario's formulas and the
+// reward, stepped by the runner (DESIGN principle 6: the runner owns the loop).
+//
+// Every formula reads one VarTable holding, in this order: the states, the inputs (the
+// applied, clipped input), the goals, the plant parameters, the defined variables,
+// `prev_<name>` for each state and defined variable (values before the step), `t` [s] and
+// `step`. Observations see measured states when sensors are configured.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/env/env_config.hpp"
+#include "core/env/reward_term.hpp"
+#include "core/expr/expression.hpp"
+#include "core/expr/var_table.hpp"
+#include "core/random/rng.hpp"
+#include "core/sim/integrator.hpp"
+#include "core/sim/plant.hpp"
+
+namespace rlx {
+
+struct StepResult {
+  double reward = 0.0;
+  bool terminated = false;  // a terminate_if formula fired
+  bool truncated = false;   // max_steps reached without termination
+  bool done() const { return terminated || truncated; }
+};
+
+class Env {
+ public:
+  // Compiles every formula; throws ConfigError("env.<key>", ...) for a bad one.
+  Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, double dt,
+      const EnvConfig& cfg);
+  Env(const Env&) = delete;
+  Env& operator=(const Env&) = delete;
+
+  // The reward is built by rewards/ against vars(); without one the reward is 0.
+  void set_reward(std::unique_ptr<RewardTerm> reward) { reward_ = std::move(reward); }
+  VarTable& vars() { return vars_; }
+
+  int obs_dim() const { return obs_dim_; }
+  int act_dim() const { return plant_->n_inputs(); }
+  int n_states() const { return plant_->n_states(); }
+
+  // Samples the initial state and goals; writes the first observation.
+  void reset(Rng& rng, double* obs);
+  // action in [-1, 1]^m when normalize_actions (scaled to the input bounds), else in the
+  // plant's units; clipped either way. Throws IntegrationError on a solver failure or a
+  // non-finite state.
+  StepResult step(const double* action, Rng& rng, double* obs);
+  // Input in the plant's units (scripted controllers), clipped to the input bounds.
+  StepResult step_input(const double* u, Rng& rng, double* obs);
+
+  bool success() const;  // success_if at the current step (false when none is set)
+  bool has_success() const { return has_success_; }
+  void action_to_input(const double* action, double* u) const;
+
+  const Plant& plant() const { return *plant_; }
+  const std::vector<double>& state() const { return x_; }
+  const std::vector<double>& input() const { return u_; }
+  double time() const { return t_; }
+  int steps() const { return step_; }
+  double dt() const { return dt_; }
+  const EnvConfig& config() const { return cfg_; }
+  const Integrator& integrator() const { return *integrator_; }
+  // Names of the observation entries (the formulas as written).
+  const std::vector<std::string>& obs_names() const { return obs_names_; }
+
+ private:
+  void write_state_slots();
+  void evaluate_defines();
+  void observe(Rng& rng, double* obs, bool first);
+
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Integrator> integrator_;
+  double dt_;
+  EnvConfig cfg_;
+  std::unique_ptr<RewardTerm> reward_;
+
+  VarTable vars_;
+  // Slot addresses, cached: deque slots never move.
+  std::vector<double*> state_slot_, input_slot_, goal_slot_, define_slot_, prev_state_slot_,
+      prev_define_slot_;
+  double* t_slot_ = nullptr;
+  double* step_slot_ = nullptr;
+  std::vector<int> init_index_;  // state index per cfg_.init entry
+
+  std::vector<Expression> defines_;
+  std::vector<Expression> terminations_;
+  std::unique_ptr<Expression> success_;
+  bool has_success_ = false;
+
+  // Observation: formulas over vars_, or over sensor_vars_ (a copy with measured states).
+  ExpressionList observation_;
+  int obs_dim_ = 0;
+  std::vector<std::string> obs_names_;
+  bool has_sensors_ = false;
+  VarTable sensor_vars_;
+  std::vector<double*> sensor_copy_from_, sensor_copy_to_;  // all non-state slots
+  std::vector<double*> sensor_state_slot_;
+  std::vector<Expression> sensor_defines_;
+  struct SensorRuntime {
+    int kind = 0;  // 0 gaussian, 1 encoder
+    int var = -1, velocity = -1;
+    double sigma = 0, resolution = 0, last_quantized = 0;
+  };
+  std::vector<SensorRuntime> sensors_;
+
+  std::vector<double> x_, u_, u_command_, x_measured_;
+  double t_ = 0.0;
+  int step_ = 0;
+};
+
+}  // namespace rlx

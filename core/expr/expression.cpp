@@ -1,0 +1,144 @@
+#include "core/expr/expression.hpp"
+
+#include <muParser.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace rlx {
+namespace {
+
+double wrap_angle(double a) {
+  // Folds into (-pi, pi]; remainder keeps it exact for already-folded values.
+  double r = std::remainder(a, 2.0 * M_PI);
+  if (r <= -M_PI) r += 2.0 * M_PI;
+  return r;
+}
+double clip3(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+double square(double v) { return v * v; }
+
+std::unique_ptr<mu::Parser> make_parser(const std::string& text, VarTable& vars) {
+  auto p = std::make_unique<mu::Parser>();
+  p->DefineConst("pi", M_PI);
+  p->DefineFun("wrap", wrap_angle);
+  p->DefineFun("clip", clip3);
+  p->DefineFun("sq", square);
+  for (const auto& name : identifiers_in(text)) {
+    const int slot = vars.find(name);
+    if (slot >= 0) p->DefineVar(name, vars.address(slot));
+  }
+  try {
+    p->SetExpr(text);
+    // Evaluating once compiles to bytecode and surfaces unknown names and syntax errors here,
+    // not in the first env step.
+    int n = 0;
+    p->Eval(n);
+  } catch (const mu::Parser::exception_type& e) {
+    std::string msg = "in formula '" + text + "': " + e.GetMsg();
+    const std::string token = e.GetToken();
+    if (!token.empty() && vars.find(token) < 0 && std::isalpha(static_cast<unsigned char>(token[0]))) {
+      const std::string near = nearest_name(token, vars.names());
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      msg += "; known names: ";
+      for (std::size_t i = 0; i < vars.names().size(); ++i)
+        msg += (i ? ", " : "") + vars.names()[i];
+    }
+    throw ExpressionError(msg);
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> identifiers_in(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (std::isalpha(c) || c == '_') {
+      std::size_t j = i;
+      while (j < text.size() &&
+             (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
+        ++j;
+      std::string id = text.substr(i, j - i);
+      if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+      i = j;
+    } else if (std::isdigit(c) || c == '.') {
+      // Skip a number, including an exponent such as 1e-3, so 'e' is not taken as a name.
+      std::size_t j = i;
+      while (j < text.size() &&
+             (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.'))
+        ++j;
+      if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
+        ++j;
+        if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
+        while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+      }
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t sub = prev[j - 1] + (std::tolower(a[i - 1]) != std::tolower(b[j - 1]));
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+      }
+      std::swap(prev, cur);
+    }
+    return prev[b.size()];
+  };
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& c : candidates) {
+    const std::size_t d = distance(name, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  // Accept up to a third of the longer name's length (at least 2 edits).
+  const std::size_t limit = std::max<std::size_t>(2, std::max(name.size(), best.size()) / 3);
+  return best_d <= limit ? best : "";
+}
+
+Expression::Expression(const std::string& text, VarTable& vars)
+    : text_(text), parser_(make_parser(text, vars)) {}
+Expression::~Expression() = default;
+Expression::Expression(Expression&&) noexcept = default;
+Expression& Expression::operator=(Expression&&) noexcept = default;
+double Expression::eval() const { return parser_->Eval(); }
+
+ExpressionList::ExpressionList(const std::vector<std::string>& texts, VarTable& vars)
+    : n_(static_cast<int>(texts.size())) {
+  if (texts.empty()) return;
+  std::string joined;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    // Each formula on its own first, so an error names the one at fault.
+    Expression single(texts[i], vars);
+    joined += (i ? ", " : "") + texts[i];
+  }
+  parser_ = make_parser(joined, vars);
+}
+ExpressionList::ExpressionList() = default;
+ExpressionList::~ExpressionList() = default;
+ExpressionList::ExpressionList(ExpressionList&&) noexcept = default;
+ExpressionList& ExpressionList::operator=(ExpressionList&&) noexcept = default;
+
+void ExpressionList::eval(double* out) const {
+  if (n_ == 0) return;
+  int n = 0;
+  const double* v = parser_->Eval(n);
+  for (int i = 0; i < n_; ++i) out[i] = v[i];
+}
+
+}  // namespace rlx

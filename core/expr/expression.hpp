@@ -1,0 +1,69 @@
+#pragma once
+// Formulas written in a scenario (observations, termination, reward `expr` terms), parsed
+// once by muParser and evaluated many times against a VarTable.
+//
+// Available beyond muParser's built-ins (sin, cos, tan, exp, log, sqrt, abs, sign, min, max,
+// ternary `c ? a : b`, comparison and logical operators):
+//   pi                  constant
+//   wrap(a)             angle folded into (-pi, pi]
+//   clip(v, lo, hi)     v limited to [lo, hi]
+//   sq(v)               v * v
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/expr/var_table.hpp"
+
+namespace mu {
+class Parser;
+}
+
+namespace rlx {
+
+// Error in a formula: the message names the formula, the position and, for an unknown
+// name, the nearest variable that exists.
+class ExpressionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Expression {
+ public:
+  Expression(const std::string& text, VarTable& vars);
+  ~Expression();
+  Expression(Expression&&) noexcept;
+  Expression& operator=(Expression&&) noexcept;
+
+  double eval() const;
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+  std::unique_ptr<mu::Parser> parser_;
+};
+
+// Several formulas evaluated in one pass (muParser's comma-separated multiple results).
+class ExpressionList {
+ public:
+  ExpressionList();
+  ExpressionList(const std::vector<std::string>& texts, VarTable& vars);
+  ~ExpressionList();
+  ExpressionList(ExpressionList&&) noexcept;
+  ExpressionList& operator=(ExpressionList&&) noexcept;
+
+  int size() const { return n_; }
+  void eval(double* out) const;
+
+ private:
+  int n_ = 0;
+  std::unique_ptr<mu::Parser> parser_;
+};
+
+// Names that appear in `text` as identifiers (used to report unknown variables early).
+std::vector<std::string> identifiers_in(const std::string& text);
+
+// Levenshtein-nearest candidate, or "" when none is reasonably close.
+std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates);
+
+}  // namespace rlx

@@ -1,0 +1,27 @@
+#pragma once
+// CSV text with deterministic number formatting: the shortest decimal that reads back to
+// the same double (fmt's "{}"), so identical runs give identical bytes.
+#include <string>
+#include <vector>
+
+namespace rlx {
+
+class CsvWriter {
+ public:
+  explicit CsvWriter(const std::vector<std::string>& header);
+  CsvWriter& add(double v);
+  CsvWriter& add(long v);
+  CsvWriter& add(const std::string& v);
+  void end_row();
+  const std::string& text() const { return text_; }
+  std::size_t rows() const { return rows_; }
+
+ private:
+  void separator();
+  std::string text_;
+  std::size_t columns_ = 0, cell_ = 0, rows_ = 0;
+};
+
+std::string csv_escape(const std::string& v);
+
+}  // namespace rlx

@@ -1,0 +1,55 @@
+#include "scenarios/build_env.hpp"
+
+#include "core/config_error.hpp"
+#include "plants/registry.hpp"
+
+namespace rlx {
+
+std::unique_ptr<Plant> make_plant(const PlantConfig& cfg) {
+  const PlantEntry& entry = find_plant(cfg.type);
+  const PlantInfo& info = entry.info();
+  std::vector<double> values;
+  for (const auto& p : info.params) values.push_back(p.value);
+  for (const auto& [name, value] : cfg.params) {
+    bool found = false;
+    for (std::size_t i = 0; i < info.params.size(); ++i)
+      if (info.params[i].name == name) {
+        values[i] = value;
+        found = true;
+      }
+    if (!found) throw ConfigError("plant.params." + name, "unknown parameter '" + name + "'");
+  }
+  return entry.make(values);
+}
+
+IntegratorConfig resolved_integrator(const PlantConfig& cfg) {
+  const PlantInfo& info = find_plant(cfg.type).info();
+  IntegratorConfig ic = cfg.integrator;
+  if (ic.method.empty()) ic.method = info.default_integrator;
+  if (ic.substeps == 0) ic.substeps = info.default_substeps;
+  return ic;
+}
+
+double resolved_dt(const PlantConfig& cfg) {
+  return cfg.dt > 0 ? cfg.dt : find_plant(cfg.type).info().default_dt;
+}
+
+std::unique_ptr<Env> make_env(const Scenario& s) {
+  try {
+    auto plant = make_plant(s.plant);
+    std::unique_ptr<Integrator> integrator;
+    try {
+      integrator = make_integrator(resolved_integrator(s.plant), plant->info());
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("plant.integrator.method", e.what());
+    }
+    auto env = std::make_unique<Env>(std::move(plant), std::move(integrator),
+                                     resolved_dt(s.plant), s.env);
+    if (!s.reward.term.empty()) env->set_reward(build_reward(s.reward, env->vars(), "reward"));
+    return env;
+  } catch (const ConfigError& e) {
+    throw ScenarioError(s.where(e.key()) + ": " + e.key() + ": " + e.what());
+  }
+}
+
+}  // namespace rlx

@@ -1,0 +1,66 @@
+#pragma once
+// Typed configuration of one scenario file. Only scenarios/ reads YAML; everything else
+// receives these plain structs (DESIGN principle 3: one struct per component).
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/control/controller_config.hpp"
+#include "core/env/env_config.hpp"
+#include "core/sim/integrator.hpp"
+#include "rewards/registry.hpp"
+
+namespace rlx {
+
+struct PlantConfig {
+  std::string type;  // registry name
+  // Overrides of the plant's documented parameters (name -> value); flags are 0 or 1.
+  std::vector<std::pair<std::string, double>> params;
+  IntegratorConfig integrator;
+  double dt = 0.0;  // control period [s]; 0 = the plant's default
+};
+
+// Where a key was written: for messages of the form file:line:col.
+struct SourceLocation {
+  std::string file;
+  int line = 0;  // 1-based
+  int column = 0;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  PlantConfig plant;
+  EnvConfig env;
+  RewardConfig reward;  // term empty = no reward (zero)
+  ControlConfig control;
+
+  std::string source_file;
+  // Dotted key path ("env.observe[2]", "reward.terms[0].scale") -> where it was written.
+  std::map<std::string, SourceLocation> locations;
+
+  // "file:line:col" for a key, or its nearest written parent, or the file name.
+  std::string where(const std::string& key) const;
+};
+
+// Bad input: the message already names file:line:col, the key, what was expected and the
+// nearest valid choice. The CLI prints it and exits 2.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Loads and validates a scenario. `overrides` are "dotted.key=value" strings (--set),
+// applied to the YAML before validation so they get the same checks.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Same, from text (tests); `name` stands in for the file name in messages.
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides = {});
+
+// The fully resolved scenario (every default filled in) as YAML that re-loads to equal structs.
+std::string scenario_to_yaml(const Scenario& s);
+
+}  // namespace rlx

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages rlx builds with. Idempotent: prints nothing and installs
+# nothing when every package is already present.
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libeigen3-dev libyaml-cpp-dev libcli11-dev libsundials-dev libspdlog-dev libfmt-dev
+  catch2 libmuparser-dev nlohmann-json3-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+# Try without refreshing the package lists first; refresh only if that fails.
+if ! $sudo apt-get install -y -q "${missing[@]}" >/tmp/rlx-apt.log 2>&1; then
+  $sudo apt-get update -q >>/tmp/rlx-apt.log 2>&1
+  $sudo apt-get install -y -q "${missing[@]}" >>/tmp/rlx-apt.log 2>&1 ||
+    { tail -n 30 /tmp/rlx-apt.log >&2; exit 1; }
+fi
