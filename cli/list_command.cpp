@@ -52,7 +52,9 @@ void print_reward(const RewardSpec& r, bool full) {
   if (r.combinator) std::cout << "  takes: terms: [...], weights: [...]\n";
   for (const auto& p : r.params)
     std::cout << fmt::format("    {:<12} {:<10} default {:<12} {}\n", p.name,
-                             p.kind == RewardParam::Kind::number ? "number" : "formula",
+                             p.kind == RewardParam::Kind::number       ? "number"
+                             : p.kind == RewardParam::Kind::expression ? "formula"
+                                                                       : "text",
                              p.default_value.empty() ? "(required)" : p.default_value, p.doc);
 }
 

@@ -9,8 +9,13 @@ plant:
   dt: 0.02
 env:
   max_steps: 500
-  init: {x: 0, v: 0, theta: uniform(-0.05, 0.05), omega: 0}
-  goals: {xd: uniform(-0.5, 0.5)}
+  init:
+    x: 0
+    v: 0
+    theta: uniform(-0.05, 0.05)
+    omega: 0
+  goals:
+    xd: uniform(-0.5, 0.5)
   observe: [x, v, cos(theta), sin(theta), omega, xd]
   terminate_if: [abs(x) > 0.65, abs(theta) > pi/4]
   success_if: abs(x - xd) < 0.05 && abs(theta) < 0.1

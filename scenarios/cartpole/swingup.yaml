@@ -8,8 +8,14 @@ plant:
   dt: 0.02
 env:
   max_steps: 500
-  init: {x: uniform(-0.5, 0.5), v: 0, theta: uniform(-pi, pi), omega: 0}
-  goals: {xd: uniform(-0.5, 0.5), od: choice(-1, 1)}
+  init:
+    x: uniform(-0.5, 0.5)
+    v: 0
+    theta: uniform(-pi, pi)
+    omega: 0
+  goals:
+    xd: uniform(-0.5, 0.5)
+    od: choice(-1, 1)
   observe: [x, v, cos(theta), sin(theta), omega, xd, od]
   terminate_if: abs(x) > 0.65
 reward:

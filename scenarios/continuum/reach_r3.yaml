@@ -9,9 +9,15 @@ plant:
   dt: 0.05
 env:
   max_steps: 750
-  init: {kappa1: uniform(4, 16), kappa2: uniform(4, 16), kappa3: uniform(4, 16)}
-  goals: {x_goal: -0.2, y_goal: 0.15}
-  define: {d: sqrt((x - x_goal)^2 + (y - y_goal)^2)}
+  init:
+    kappa1: uniform(4, 16)
+    kappa2: uniform(4, 16)
+    kappa3: uniform(4, 16)
+  goals:
+    x_goal: -0.2
+    y_goal: 0.15
+  define:
+    d: sqrt((x - x_goal)^2 + (y - y_goal)^2)
   observe: [x, y, x_goal, y_goal]
   terminate_if: d <= 0.025
   success_if: d <= 0.025

@@ -9,7 +9,8 @@ plant:
   dt: 0.1
 env:
   max_steps: 200
-  init: {theta_r: uniform(-0.2, 0.2)}
+  init:
+    theta_r: uniform(-0.2, 0.2)
   observe: [theta_r, dtheta_r, dphi_rw]
   terminate_if: abs(theta_r) > 0.6
   success_if: abs(theta_r) < 0.05

@@ -10,8 +10,10 @@ plant:
   dt: 0.1
 env:
   max_steps: 200
-  init: {theta_p: uniform(-0.2, 0.2)}
-  goals: {phi_dp: 0}
+  init:
+    theta_p: uniform(-0.2, 0.2)
+  goals:
+    phi_dp: 0
   observe: [theta_p, dtheta_p, phi_dw, dphi_dw]
   terminate_if: abs(theta_p) > 0.6
   success_if: abs(theta_p) < 0.05

@@ -6,7 +6,9 @@ plant:
   type: pendulum_gym
 env:
   max_steps: 200
-  init: {theta: uniform(-pi, pi), omega: uniform(-1, 1)}
+  init:
+    theta: uniform(-pi, pi)
+    omega: uniform(-1, 1)
   observe: [cos(theta), sin(theta), omega]
 reward:
   term: gym_pendulum

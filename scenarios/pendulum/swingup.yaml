@@ -8,7 +8,9 @@ plant:
   dt: 0.02
 env:
   max_steps: 1000
-  init: {theta: uniform(-pi, pi), omega: 0}
+  init:
+    theta: uniform(-pi, pi)
+    omega: 0
   observe: [cos(theta), sin(theta), omega]
   success_if: abs(wrap(theta)) < 0.3
 reward:
