@@ -17,4 +17,4 @@ env:
 reward:
   term: meur_lateral
 control:
-  lqr: {q: [100, 1, 0, 0.01], r: [1]}
+  lqr: {q: [100, 1, 1.0e-4, 0.01], r: [1]}  # phi_rw needs a little weight: it is a pure integrator

@@ -1,0 +1,113 @@
+#include "plants/meur_longitudinal.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "plants/plant_params.hpp"
+
+namespace rlx {
+
+const PlantInfo& MeurLongitudinal::static_info() {
+  static const PlantInfo info = [] {
+    PlantInfo i;
+    i.name = "meur_longitudinal";
+    i.summary = "MEUR unicycle pitch axis: inverted pendulum on the drive wheel (002 sec. 2.1.2)";
+    i.equation = "002 eqs. (2.18)-(2.21) (nonlinear), (2.24) (linear, flag linear=1), Table 2.1";
+    i.assumptions =
+        "Decoupled from the roll axis, rigid bodies, no slip, no friction (002 sec. 2.1). The "
+        "nonlinear model solves the 2x2 mass-matrix system (2.20) in closed form at every "
+        "call (its determinant J_eq (m4 L4^2 + J4) - (m4 r L4 cos)^2 is > 0 for any "
+        "parameters). (2.20) was re-derived from the Lagrangian (2.18)-(2.19) and agrees; "
+        "(2.23) as printed has a typo in its third term and is not used. The linear model is "
+        "(2.24) with J_eq,lon2 = (J_eq + m4 L4^2 + J4 + 2 m4 r L4) - (J_eq + m4 r L4)^2 / J_eq, "
+        "which is the Schur complement of (2.20) at theta_p = 0 (tests check it equals the "
+        "linearisation of (2.20)). Table 2.1 lacks m4: m4 = m1 + m2 = 7.0 kg (SEEDS.md), "
+        "consistent with (m1 L1 + m2 L2)/m4 = 0.209 m ~ L4. m3 is the drive-wheel mass "
+        "(Table 2.1 labels it 'frame mass', but (2.18) puts it at the wheel radius). theta_p is "
+        "absolute, phi_dw is the wheel angle relative to the body. tau_lon is clipped to "
+        "[-tau_max, tau_max]. The thesis integrates with RK4, 0.1 s.";
+    i.states = {
+        {"theta_p", "rad", "pitch angle from upright", -kInf, kInf},
+        {"dtheta_p", "rad/s", "pitch rate", -kInf, kInf},
+        {"phi_dw", "rad", "drive-wheel angle relative to the body", -kInf, kInf},
+        {"dphi_dw", "rad/s", "drive-wheel rate relative to the body", -kInf, kInf},
+    };
+    i.inputs = {{"tau_lon", "N m", "drive-wheel motor torque", -1.25, 1.25}};
+    i.params = {
+        {"m3", "kg", "drive-wheel mass (Table 2.1 m3)", 0.115, 0.0, 1e3},
+        {"m4", "kg", "mass of body + reaction wheel, m1 + m2 (not in Table 2.1)", 7.0, 0.0, 1e3},
+        {"J3", "kg m^2", "drive-wheel inertia", 0.0001, 0.0, 1e3},
+        {"J4", "kg m^2", "longitudinal frame inertia", 0.122, 0.0, 1e3},
+        {"L4", "m", "height of the centre of mass (with reaction wheel)", 0.21, 0.0, 1e2},
+        {"r", "m", "drive-wheel radius", 0.05, 1e-6, 1e2},
+        {"g", "m/s^2", "gravitational acceleration", 9.81, 0.0, 1e2},
+        {"tau_max", "N m", "motor torque limit (input bound)", 1.25, 1e-6, 1e4},
+        {"linear", "", "1: linearised model (2.24); 0: nonlinear (2.20)", 0.0, 0.0, 1.0, true},
+    };
+    i.default_integrator = "rk4";  // the thesis: RK4 with a 0.1 s step
+    i.default_substeps = 1;
+    i.default_dt = 0.1;
+    return i;
+  }();
+  return info;
+}
+
+std::unique_ptr<Plant> MeurLongitudinal::make(const std::vector<double>& params) {
+  return std::make_unique<MeurLongitudinal>(params);
+}
+
+MeurLongitudinal::MeurLongitudinal(const std::vector<double>& params)
+    : params_(params), info_(info_with_values(static_info(), params)) {
+  check_params(static_info(), params);
+  const double m3 = params[0], m4 = params[1], J3 = params[2], J4 = params[3];
+  const double L4 = params[4], r = params[5], g = params[6];
+  j_eq_ = m3 * r * r + m4 * r * r + J3;  // (2.21)
+  j_body_ = m4 * L4 * L4 + J4;
+  j_top_ = j_eq_ + j_body_;
+  mrl_ = m4 * r * L4;
+  mgl_ = m4 * g * L4;
+  const double det0 = j_eq_ * j_body_ - mrl_ * mrl_;
+  if (!(j_eq_ > 0.0) || !(det0 > 0.0))
+    throw std::invalid_argument(
+        "plant 'meur_longitudinal': the mass matrix of (2.20) is singular for these parameters");
+  // (2.24): J_eq,lon2 = (J_eq + m4 L4^2 + J4 + 2 m4 r L4) - (J_eq + m4 r L4)^2 / J_eq.
+  const double b0 = j_eq_ + mrl_;
+  const double j_eq2 = (j_top_ + 2.0 * mrl_) - b0 * b0 / j_eq_;
+  a_th_ = mgl_ / j_eq2;
+  b_th_ = -b0 / (j_eq_ * j_eq2);
+  a_ph_ = -b0 * mgl_ / (j_eq_ * j_eq2);
+  b_ph_ = b0 * b0 / (j_eq_ * j_eq_ * j_eq2) + 1.0 / j_eq_;
+  tau_max_ = params[7];
+  linear_ = params[8] != 0.0;
+  info_.inputs[0].lo = -tau_max_;
+  info_.inputs[0].hi = tau_max_;
+}
+
+void MeurLongitudinal::rhs(double, const double* x, const double* u, double* dxdt) const {
+  const double tau = clip(u[0], -tau_max_, tau_max_);
+  const double th = x[0], dth = x[1];
+  double th_dd = 0.0, ph_dd = 0.0;
+  if (linear_) {
+    th_dd = a_th_ * th + b_th_ * tau;
+    ph_dd = a_ph_ * th + b_ph_ * tau;
+  } else {
+    // (2.20): [a b; b c] [phi'', theta''] = [f1, f2], solved by the 2x2 inverse.
+    const double s = std::sin(th), c = std::cos(th);
+    const double a = j_eq_;
+    const double b = j_eq_ + mrl_ * c;
+    const double cc = j_top_ + 2.0 * mrl_ * c;
+    const double centripetal = mrl_ * dth * dth * s;
+    const double f1 = tau + centripetal;
+    const double f2 = centripetal + mgl_ * s;
+    // a cc - b^2 expanded, which avoids the cancellation of the direct form.
+    const double inv_det = 1.0 / (j_eq_ * j_body_ - mrl_ * mrl_ * c * c);
+    ph_dd = (cc * f1 - b * f2) * inv_det;
+    th_dd = (a * f2 - b * f1) * inv_det;
+  }
+  dxdt[0] = dth;
+  dxdt[1] = th_dd;
+  dxdt[2] = x[3];
+  dxdt[3] = ph_dd;
+}
+
+}  // namespace rlx

@@ -1,0 +1,69 @@
+#include "plants/pendulum.hpp"
+
+#include <cmath>
+
+#include "plants/plant_params.hpp"
+
+namespace rlx {
+
+const PlantInfo& Pendulum::static_info() {
+  static const PlantInfo info = [] {
+    PlantInfo i;
+    i.name = "pendulum";
+    i.summary = "torque-limited pendulum swing-up (Doya 2000; seed 000)";
+    i.equation = "000 (pendulum swing-up): m l^2 theta'' = -mu omega + m g l sin(theta) + u";
+    i.assumptions =
+        "Point mass m at distance l from a frictional hinge (viscous coefficient mu). theta = 0 "
+        "is upright and is not wrapped (use wrap() in formulas); theta = pi hangs down. The "
+        "torque u is clipped to [-u_max, u_max]; with u_max = 5 N m < m g l the pendulum "
+        "cannot be lifted directly and must be swung up. With mu = 0 and u = 0, "
+        "E = 0.5 m l^2 omega^2 + m g l cos(theta) is conserved. Defaults follow seed 000's "
+        "Doya benchmark with g = 9.81 (Doya used 9.8).";
+    i.states = {
+        {"theta", "rad", "angle from upright (not wrapped)", -kInf, kInf},
+        {"omega", "rad/s", "angular velocity", -kInf, kInf},
+    };
+    i.inputs = {{"u", "N m", "torque at the hinge", -5.0, 5.0}};
+    i.params = {
+        {"m", "kg", "mass", 1.0, 1e-6, 1e3},
+        {"l", "m", "length (hinge to mass)", 1.0, 1e-6, 1e2},
+        {"g", "m/s^2", "gravitational acceleration", 9.81, 0.0, 1e2},
+        {"mu", "N m s", "viscous friction at the hinge", 0.01, 0.0, 1e3},
+        {"u_max", "N m", "torque limit (input bound)", 5.0, 1e-6, 1e4},
+    };
+    // rk4 with one 20 ms step per control period: an unforced swing from near the top
+    // (|omega| up to 6.2 rad/s, 0.12 rad per step) drifts in energy by 4.8e-7 of m g l over
+    // 10 s (tests/test_energy.cpp), far below what learning notices, so substeps buy nothing;
+    // the input only changes at control periods, so no substep is needed to resolve it.
+    i.default_integrator = "rk4";
+    i.default_substeps = 1;
+    i.default_dt = 0.02;
+    return i;
+  }();
+  return info;
+}
+
+std::unique_ptr<Plant> Pendulum::make(const std::vector<double>& params) {
+  return std::make_unique<Pendulum>(params);
+}
+
+Pendulum::Pendulum(const std::vector<double>& params)
+    : params_(params), info_(info_with_values(static_info(), params)) {
+  check_params(static_info(), params);
+  const double m = params[0], l = params[1], g = params[2];
+  g_over_l_ = g / l;
+  inv_ml2_ = 1.0 / (m * l * l);
+  mu_ = params[3];
+  u_max_ = params[4];
+  info_.inputs[0].lo = -u_max_;
+  info_.inputs[0].hi = u_max_;
+}
+
+void Pendulum::rhs(double, const double* x, const double* u, double* dxdt) const {
+  const double torque = clip(u[0], -u_max_, u_max_);
+  // theta'' = (-mu omega + m g l sin(theta) + u) / (m l^2)
+  dxdt[0] = x[1];
+  dxdt[1] = g_over_l_ * std::sin(x[0]) + inv_ml2_ * (torque - mu_ * x[1]);
+}
+
+}  // namespace rlx
