@@ -23,7 +23,9 @@ find_package(fmt REQUIRED)
 find_package(muparser REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 raises false -Wmaybe-uninitialized warnings inside its own AVX-512 headers (GCC bug
+# 105593) for every Eigen user; they drown real warnings.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
 if(RLX_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -35,7 +37,8 @@ file(GLOB_RECURSE RLX_LIB_SOURCES CONFIGURE_DEPENDS
   core/*.cpp plants/*.cpp rewards/*.cpp learners/*.cpp scenarios/*.cpp results/*.cpp)
 add_library(rlx_lib STATIC ${RLX_LIB_SOURCES})
 target_include_directories(rlx_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}")
+# EIGEN_FAST_MATH=0: exact vectorised sqrt (Adam's sqrt(v)), so results match std::sqrt.
+target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}" EIGEN_FAST_MATH=0)
 target_link_libraries(rlx_lib PUBLIC
   Eigen3::Eigen yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
   SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json)

@@ -13,6 +13,10 @@ struct LqrConfig {
   // Set point: state name -> value (unnamed states 0). It must be an equilibrium with zero
   // input (upright pendulums, the MEUR plants); the controller is u = -K (x - x_goal).
   std::vector<std::pair<std::string, double>> goal;
+  // true: design on the zero-order-hold discretisation at the control period (discrete
+  // Riccati equation) instead of the continuous one. Needed when dt is not small against
+  // the unstable time constant (MEUR longitudinal: 1/10.6 s against dt = 0.1 s).
+  bool sampled = false;
 };
 struct PdConfig {
   std::string input;  // plant input name; "" = the first input

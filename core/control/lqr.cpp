@@ -1,5 +1,7 @@
 #include "core/control/lqr.hpp"
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -83,6 +85,16 @@ Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
     if (change < 1e-12) return P;
   }
   throw std::runtime_error("discrete Riccati iteration did not converge");
+}
+
+LinearModel discretize_zoh(const LinearModel& model, double dt) {
+  if (model.discrete) return model;
+  const auto n = model.A.rows(), m = model.B.cols();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);
+  M.topLeftCorner(n, n) = model.A * dt;
+  M.topRightCorner(n, m) = model.B * dt;
+  const Eigen::MatrixXd E = M.exp();
+  return {E.topLeftCorner(n, n), E.topRightCorner(n, m), true};
 }
 
 Eigen::MatrixXd lqr_gain(const LinearModel& model, const Eigen::MatrixXd& Q,

@@ -27,6 +27,10 @@ Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
 Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                            const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 
+// Zero-order-hold discretisation of a continuous model at period dt (exact, by the matrix
+// exponential of [[A, B], [0, 0]] dt).
+LinearModel discretize_zoh(const LinearModel& model, double dt);
+
 // State-feedback gain K (u = u0 - K (x - x0)) for the linear model.
 Eigen::MatrixXd lqr_gain(const LinearModel& model, const Eigen::MatrixXd& Q,
                          const Eigen::MatrixXd& R);

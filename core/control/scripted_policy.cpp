@@ -53,8 +53,8 @@ class LqrPolicy final : public ScriptedPolicy {
     };
     const Eigen::MatrixXd Q = diag(cfg.q, n, "control.lqr.q");
     const Eigen::MatrixXd R = diag(cfg.r, m, "control.lqr.r");
-    const LinearModel lm =
-        linearize(env.plant(), x_goal_, Eigen::VectorXd::Zero(m), env.dt());
+    LinearModel lm = linearize(env.plant(), x_goal_, Eigen::VectorXd::Zero(m), env.dt());
+    if (cfg.sampled) lm = discretize_zoh(lm, env.dt());
     try {
       K_ = lqr_gain(lm, Q, R);
     } catch (const std::runtime_error& e) {

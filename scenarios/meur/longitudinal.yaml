@@ -20,4 +20,4 @@ env:
 reward:
   term: meur_longitudinal
 control:
-  lqr: {q: [100, 1, 1, 1], r: [10]}
+  lqr: {q: [100, 1, 1, 1], r: [10], sampled: true}  # dt = 0.1 s is not small against 1/10.6 s

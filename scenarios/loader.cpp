@@ -1,0 +1,552 @@
+// Scenario YAML -> typed structs, strictly: every mapping's keys are checked, every value's
+// type and range, every name against the registries and the chosen plant. The reference of
+// the format is docs/scenario-format.md; keep the two in step.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/random/distribution.hpp"
+#include "plants/registry.hpp"
+#include "scenarios/scenario.hpp"
+#include "scenarios/yaml_overrides.hpp"
+#include "scenarios/yaml_reader.hpp"
+
+namespace rlx {
+namespace {
+
+using scenario_detail::child_path;
+using scenario_detail::Entry;
+using scenario_detail::index_path;
+using scenario_detail::join_names;
+using scenario_detail::Reader;
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+const Entry* find_entry(const std::vector<Entry>& es, const std::string& key) {
+  for (const auto& e : es)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+std::vector<std::string> names_of(const std::vector<Quantity>& qs) {
+  std::vector<std::string> out;
+  for (const auto& q : qs) out.push_back(q.name);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------- plant
+
+const PlantInfo& read_plant_type(Reader& r, const Entry& e) {
+  const std::string type = r.text(e.value, e.path);
+  std::vector<std::string> names;
+  for (const auto& p : plant_registry()) {
+    if (p.info().name == type) return p.info();
+    names.push_back(p.info().name);
+  }
+  r.fail_unknown(e.value, e.path, "unknown plant", type, names);
+}
+
+std::vector<std::pair<std::string, double>> read_plant_params(Reader& r, const Entry& e,
+                                                              const PlantInfo& info) {
+  // Every parameter is listed, in the plant's order, so the resolved config shows them all.
+  std::vector<std::pair<std::string, double>> values;
+  std::vector<std::string> names;
+  for (const auto& p : info.params) {
+    values.emplace_back(p.name, p.value);
+    names.push_back(p.name);
+  }
+  for (const auto& pe : r.named_entries(e.value, e.path)) {
+    const auto it = std::find(names.begin(), names.end(), pe.key);
+    if (it == names.end())
+      r.fail_unknown(pe.key_node, pe.path, "unknown " + info.name + " parameter", pe.key, names);
+    const std::size_t i = static_cast<std::size_t>(it - names.begin());
+    const ParamSpec& spec = info.params[i];
+    double v = 0.0;
+    if (spec.is_flag) {
+      const std::string t = pe.value.IsScalar() ? pe.value.Scalar() : "";
+      if (t == "true" || t == "false") {
+        v = t == "true" ? 1.0 : 0.0;
+      } else {
+        v = r.number(pe.value, pe.path);
+        if (v != 0.0 && v != 1.0)
+          r.fail(pe.value, pe.path, fmt::format("{} is not a yes/no value", v),
+                 "true, false, 1 or 0");
+      }
+    } else {
+      v = r.number(pe.value, pe.path);
+      if (v < spec.lo || v > spec.hi)
+        r.fail(pe.value, pe.path, fmt::format("{} is outside the admissible range", v),
+               fmt::format("a value in [{}, {}]{}", spec.lo, spec.hi,
+                           spec.unit.empty() ? "" : " " + spec.unit));
+    }
+    values[i].second = v;
+  }
+  return values;
+}
+
+void read_integrator(Reader& r, const Entry& e, const PlantInfo& info, IntegratorConfig& ic) {
+  for (const auto& ie :
+       r.entries(e.value, e.path, {"method", "rtol", "atol", "substeps", "max_step"})) {
+    if (ie.key == "method") {
+      ic.method = r.text(ie.value, ie.path);
+      std::vector<std::string> names;
+      for (const auto& m : integrator_registry()) names.push_back(m.name);
+      // The plant's own default (e.g. `discrete`) is always accepted.
+      if (!contains(names, ic.method) && ic.method != info.default_integrator)
+        r.fail_unknown(ie.value, ie.path, "unknown integrator", ic.method, names);
+    } else if (ie.key == "rtol") {
+      ic.rtol = r.number_in(ie.value, ie.path, 0.0, kInf, true);
+    } else if (ie.key == "atol") {
+      ic.atol = r.number_in(ie.value, ie.path, 0.0, kInf, true);
+    } else if (ie.key == "substeps") {
+      ic.substeps = r.integer(ie.value, ie.path, 1);
+    } else {
+      ic.max_step = r.number_in(ie.value, ie.path, 0.0, kInf);
+    }
+  }
+}
+
+const PlantInfo& read_plant(Reader& r, const Entry& section, PlantConfig& pc) {
+  const auto es = r.entries(section.value, section.path, {"type", "params", "integrator", "dt"});
+  const Entry* type = find_entry(es, "type");
+  if (!type) {
+    std::vector<std::string> names;
+    for (const auto& p : plant_registry()) names.push_back(p.info().name);
+    r.fail(section.value.IsMap() ? section.value : section.key_node, section.path,
+           "missing required key 'type'", "type: one of " + join_names(names));
+  }
+  const PlantInfo& info = read_plant_type(r, *type);
+  pc.type = info.name;
+  pc.params = read_plant_params(r, Entry{}, info);  // the defaults, when `params` is absent
+  for (const auto& e : es) {
+    if (e.key == "params") pc.params = read_plant_params(r, e, info);
+    if (e.key == "integrator") read_integrator(r, e, info, pc.integrator);
+    if (e.key == "dt") pc.dt = r.number_in(e.value, e.path, 0.0, kInf, true);
+  }
+  // Resolve the plant's defaults so the written-back config says what actually ran.
+  if (pc.integrator.method.empty()) pc.integrator.method = info.default_integrator;
+  if (pc.integrator.substeps == 0) pc.integrator.substeps = info.default_substeps;
+  if (pc.dt == 0.0) pc.dt = info.default_dt;
+  return info;
+}
+
+// ------------------------------------------------------------------------------------ env
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+// Names already bound in the env's variable table: a goal or define must not reuse one.
+struct TakenNames {
+  std::vector<std::pair<std::string, std::string>> names;  // name -> what it is
+  explicit TakenNames(const PlantInfo& info) {
+    for (const auto& s : info.states) names.emplace_back(s.name, "a state of " + info.name);
+    for (const auto& u : info.inputs) names.emplace_back(u.name, "an input of " + info.name);
+    for (const auto& p : info.params) names.emplace_back(p.name, "a parameter of " + info.name);
+    // Bound by the env itself (core/env/env.cpp) and by the formula language.
+    names.emplace_back("t", "the episode time");
+    names.emplace_back("step", "the step counter");
+    names.emplace_back("pi", "a constant");
+  }
+  const std::string* find(const std::string& n) const {
+    for (const auto& [name, what] : names)
+      if (name == n) return &what;
+    return nullptr;
+  }
+};
+
+void check_new_name(Reader& r, const Entry& e, TakenNames& taken, const std::string& what) {
+  if (!is_identifier(e.key))
+    r.fail(e.key_node, e.path, "'" + e.key + "' is not a valid variable name",
+           "letters, digits and _, starting with a letter or _");
+  if (e.key.rfind("prev_", 0) == 0)
+    r.fail(e.key_node, e.path, "'" + e.key + "' uses the reserved prefix prev_",
+           "a name not starting with prev_ (the env binds prev_<name> to previous values)");
+  if (const std::string* other = taken.find(e.key))
+    r.fail(e.key_node, e.path, "'" + e.key + "' is already " + *other,
+           "a " + what + " name different from every state, input and parameter");
+  taken.names.emplace_back(e.key, "defined in " + e.path.substr(0, e.path.rfind('.')));
+}
+
+Distribution read_distribution(Reader& r, const YAML::Node& n, const std::string& path) {
+  const std::string text = r.formula(n, path);
+  try {
+    return parse_distribution(text);
+  } catch (const std::invalid_argument& ex) {
+    const std::string msg = ex.what();
+    const bool says_expected = msg.find("expected") != std::string::npos;
+    r.fail(n, path, msg,
+           says_expected ? "" : "a number, uniform(a, b), normal(mu, sigma) or choice(v1, ...)");
+  }
+}
+
+const std::string& read_state_name(Reader& r, const YAML::Node& n, const std::string& path,
+                                   const PlantInfo& info, std::string& out) {
+  out = r.text(n, path);
+  const auto states = names_of(info.states);
+  if (!contains(states, out))
+    r.fail_unknown(n, path, "unknown " + info.name + " state", out, states);
+  return out;
+}
+
+SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path,
+                         const PlantInfo& info) {
+  r.require_map(n, path);
+  SensorConfig sc;
+  const auto all = r.named_entries(n, path);
+  const Entry* type = find_entry(all, "type");
+  if (!type) r.fail(n, path, "missing required key 'type'", "type: gaussian or encoder");
+  sc.type = r.text(type->value, type->path);
+  std::vector<std::string> allowed;
+  if (sc.type == "gaussian") {
+    allowed = {"type", "variable", "sigma"};
+  } else if (sc.type == "encoder") {
+    allowed = {"type", "variable", "resolution", "velocity"};
+  } else {
+    r.fail_unknown(type->value, type->path, "unknown sensor type", sc.type,
+                   {"encoder", "gaussian"});
+  }
+  const auto es = r.entries(n, path, allowed);
+  for (const auto& required : allowed)
+    if (required != "velocity" && !find_entry(es, required))
+      r.fail(n, path, "missing required key '" + required + "' of a " + sc.type + " sensor",
+             "keys " + join_names(allowed));
+  for (const auto& e : es) {
+    if (e.key == "variable") read_state_name(r, e.value, e.path, info, sc.variable);
+    if (e.key == "sigma") sc.sigma = r.number_in(e.value, e.path, 0.0, kInf);
+    if (e.key == "resolution") sc.resolution = r.number_in(e.value, e.path, 0.0, kInf, true);
+    if (e.key == "velocity") {
+      read_state_name(r, e.value, e.path, info, sc.velocity);
+      if (sc.velocity == sc.variable)
+        r.fail(e.value, e.path, "the velocity is the measured position itself",
+               "another state, which receives the differentiated quantised position");
+    }
+  }
+  return sc;
+}
+
+void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig& env) {
+  TakenNames taken(info);
+  const auto states = names_of(info.states);
+  for (const auto& e : r.entries(section.value, section.path,
+                                 {"max_steps", "init", "goals", "define", "observe", "terminate_if",
+                                  "success_if", "normalize_actions", "sensors"})) {
+    if (e.key == "max_steps") {
+      env.max_steps = r.integer(e.value, e.path, 1);
+    } else if (e.key == "init") {
+      env.init.clear();
+      for (const auto& ie : r.named_entries(e.value, e.path)) {
+        if (!contains(states, ie.key))
+          r.fail_unknown(ie.key_node, ie.path, "unknown " + info.name + " state", ie.key, states);
+        env.init.emplace_back(ie.key, read_distribution(r, ie.value, ie.path));
+      }
+    } else if (e.key == "goals") {
+      env.goals.clear();
+      for (const auto& ge : r.named_entries(e.value, e.path)) {
+        check_new_name(r, ge, taken, "goal");
+        env.goals.emplace_back(ge.key, read_distribution(r, ge.value, ge.path));
+      }
+    } else if (e.key == "define") {
+      env.define.clear();
+      for (const auto& de : r.named_entries(e.value, e.path)) {
+        check_new_name(r, de, taken, "defined variable");
+        env.define.emplace_back(de.key, r.formula(de.value, de.path));
+      }
+    } else if (e.key == "observe") {
+      env.observe.clear();
+      const auto items = r.elements(e.value, e.path);
+      for (std::size_t i = 0; i < items.size(); ++i)
+        env.observe.push_back(r.formula(items[i], index_path(e.path, i)));
+    } else if (e.key == "terminate_if") {
+      env.terminate_if.clear();
+      if (e.value.IsSequence()) {
+        const auto items = r.elements(e.value, e.path);
+        for (std::size_t i = 0; i < items.size(); ++i)
+          env.terminate_if.push_back(r.formula(items[i], index_path(e.path, i)));
+      } else if (!e.value.IsNull()) {
+        env.terminate_if.push_back(r.formula(e.value, e.path));
+      }
+    } else if (e.key == "success_if") {
+      // Empty (or `success_if: ""`) means no success criterion.
+      env.success_if =
+          e.value.IsNull() || r.text(e.value, e.path).empty() ? "" : r.formula(e.value, e.path);
+    } else if (e.key == "normalize_actions") {
+      env.normalize_actions = r.boolean(e.value, e.path);
+    } else {
+      env.sensors.clear();
+      const auto items = r.elements(e.value, e.path);
+      for (std::size_t i = 0; i < items.size(); ++i)
+        env.sensors.push_back(read_sensor(r, items[i], index_path(e.path, i), info));
+    }
+  }
+}
+
+// --------------------------------------------------------------------------------- reward
+
+const RewardSpec& read_reward_spec(Reader& r, const YAML::Node& n, const std::string& path,
+                                   const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& s : reward_registry()) {
+    if (s.name == name) return s;
+    names.push_back(s.name);
+  }
+  r.fail_unknown(n, path, "unknown reward term", name, names);
+}
+
+RewardConfig read_reward(Reader& r, const YAML::Node& n, const std::string& path) {
+  r.require_map(n, path);
+  const auto es = r.named_entries(n, path);
+  const Entry* term = find_entry(es, "term");
+  const Entry* shorthand = nullptr;
+  for (const char* c : {"sum", "product"})
+    if (!term && !shorthand) shorthand = find_entry(es, c);
+  if (!term && !shorthand) {
+    std::vector<std::string> names;
+    for (const auto& s : reward_registry()) names.push_back(s.name);
+    r.fail(n, path, "missing required key 'term'",
+           "term: one of " + join_names(names) + " (or the shorthand sum: [...] / product: [...])");
+  }
+
+  RewardConfig cfg;
+  const std::string name = term ? r.text(term->value, term->path) : shorthand->key;
+  const RewardSpec& spec = term ? read_reward_spec(r, term->value, term->path, name)
+                                : read_reward_spec(r, shorthand->key_node, shorthand->path, name);
+  cfg.term = spec.name;
+
+  std::vector<std::string> allowed;
+  if (term) {
+    allowed.push_back("term");
+    for (const auto& p : spec.params) allowed.push_back(p.name);
+    if (spec.combinator) allowed.insert(allowed.end(), {"terms", "weights"});
+  } else {
+    allowed = {shorthand->key, "weights"};
+  }
+  const Entry* children = nullptr;
+  const Entry* weights = nullptr;
+  for (const auto& e : es) {
+    if (!contains(allowed, e.key)) {
+      if ((e.key == "terms" || e.key == "weights") && !spec.combinator)
+        r.fail(e.key_node, e.path,
+               "reward term '" + spec.name + "' is not a combinator and takes no '" + e.key + "'",
+               "one of " + join_names(allowed) + "; combine terms with sum or product");
+      r.fail_unknown(e.key_node, e.path,
+                     term ? "unknown " + spec.name + " parameter" : "unknown key", e.key, allowed);
+    }
+    if (e.key == "term") continue;
+    if (e.key == "terms" || (shorthand && e.key == shorthand->key)) {
+      children = &e;
+    } else if (e.key == "weights") {
+      weights = &e;
+    } else {
+      const auto& p = *std::find_if(spec.params.begin(), spec.params.end(),
+                                    [&](const RewardParam& q) { return q.name == e.key; });
+      std::string text;
+      if (p.kind == RewardParam::Kind::number) {
+        r.number(e.value, e.path);  // checked here, kept as written ("pi/2")
+        text = r.text(e.value, e.path);
+      } else if (p.kind == RewardParam::Kind::expression) {
+        text = r.formula(e.value, e.path);
+      } else {
+        text = r.text(e.value, e.path);
+      }
+      cfg.values.emplace_back(e.key, text);
+    }
+  }
+  // Defaults follow the written values, so the resolved config lists every parameter.
+  for (const auto& p : spec.params) {
+    const bool given = std::any_of(cfg.values.begin(), cfg.values.end(),
+                                   [&](const auto& v) { return v.first == p.name; });
+    if (given) continue;
+    if (p.default_value.empty())
+      r.fail(n, path, "missing required parameter '" + p.name + "' of reward '" + spec.name + "'",
+             p.name + ": " + (p.doc.empty() ? "a value" : p.doc));
+    cfg.values.emplace_back(p.name, p.default_value);
+  }
+
+  if (spec.combinator) {
+    const std::string terms_path = child_path(path, "terms");
+    if (children) {
+      const auto items = r.elements(children->value, terms_path);
+      for (std::size_t i = 0; i < items.size(); ++i)
+        cfg.terms.push_back(read_reward(r, items[i], index_path(terms_path, i)));
+    }
+    if (cfg.terms.empty())
+      r.fail(children ? children->value : n, children ? terms_path : path,
+             "combinator '" + spec.name + "' has no terms", "terms: a list of reward nodes");
+    if (weights) {
+      cfg.weights = r.numbers(weights->value, weights->path);
+      if (cfg.weights.size() != cfg.terms.size())
+        r.fail(weights->value, weights->path,
+               fmt::format("{} weights for {} terms", cfg.weights.size(), cfg.terms.size()),
+               "one weight per term (or no weights: all 1)");
+    }
+  }
+  return cfg;
+}
+
+// -------------------------------------------------------------------------------- control
+
+// A PD entry without `rate:` has no derivative term; "0" is a formula the env can compile.
+const std::string kNoRate = "0";
+
+void read_control(Reader& r, const Entry& section, const PlantInfo& info, ControlConfig& cc) {
+  const auto states = names_of(info.states);
+  const auto inputs = names_of(info.inputs);
+  for (const auto& e : r.entries(section.value, section.path, {"lqr", "pd"})) {
+    if (e.key == "lqr") {
+      for (const auto& le : r.entries(e.value, e.path, {"q", "r", "goal", "sampled"})) {
+        if (le.key == "sampled") {
+          cc.lqr.sampled = r.boolean(le.value, le.path);
+          continue;
+        }
+        if (le.key == "goal") {
+          cc.lqr.goal.clear();
+          for (const auto& ge : r.named_entries(le.value, le.path)) {
+            if (!contains(states, ge.key))
+              r.fail_unknown(ge.key_node, ge.path, "unknown " + info.name + " state", ge.key,
+                             states);
+            cc.lqr.goal.emplace_back(ge.key, r.number(ge.value, ge.path));
+          }
+          continue;
+        }
+        const bool is_q = le.key == "q";
+        const std::vector<std::string>& channels = is_q ? states : inputs;
+        std::vector<double> diag = r.numbers(le.value, le.path);
+        if (!diag.empty() && diag.size() != channels.size())
+          r.fail(le.value, le.path,
+                 fmt::format("{} values for {} {}", diag.size(), channels.size(),
+                             is_q ? "states" : "inputs"),
+                 "one weight per " + std::string(is_q ? "state" : "input") + " (" +
+                     join_names(channels) + ")");
+        for (std::size_t i = 0; i < diag.size(); ++i) {
+          const bool ok = is_q ? diag[i] >= 0 : diag[i] > 0;
+          if (!ok)
+            r.fail(le.value[i], index_path(le.path, i), fmt::format("{} is out of range", diag[i]),
+                   is_q ? "a weight >= 0 (Q must be positive semi-definite)"
+                        : "a weight > 0 (R must be positive definite)");
+        }
+        (is_q ? cc.lqr.q : cc.lqr.r) = diag;
+      }
+    } else {
+      cc.pd.clear();
+      const auto items = r.elements(e.value, e.path);
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string path = index_path(e.path, i);
+        const auto pes = r.entries(items[i], path, {"input", "error", "rate", "kp", "kd"});
+        if (!find_entry(pes, "error"))
+          r.fail(items[i], path, "missing required key 'error'",
+                 "error: the formula to drive to zero, e.g. theta");
+        PdConfig pd;
+        if (!inputs.empty()) pd.input = inputs.front();
+        pd.rate = kNoRate;
+        for (const auto& pe : pes) {
+          if (pe.key == "input") {
+            pd.input = r.text(pe.value, pe.path);
+            if (!contains(inputs, pd.input))
+              r.fail_unknown(pe.value, pe.path, "unknown " + info.name + " input", pd.input,
+                             inputs);
+          }
+          if (pe.key == "error") pd.error = r.formula(pe.value, pe.path);
+          if (pe.key == "rate") pd.rate = r.formula(pe.value, pe.path);
+          if (pe.key == "kp") pd.kp = r.number(pe.value, pe.path);
+          if (pe.key == "kd") pd.kd = r.number(pe.value, pe.path);
+        }
+        cc.pd.push_back(pd);
+      }
+    }
+  }
+}
+
+// ----------------------------------------------------------------------------------- root
+
+const std::vector<std::string> kTopKeys = {"name", "description", "plant",
+                                           "env",  "reward",      "control"};
+
+Scenario read_scenario(const YAML::Node& root, const std::string& file,
+                       const std::vector<std::string>& override_paths) {
+  Scenario s;
+  s.source_file = file;
+  Reader r(file, override_paths, s.locations);
+  if (!root.IsDefined() || root.IsNull())
+    throw ScenarioError(file +
+                        ": the scenario is empty; expected a mapping with at least "
+                        "name: and plant: {type: ...}");
+  if (!root.IsMap())
+    r.fail(root, "", "the scenario is " + scenario_detail::describe(root),
+           "a mapping with at least name: and plant: {type: ...}");
+  const auto es = r.named_entries(root, "");
+  for (const auto& e : es) {
+    if (e.key == "learner" || e.key == "train")
+      r.fail(e.key_node, e.path, "'" + e.key + "' is not supported yet in this version",
+             "one of " + join_names(kTopKeys));
+    if (!contains(kTopKeys, e.key))
+      r.fail_unknown(e.key_node, e.path, "unknown key", e.key, kTopKeys);
+  }
+  const Entry* name = find_entry(es, "name");
+  if (!name) r.fail(root, "", "missing required key 'name'", "name: a short scenario name");
+  s.name = r.text(name->value, name->path);
+  if (const Entry* d = find_entry(es, "description")) s.description = r.text(d->value, d->path);
+
+  const Entry* plant = find_entry(es, "plant");
+  if (!plant) r.fail(root, "", "missing required key 'plant'", "plant: {type: ...}");
+  const PlantInfo& info = read_plant(r, *plant, s.plant);
+  if (const Entry* env = find_entry(es, "env")) read_env(r, *env, info, s.env);
+  if (const Entry* reward = find_entry(es, "reward"))
+    if (!reward->value.IsNull()) s.reward = read_reward(r, reward->value, reward->path);
+  if (const Entry* control = find_entry(es, "control")) read_control(r, *control, info, s.control);
+  return s;
+}
+
+}  // namespace
+
+std::string Scenario::where(const std::string& key) const {
+  std::string k = key;
+  while (!k.empty()) {
+    if (const auto it = locations.find(k); it != locations.end()) {
+      const SourceLocation& l = it->second;
+      if (l.line <= 0) return l.file;
+      return fmt::format("{}:{}:{}", l.file, l.line, l.column);
+    }
+    const auto cut = k.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    k.resize(cut);
+  }
+  return source_file;
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(fmt::format("{}:{}:{}: invalid YAML: {}; expected well-formed YAML", name,
+                                    std::max(0, e.mark.line) + 1, std::max(0, e.mark.column) + 1,
+                                    e.msg));
+  }
+  if (!overrides.empty() && (!root.IsDefined() || root.IsNull()))
+    root.reset(YAML::Node(YAML::NodeType::Map));
+  const auto paths = scenario_detail::apply_overrides(root, overrides);
+  return read_scenario(root, name, paths);
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError("cannot open '" + path + "': " + std::strerror(errno));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return load_scenario_text(buf.str(), path, overrides);
+}
+
+}  // namespace rlx

@@ -1,0 +1,196 @@
+// Scenario structs -> YAML that re-loads to equal structs (the config.yaml of a run).
+// Doubles are written in their shortest round-trip form (fmt "{}"), which the loader reads
+// back with the correctly rounded std::from_chars, so every value survives bit for bit.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "plants/registry.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace rlx {
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+const PlantInfo* find_info(const std::string& type) {
+  for (const auto& p : plant_registry())
+    if (p.info().name == type) return &p.info();
+  return nullptr;
+}
+
+std::string distribution_text(const Distribution& d) {
+  if (!d.text.empty()) return d.text;
+  std::vector<std::string> args;
+  for (double a : d.args) args.push_back(num(a));
+  const std::string joined = fmt::format("{}", fmt::join(args, ", "));
+  switch (d.kind) {
+    case Distribution::Kind::constant:
+      return joined;
+    case Distribution::Kind::uniform:
+      return "uniform(" + joined + ")";
+    case Distribution::Kind::normal:
+      return "normal(" + joined + ")";
+    case Distribution::Kind::choice:
+      return "choice(" + joined + ")";
+  }
+  return joined;
+}
+
+void numbers(YAML::Emitter& out, const std::vector<double>& v) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double x : v) out << num(x);
+  out << YAML::EndSeq;
+}
+
+// Formulas go in block lists: in a flow list [a, b] a comma inside max(a, b) would split it.
+void texts(YAML::Emitter& out, const std::vector<std::string>& v) {
+  if (v.empty()) out << YAML::Flow;
+  out << YAML::BeginSeq;
+  for (const auto& t : v) out << t;
+  out << YAML::EndSeq;
+}
+
+template <class Pairs, class F>
+void named(YAML::Emitter& out, const Pairs& pairs, F value) {
+  if (pairs.empty()) out << YAML::Flow;
+  out << YAML::BeginMap;
+  for (const auto& [k, v] : pairs) out << YAML::Key << k << YAML::Value << value(v);
+  out << YAML::EndMap;
+}
+
+void plant(YAML::Emitter& out, const PlantConfig& p) {
+  const PlantInfo* info = find_info(p.type);
+  out << YAML::BeginMap;
+  out << YAML::Key << "type" << YAML::Value << p.type;
+  out << YAML::Key << "params" << YAML::Value;
+  if (p.params.empty()) out << YAML::Flow;
+  out << YAML::BeginMap;
+  for (const auto& [name, value] : p.params) {
+    bool flag = false;
+    if (info)
+      for (const auto& spec : info->params) flag = flag || (spec.name == name && spec.is_flag);
+    out << YAML::Key << name << YAML::Value;
+    if (flag) {
+      out << (value != 0.0);
+    } else {
+      out << num(value);
+    }
+  }
+  out << YAML::EndMap;
+  const IntegratorConfig& ic = p.integrator;
+  out << YAML::Key << "integrator" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "method" << YAML::Value << ic.method;
+  out << YAML::Key << "rtol" << YAML::Value << num(ic.rtol);
+  out << YAML::Key << "atol" << YAML::Value << num(ic.atol);
+  out << YAML::Key << "substeps" << YAML::Value << ic.substeps;
+  out << YAML::Key << "max_step" << YAML::Value << num(ic.max_step);
+  out << YAML::EndMap;
+  out << YAML::Key << "dt" << YAML::Value << num(p.dt);
+  out << YAML::EndMap;
+}
+
+void env(YAML::Emitter& out, const EnvConfig& e) {
+  auto dist = [](const Distribution& d) { return distribution_text(d); };
+  auto same = [](const std::string& s) { return s; };
+  out << YAML::BeginMap;
+  out << YAML::Key << "max_steps" << YAML::Value << e.max_steps;
+  out << YAML::Key << "init" << YAML::Value;
+  named(out, e.init, dist);
+  out << YAML::Key << "goals" << YAML::Value;
+  named(out, e.goals, dist);
+  out << YAML::Key << "define" << YAML::Value;
+  named(out, e.define, same);
+  out << YAML::Key << "observe" << YAML::Value;
+  texts(out, e.observe);
+  out << YAML::Key << "terminate_if" << YAML::Value;
+  texts(out, e.terminate_if);
+  out << YAML::Key << "success_if" << YAML::Value << e.success_if;
+  out << YAML::Key << "normalize_actions" << YAML::Value << e.normalize_actions;
+  out << YAML::Key << "sensors" << YAML::Value;
+  if (e.sensors.empty()) out << YAML::Flow;
+  out << YAML::BeginSeq;
+  for (const auto& s : e.sensors) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "type" << YAML::Value << s.type;
+    out << YAML::Key << "variable" << YAML::Value << s.variable;
+    if (s.type == "encoder") {
+      out << YAML::Key << "resolution" << YAML::Value << num(s.resolution);
+      if (!s.velocity.empty()) out << YAML::Key << "velocity" << YAML::Value << s.velocity;
+    } else {
+      out << YAML::Key << "sigma" << YAML::Value << num(s.sigma);
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
+void reward(YAML::Emitter& out, const RewardConfig& r) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "term" << YAML::Value << r.term;
+  for (const auto& [k, v] : r.values) out << YAML::Key << k << YAML::Value << v;
+  if (!r.terms.empty()) {
+    out << YAML::Key << "terms" << YAML::Value << YAML::BeginSeq;
+    for (const auto& t : r.terms) reward(out, t);
+    out << YAML::EndSeq;
+  }
+  if (!r.weights.empty()) {
+    out << YAML::Key << "weights" << YAML::Value;
+    numbers(out, r.weights);
+  }
+  out << YAML::EndMap;
+}
+
+void control(YAML::Emitter& out, const ControlConfig& c) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "lqr" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "q" << YAML::Value;
+  numbers(out, c.lqr.q);
+  out << YAML::Key << "r" << YAML::Value;
+  numbers(out, c.lqr.r);
+  out << YAML::Key << "goal" << YAML::Value;
+  named(out, c.lqr.goal, [](double v) { return num(v); });
+  out << YAML::Key << "sampled" << YAML::Value << c.lqr.sampled;
+  out << YAML::EndMap;
+  out << YAML::Key << "pd" << YAML::Value;
+  if (c.pd.empty()) out << YAML::Flow;
+  out << YAML::BeginSeq;
+  for (const auto& pd : c.pd) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "input" << YAML::Value << pd.input;
+    out << YAML::Key << "error" << YAML::Value << pd.error;
+    out << YAML::Key << "rate" << YAML::Value << pd.rate;
+    out << YAML::Key << "kp" << YAML::Value << num(pd.kp);
+    out << YAML::Key << "kd" << YAML::Value << num(pd.kd);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string scenario_to_yaml(const Scenario& s) {
+  YAML::Emitter out;
+  out << YAML::Comment(
+      "Fully resolved scenario: every default filled in (docs/scenario-format.md)");
+  out << YAML::Newline;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << s.name;
+  out << YAML::Key << "description" << YAML::Value << s.description;
+  out << YAML::Key << "plant" << YAML::Value;
+  plant(out, s.plant);
+  out << YAML::Key << "env" << YAML::Value;
+  env(out, s.env);
+  if (!s.reward.term.empty()) {
+    out << YAML::Key << "reward" << YAML::Value;
+    reward(out, s.reward);
+  }
+  out << YAML::Key << "control" << YAML::Value;
+  control(out, s.control);
+  out << YAML::EndMap;
+  if (!out.good()) throw ScenarioError("cannot write the scenario as YAML: " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace rlx

@@ -1,0 +1,232 @@
+#include "scenarios/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "core/expr/expression.hpp"
+#include "core/random/distribution.hpp"
+
+namespace rlx::scenario_detail {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+bool starts_below(const std::string& path, const std::string& prefix) {
+  if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) return false;
+  const char c = path[prefix.size()];
+  return c == '.' || c == '[';
+}
+
+bool parens_balanced(const std::string& s) {
+  int depth = 0;
+  for (char c : s) {
+    if (c == '(') ++depth;
+    if (c == ')' && --depth < 0) return false;
+  }
+  return depth == 0;
+}
+
+// Lists of valid names are printed in full up to this many; longer ones are abbreviated.
+constexpr std::size_t kMaxListed = 24;
+
+}  // namespace
+
+std::string child_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string index_path(const std::string& parent, std::size_t i) {
+  return fmt::format("{}[{}]", parent, i);
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  const std::size_t n = std::min(names.size(), kMaxListed);
+  for (std::size_t i = 0; i < n; ++i) out += (i ? ", " : "") + names[i];
+  if (names.size() > n) out += fmt::format(", ... ({} in all)", names.size());
+  return out;
+}
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "empty";
+  if (n.IsMap()) return "a mapping";
+  if (n.IsSequence()) return "a list";
+  return "'" + n.Scalar() + "'";
+}
+
+Reader::Reader(std::string file, std::vector<std::string> override_paths,
+               std::map<std::string, SourceLocation>& locations)
+    : file_(std::move(file)), overrides_(std::move(override_paths)), locations_(locations) {}
+
+std::string Reader::override_covering(const std::string& path) const {
+  std::string best;
+  for (const auto& o : overrides_)
+    if ((path == o || starts_below(path, o)) && o.size() >= best.size()) best = o;
+  return best;
+}
+
+SourceLocation Reader::location_of(const YAML::Node& node, const std::string& path) const {
+  if (const std::string o = override_covering(path); !o.empty()) return {"--set " + o, 0, 0};
+  if (node.IsDefined() && !node.Mark().is_null())
+    return {file_, node.Mark().line + 1, node.Mark().column + 1};
+  // A map the override created on its way down (e.g. `plant.params` for --set plant.params.m).
+  for (const auto& o : overrides_)
+    if (starts_below(o, path)) return {"--set " + o, 0, 0};
+  return {file_, 0, 0};
+}
+
+std::string Reader::locate(const YAML::Node& node, const std::string& path) const {
+  const SourceLocation l = location_of(node, path);
+  if (l.line <= 0) return l.file;
+  return fmt::format("{}:{}:{}", l.file, l.line, l.column);
+}
+
+void Reader::fail(const YAML::Node& node, const std::string& path, const std::string& what,
+                  const std::string& expected, const std::string& near) const {
+  std::string msg = locate(node, path) + ": ";
+  if (!path.empty()) msg += path + ": ";
+  msg += what;
+  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+  if (!expected.empty()) msg += "; expected " + expected;
+  throw ScenarioError(msg);
+}
+
+void Reader::fail_unknown(const YAML::Node& node, const std::string& path, const std::string& what,
+                          const std::string& name, const std::vector<std::string>& choices) const {
+  const std::string near = nearest_name(name, choices);
+  const std::string expected = choices.empty() ? "" : "one of " + join_names(choices);
+  fail(node, path, what + " '" + name + "'", expected, near);
+}
+
+void Reader::record(const YAML::Node& node, const std::string& path) {
+  locations_[path] = location_of(node, path);
+}
+
+void Reader::require_map(const YAML::Node& n, const std::string& path) const {
+  if (!n.IsMap()) fail(n, path, "is " + describe(n), "a mapping of key: value");
+}
+
+std::vector<Entry> Reader::named_entries(const YAML::Node& map, const std::string& path) {
+  std::vector<Entry> out;
+  if (!map.IsDefined() || map.IsNull()) return out;
+  require_map(map, path);
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->first.IsScalar())
+      fail(it->first, path, "a key is " + describe(it->first), "plain names as keys");
+    Entry e{it->first.Scalar(), child_path(path, it->first.Scalar()), it->first, it->second};
+    if (!seen.insert(e.key).second)
+      fail(e.key_node, e.path, "duplicate key '" + e.key + "'", "each key once");
+    record(e.key_node, e.path);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+std::vector<Entry> Reader::entries(const YAML::Node& map, const std::string& path,
+                                   const std::vector<std::string>& allowed) {
+  std::vector<Entry> out = named_entries(map, path);
+  for (const auto& e : out)
+    if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end())
+      fail_unknown(e.key_node, e.path, "unknown key", e.key, allowed);
+  return out;
+}
+
+std::vector<YAML::Node> Reader::elements(const YAML::Node& seq, const std::string& path) {
+  std::vector<YAML::Node> out;
+  if (!seq.IsDefined() || seq.IsNull()) return out;
+  if (!seq.IsSequence()) fail(seq, path, "is " + describe(seq), "a list [a, b, ...]");
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    record(seq[i], index_path(path, i));
+    out.push_back(seq[i]);
+  }
+  return out;
+}
+
+std::string Reader::text(const YAML::Node& n, const std::string& path) const {
+  if (!n.IsScalar()) fail(n, path, "is " + describe(n), "a single value (text)");
+  return n.Scalar();
+}
+
+std::string Reader::formula(const YAML::Node& n, const std::string& path) const {
+  const std::string t = trim(text(n, path));
+  if (t.empty()) fail(n, path, "is empty", "a formula");
+  if (!parens_balanced(t))
+    fail(n, path, "'" + t + "' has unbalanced parentheses",
+         "a complete formula (inside [ ] or { } a comma ends a value, so quote values that "
+         "contain commas: \"uniform(-1, 1)\")");
+  return t;
+}
+
+double Reader::number(const YAML::Node& n, const std::string& path) const {
+  if (!n.IsScalar()) fail(n, path, "is " + describe(n), "a number (or a constant such as pi/2)");
+  const std::string t = trim(n.Scalar());
+  // Plain decimals go through from_chars, which rounds correctly, so values written back by
+  // scenario_to_yaml re-load bit for bit; anything else is a constant expression.
+  double v = 0.0;
+  const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (res.ec == std::errc() && res.ptr == t.data() + t.size()) {
+    if (!std::isfinite(v)) fail(n, path, "'" + t + "' is not finite", "a finite number");
+    return v;
+  }
+  try {
+    return parse_constant(t);
+  } catch (const std::invalid_argument&) {
+    fail(n, path, "'" + t + "' is not a number", "a number (or a constant such as pi/2)");
+  }
+}
+
+double Reader::number_in(const YAML::Node& n, const std::string& path, double lo, double hi,
+                         bool lo_open) const {
+  const double v = number(n, path);
+  const bool ok = (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (!ok) {
+    std::string expected;
+    if (std::isinf(hi))
+      expected = fmt::format("a number {} {}", lo_open ? ">" : ">=", lo);
+    else if (std::isinf(lo))
+      expected = fmt::format("a number <= {}", hi);
+    else
+      expected = fmt::format("a number in {}{}, {}]", lo_open ? "(" : "[", lo, hi);
+    fail(n, path, fmt::format("{} is out of range", v), expected);
+  }
+  return v;
+}
+
+int Reader::integer(const YAML::Node& n, const std::string& path, int lo) const {
+  const double v = number(n, path);
+  const std::string expected = fmt::format("a whole number >= {}", lo);
+  if (v != std::floor(v)) fail(n, path, fmt::format("{} is not a whole number", v), expected);
+  if (v < lo || v > INT_MAX) fail(n, path, fmt::format("{} is out of range", v), expected);
+  return static_cast<int>(v);
+}
+
+bool Reader::boolean(const YAML::Node& n, const std::string& path) const {
+  if (n.IsScalar()) {
+    const std::string t = trim(n.Scalar());
+    if (t == "true" || t == "True" || t == "TRUE") return true;
+    if (t == "false" || t == "False" || t == "FALSE") return false;
+  }
+  fail(n, path, "is " + describe(n), "true or false");
+}
+
+std::vector<double> Reader::numbers(const YAML::Node& n, const std::string& path) {
+  std::vector<double> out;
+  const auto items = elements(n, path);
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out.push_back(number(items[i], index_path(path, i)));
+  return out;
+}
+
+}  // namespace rlx::scenario_detail

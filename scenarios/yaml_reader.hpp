@@ -1,0 +1,86 @@
+#pragma once
+// Private to scenarios/: typed, strict reading of a yaml-cpp tree. Every read records where
+// the key was written and every failure throws ScenarioError in the one message format
+//   FILE:LINE:COL: KEY: what is wrong (did you mean 'X'?); expected WHAT
+// Keys set by --set overrides are located as "--set dotted.key" instead of file:line:col.
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.hpp"
+
+namespace rlx::scenario_detail {
+
+// "a" + "b" -> "a.b"; "" + "b" -> "b".
+std::string child_path(const std::string& parent, const std::string& key);
+// "a.b" + 2 -> "a.b[2]".
+std::string index_path(const std::string& parent, std::size_t i);
+// "a, b, c" (or "a or b" for two); used in "expected one of ..." lists.
+std::string join_names(const std::vector<std::string>& names);
+
+// One key: value pair of a mapping, with its dotted path.
+struct Entry {
+  std::string key;
+  std::string path;
+  YAML::Node key_node;
+  YAML::Node value;
+};
+
+class Reader {
+ public:
+  // `override_paths`: canonical dotted paths set by --set (their subtrees are "--set" located).
+  Reader(std::string file, std::vector<std::string> override_paths,
+         std::map<std::string, SourceLocation>& locations);
+
+  // Where `node` (written at `path`) came from: "file:line:col" or "--set key".
+  std::string locate(const YAML::Node& node, const std::string& path) const;
+  SourceLocation location_of(const YAML::Node& node, const std::string& path) const;
+
+  // Throws "LOC: PATH: what[ (did you mean 'near'?)][; expected expected]".
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& what,
+                         const std::string& expected = "", const std::string& near = "") const;
+  // Unknown name `name` at `path`: suggests the nearest of `choices`, lists them when short.
+  [[noreturn]] void fail_unknown(const YAML::Node& node, const std::string& path,
+                                 const std::string& what, const std::string& name,
+                                 const std::vector<std::string>& choices) const;
+
+  void record(const YAML::Node& node, const std::string& path);
+
+  // The entries of a mapping in the order written, each key checked against `allowed`
+  // (unknown and duplicate keys throw). A null node (`key:` with nothing) is an empty map.
+  std::vector<Entry> entries(const YAML::Node& map, const std::string& path,
+                             const std::vector<std::string>& allowed);
+  // Same, without a key check (keys are names the caller checks, e.g. state names).
+  std::vector<Entry> named_entries(const YAML::Node& map, const std::string& path);
+  // The elements of a sequence, recorded as path[i]. A null node is an empty list.
+  std::vector<YAML::Node> elements(const YAML::Node& seq, const std::string& path);
+
+  // Scalars. Numbers accept YAML numbers and constant expressions ("pi/2", "-2*pi").
+  double number(const YAML::Node& n, const std::string& path) const;
+  double number_in(const YAML::Node& n, const std::string& path, double lo, double hi,
+                   bool lo_open = false) const;
+  int integer(const YAML::Node& n, const std::string& path, int lo) const;
+  bool boolean(const YAML::Node& n, const std::string& path) const;
+  std::string text(const YAML::Node& n, const std::string& path) const;
+  // Text checked for balanced parentheses (the usual sign of an unquoted comma in [ ] or { }).
+  std::string formula(const YAML::Node& n, const std::string& path) const;
+  std::vector<double> numbers(const YAML::Node& n, const std::string& path);
+
+  void require_map(const YAML::Node& n, const std::string& path) const;
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string override_covering(const std::string& path) const;
+
+  std::string file_;
+  std::vector<std::string> overrides_;
+  std::map<std::string, SourceLocation>& locations_;
+};
+
+// The kind of a node in words ("a mapping", "a list", "the text 'abc'"), for messages.
+std::string describe(const YAML::Node& n);
+
+}  // namespace rlx::scenario_detail
