@@ -1,0 +1,200 @@
+#include "core/nn/mlp.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+namespace rlx::nn {
+namespace {
+
+std::string join_sizes(const std::vector<int>& sizes) {
+  std::string s;
+  for (const int n : sizes) {
+    if (!s.empty()) s += "-";
+    s += std::to_string(n);
+  }
+  return s;
+}
+
+// out = W in + b (bias broadcast over the batch), then the activation in place.
+// noalias(): the product writes straight into out without a temporary.
+template <typename Scalar>
+void dense_forward(const Eigen::Map<const Matrix<Scalar>>& w,
+                   const Eigen::Map<const Vector<Scalar>>& b, const ConstMatrixRef<Scalar>& in,
+                   Activation act, Matrix<Scalar>& out) {
+  out.resize(w.rows(), in.cols());  // no-op (no allocation) when the shape is unchanged
+  if (in.cols() == 1) {
+    out.col(0).noalias() = w * in.col(0);
+  } else {
+    out.noalias() = w * in;
+  }
+  out.colwise() += b;
+  apply_activation<Scalar>(act, out);
+}
+
+}  // namespace
+
+template <typename Scalar>
+Mlp<Scalar>::Mlp(std::vector<int> sizes, Activation hidden, Activation output)
+    : sizes_(std::move(sizes)), hidden_(hidden), output_(output) {
+  if (sizes_.size() < 2)
+    throw std::invalid_argument("Mlp: need at least {in, out} layer sizes, got " +
+                                std::to_string(sizes_.size()) + " entries");
+  for (std::size_t i = 0; i < sizes_.size(); ++i)
+    if (sizes_[i] <= 0)
+      throw std::invalid_argument("Mlp: layer size " + std::to_string(i) + " is " +
+                                  std::to_string(sizes_[i]) + " in " + join_sizes(sizes_) +
+                                  "; sizes must be positive");
+  Eigen::Index n = 0;
+  for (int l = 0; l < num_layers(); ++l) {
+    offsets_.push_back(n);
+    n += rows(l) * cols(l) + rows(l);
+  }
+  params_ = Vec::Zero(n);
+  grad_ = Vec::Zero(n);
+}
+
+template <typename Scalar>
+std::string Mlp<Scalar>::describe() const {
+  return join_sizes(sizes_) + " " + to_string(hidden_) + "/" + to_string(output_);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::set_params(const ConstVectorRef<Scalar>& p) {
+  if (p.size() != params_.size())
+    throw std::invalid_argument("Mlp::set_params: got " + std::to_string(p.size()) + " values, " +
+                                describe() + " has " + std::to_string(params_.size()) +
+                                " parameters");
+  params_ = p;
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::check_layer(const char* where, int l) const {
+  if (l < 0 || l >= num_layers())
+    throw std::invalid_argument(std::string(where) + ": layer " + std::to_string(l) +
+                                " out of range; " + describe() + " has " +
+                                std::to_string(num_layers()) + " layers");
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::init(Init init, Rng& rng) {
+  for (int l = 0; l < num_layers(); ++l) init_layer(l, init, rng);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::init_layer(int l, Init init, Rng& rng) {
+  check_layer("Mlp::init_layer", l);
+  init_dense<Scalar>(init, weight(l), bias(l), rng);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::check_input(const char* where, const ConstMatrixRef<Scalar>& x) const {
+  if (sizes_.empty()) throw std::invalid_argument(std::string(where) + ": empty network");
+  if (x.rows() != in_dim() || x.cols() < 1)
+    throw std::invalid_argument(std::string(where) + ": input is " + std::to_string(x.rows()) +
+                                " x " + std::to_string(x.cols()) + ", " + describe() + " expects " +
+                                std::to_string(in_dim()) +
+                                " x batch (features x batch, batch >= 1)");
+}
+
+template <typename Scalar>
+auto Mlp<Scalar>::forward(const ConstMatrixRef<Scalar>& x, Workspace& ws) const -> const Mat& {
+  check_input("Mlp::forward", x);
+  const auto L = static_cast<std::size_t>(num_layers());
+  if (ws.out.size() != L) ws.out.resize(L);
+  for (int l = 0; l < num_layers(); ++l) {
+    const auto i = static_cast<std::size_t>(l);
+    dense_forward<Scalar>(weight(l), bias(l), l == 0 ? x : ConstMatrixRef<Scalar>(ws.out[i - 1]),
+                          activation(l), ws.out[i]);
+  }
+  return ws.out.back();
+}
+
+template <typename Scalar>
+auto Mlp<Scalar>::forward_train(const ConstMatrixRef<Scalar>& x, Tape& tape) const -> const Mat& {
+  check_input("Mlp::forward_train", x);
+  const auto L = static_cast<std::size_t>(num_layers());
+  if (tape.out.size() != L) tape.out.resize(L);
+  if (tape.delta.size() != L) tape.delta.resize(L);
+  tape.input = x;  // kept for dL/dW1; same shape on the next call, so no allocation
+  for (int l = 0; l < num_layers(); ++l) {
+    const auto i = static_cast<std::size_t>(l);
+    dense_forward<Scalar>(
+        weight(l), bias(l),
+        l == 0 ? ConstMatrixRef<Scalar>(tape.input) : ConstMatrixRef<Scalar>(tape.out[i - 1]),
+        activation(l), tape.out[i]);
+  }
+  tape.batch = x.cols();
+  return tape.out.back();
+}
+
+template <typename Scalar>
+auto Mlp<Scalar>::backward(Tape& tape, const ConstMatrixRef<Scalar>& dout,
+                           VectorRef<Scalar> grad) const -> const Mat& {
+  if (grad.size() != params_.size())
+    throw std::invalid_argument("Mlp::backward: gradient vector has " +
+                                std::to_string(grad.size()) + " entries, " + describe() + " has " +
+                                std::to_string(params_.size()) + " parameters");
+  return backward_impl(tape, dout, grad.data());
+}
+
+template <typename Scalar>
+auto Mlp<Scalar>::backward_input(Tape& tape, const ConstMatrixRef<Scalar>& dout) const
+    -> const Mat& {
+  return backward_impl(tape, dout, nullptr);
+}
+
+// Reverse-mode through y_l = f_l(W_l y_{l-1} + b_l), with y_0 = x:
+//   delta_l = dL/dy_l * f_l'      (elementwise, from the stored output y_l)
+//   dL/dW_l += delta_l y_{l-1}^T,  dL/db_l += sum over the batch of delta_l
+//   dL/dy_{l-1} = W_l^T delta_l
+template <typename Scalar>
+auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad) const
+    -> const Mat& {
+  const auto L = static_cast<std::size_t>(num_layers());
+  if (tape.batch == 0 || tape.out.size() != L || tape.input.rows() != in_dim())
+    throw std::invalid_argument("Mlp::backward: the tape holds no forward_train() of " +
+                                describe());
+  for (std::size_t i = 0; i < L; ++i)
+    if (tape.out[i].rows() != sizes_[i + 1] || tape.out[i].cols() != tape.batch)
+      throw std::invalid_argument("Mlp::backward: the tape was filled by another network, not " +
+                                  describe());
+  if (dout.rows() != out_dim() || dout.cols() != tape.batch)
+    throw std::invalid_argument("Mlp::backward: dL/dout is " + std::to_string(dout.rows()) + " x " +
+                                std::to_string(dout.cols()) + ", expected " +
+                                std::to_string(out_dim()) + " x " + std::to_string(tape.batch) +
+                                " (out x the batch of the last forward_train)");
+  const bool batch1 = tape.batch == 1;
+  tape.delta[L - 1] = dout;
+  multiply_by_derivative<Scalar>(output_, tape.out[L - 1], tape.delta[L - 1]);
+  for (int l = num_layers() - 1; l >= 0; --l) {
+    const auto i = static_cast<std::size_t>(l);
+    const Mat& delta = tape.delta[i];
+    const Mat& in = l == 0 ? tape.input : tape.out[i - 1];
+    if (grad != nullptr) {
+      Eigen::Map<Mat> dw(grad + w_off(l), rows(l), cols(l));
+      Eigen::Map<Vec> db(grad + b_off(l), rows(l));
+      // At batch 1 the product has depth 1: an outer product beats a depth-1 GEMM.
+      if (batch1) {
+        dw.noalias() += delta.col(0) * in.col(0).transpose();
+        db += delta.col(0);
+      } else {
+        dw.noalias() += delta * in.transpose();
+        db += delta.rowwise().sum();
+      }
+    }
+    Mat& dprev = l == 0 ? tape.dinput : tape.delta[i - 1];
+    dprev.resize(cols(l), tape.batch);
+    if (batch1) {
+      dprev.col(0).noalias() = weight(l).transpose() * delta.col(0);
+    } else {
+      dprev.noalias() = weight(l).transpose() * delta;
+    }
+    if (l > 0) multiply_by_derivative<Scalar>(hidden_, tape.out[i - 1], dprev);
+  }
+  return tape.dinput;
+}
+
+template class Mlp<float>;
+template class Mlp<double>;
+
+}  // namespace rlx::nn
