@@ -37,8 +37,10 @@ file(GLOB_RECURSE RLX_LIB_SOURCES CONFIGURE_DEPENDS
   core/*.cpp plants/*.cpp rewards/*.cpp learners/*.cpp scenarios/*.cpp results/*.cpp)
 add_library(rlx_lib STATIC ${RLX_LIB_SOURCES})
 target_include_directories(rlx_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# EIGEN_FAST_MATH=0: exact vectorised sqrt (Adam's sqrt(v)), so results match std::sqrt.
-target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}" EIGEN_FAST_MATH=0)
+# Eigen's default EIGEN_FAST_MATH=1 is kept: it is what vectorises float tanh (4x faster
+# networks); it is deterministic for a given instruction set, which is what byte-identical
+# results across --jobs and shards need. It is not -ffast-math (no reassociation).
+target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rlx_lib PUBLIC
   Eigen3::Eigen yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
   SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json)

@@ -34,6 +34,8 @@ void env_loop(benchmark::State& state, std::string rel, std::vector<std::string>
   state.SetItemsProcessed(state.iterations());
 }
 
+// One control step from each of the states a zero-policy env rollout visits (with its
+// resets), so the bare integrator sees the states the env loop sees.
 void bare_integrator(benchmark::State& state, std::string rel, std::vector<std::string> sets) {
   const rlx::Scenario s = load(rel, sets);
   auto plant = rlx::make_plant(s.plant);
@@ -42,41 +44,59 @@ void bare_integrator(benchmark::State& state, std::string rel, std::vector<std::
   auto env = rlx::make_env(s);
   rlx::Rng rng(0);
   std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
+  std::vector<double> u(static_cast<std::size_t>(plant->n_inputs()), 0.0);
+  std::vector<std::vector<double>> visited;
   env->reset(rng, obs.data());
-  const std::vector<double> x0 = env->state();
-  std::vector<double> x = x0, u(static_cast<std::size_t>(plant->n_inputs()), 0.0);
-  int k = 0;
+  for (int k = 0; k < 2000; ++k) {
+    visited.push_back(env->state());
+    if (env->step_input(u.data(), rng, obs.data()).done()) env->reset(rng, obs.data());
+  }
+  std::vector<double> x;
+  std::size_t k = 0;
   for (auto _ : state) {
+    x = visited[k];
     integrator->advance(*plant, 0.0, dt, u.data(), x.data());
     benchmark::DoNotOptimize(x.data());
-    // Same episode length as the env loop so both see the same states.
-    if (++k == s.env.max_steps) {
-      x = x0;
-      k = 0;
-      integrator->reset();
-    }
+    if (++k == visited.size()) k = 0;
   }
   state.SetItemsProcessed(state.iterations());
 }
 
-const std::vector<std::string> kRk4 = {"plant.integrator.method=rk4", "plant.integrator.substeps=1"};
-const std::vector<std::string> kDp45 = {"plant.integrator.method=dp45", "plant.integrator.rtol=1e-6"};
-const std::vector<std::string> kCvode = {"plant.integrator.method=cvode", "plant.integrator.rtol=1e-6"};
-
 }  // namespace
 
-BENCHMARK_CAPTURE(bare_integrator, cartpole_rk4, "cartpole/balance.yaml", kRk4);
-BENCHMARK_CAPTURE(env_loop, cartpole_rk4, "cartpole/balance.yaml", kRk4);
-BENCHMARK_CAPTURE(bare_integrator, cartpole_dp45, "cartpole/balance.yaml", kDp45);
-BENCHMARK_CAPTURE(env_loop, cartpole_dp45, "cartpole/balance.yaml", kDp45);
-BENCHMARK_CAPTURE(bare_integrator, cartpole_cvode, "cartpole/balance.yaml", kCvode);
-BENCHMARK_CAPTURE(env_loop, cartpole_cvode, "cartpole/balance.yaml", kCvode);
-BENCHMARK_CAPTURE(env_loop, cartpole_swingup_dp45, "cartpole/swingup.yaml", std::vector<std::string>{});
-BENCHMARK_CAPTURE(env_loop, pendulum_gym, "pendulum/gym.yaml", std::vector<std::string>{});
-BENCHMARK_CAPTURE(env_loop, pendulum_doya, "pendulum/swingup.yaml", std::vector<std::string>{});
-BENCHMARK_CAPTURE(env_loop, meur_lateral, "meur/lateral.yaml", std::vector<std::string>{});
-BENCHMARK_CAPTURE(env_loop, meur_longitudinal, "meur/longitudinal.yaml", std::vector<std::string>{});
-BENCHMARK_CAPTURE(env_loop, continuum_r3, "continuum/reach_r3.yaml", std::vector<std::string>{});
-BENCHMARK_CAPTURE(env_loop, continuum_r4, "continuum/reach_r4.yaml", std::vector<std::string>{});
-
-BENCHMARK_MAIN();
+// Every plant under every integrator that applies (bare control step), then the full env
+// loop of every shipped scenario with its own integrator; cart-pole also under rk4 and dp45.
+int main(int argc, char** argv) {
+  const std::vector<std::pair<std::string, std::string>> plants = {
+      {"cartpole", "cartpole/balance.yaml"},   {"pendulum", "pendulum/swingup.yaml"},
+      {"meur_lateral", "meur/lateral.yaml"},   {"meur_longitudinal", "meur/longitudinal.yaml"},
+      {"continuum3", "continuum/reach_r3.yaml"}};
+  for (const auto& [plant, file] : plants)
+    for (const std::string method : {"euler", "rk4", "dp45", "cvode", "cvode_adams"}) {
+      std::vector<std::string> sets = {"plant.integrator.method=" + method};
+      if (method == "euler" || method == "rk4") sets.push_back("plant.integrator.substeps=1");
+      else sets.push_back("plant.integrator.rtol=1e-6");
+      benchmark::RegisterBenchmark(("bare_step/" + plant + "/" + method).c_str(), bare_integrator,
+                                   file, sets);
+    }
+  benchmark::RegisterBenchmark("bare_step/pendulum_gym/discrete", bare_integrator,
+                               "pendulum/gym.yaml", std::vector<std::string>{});
+  benchmark::RegisterBenchmark("env_loop/cartpole_balance/rk4", env_loop, "cartpole/balance.yaml",
+                               std::vector<std::string>{"plant.integrator.method=rk4",
+                                                        "plant.integrator.substeps=1"});
+  benchmark::RegisterBenchmark("env_loop/cartpole_balance/dp45", env_loop, "cartpole/balance.yaml",
+                               std::vector<std::string>{"plant.integrator.method=dp45",
+                                                        "plant.integrator.rtol=1e-6"});
+  benchmark::RegisterBenchmark("env_loop/cartpole_balance/cvode", env_loop, "cartpole/balance.yaml",
+                               std::vector<std::string>{"plant.integrator.method=cvode",
+                                                        "plant.integrator.rtol=1e-6"});
+  for (const std::string file :
+       {"cartpole/swingup.yaml", "pendulum/gym.yaml", "pendulum/swingup.yaml", "meur/lateral.yaml",
+        "meur/longitudinal.yaml", "continuum/reach_r3.yaml", "continuum/reach_r4.yaml"})
+    benchmark::RegisterBenchmark(("env_loop/" + file).c_str(), env_loop, file,
+                                 std::vector<std::string>{});
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
