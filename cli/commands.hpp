@@ -12,4 +12,9 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
                  const std::string& policy, long steps, unsigned long long seed,
                  const std::string& out);
 
+int run_train(const std::string& file, const std::vector<std::string>& overrides,
+              const std::string& out, const std::vector<unsigned long long>& seeds, bool resume);
+int run_eval(const std::string& checkpoint, const std::vector<std::string>& overrides, int episodes,
+             unsigned long long seed, const std::string& out);
+
 }  // namespace rlx::cli

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "core/expr/expression.hpp"
 #include "core/sim/integrator.hpp"
+#include "learners/registry.hpp"
 #include "plants/registry.hpp"
 #include "rewards/registry.hpp"
 
@@ -111,8 +112,25 @@ int run_list(const std::string& what, const std::string& name) {
     return 0;
   }
   // learners
-  std::cout << "No learners are registered in this version yet.\n";
-  return 0;
+  const auto& reg = learner_registry();
+  for (const auto& l : reg) {
+    if (!name.empty() && l.name != name) continue;
+    std::cout << fmt::format("{:<10} {}\n", l.name, l.summary);
+    if (name.empty()) continue;
+    std::cout << "  follows: " << l.source << "\n";
+    std::cout << "  actions: " << (l.continuous_actions ? "continuous" : "discrete")
+              << (l.on_policy ? ", on-policy (train.n_envs > 1 allowed)" : ", off-policy") << "\n";
+    std::cout << "  hyperparameters (learner.<name>):\n";
+    for (const auto& p : l.params)
+      std::cout << fmt::format("    {:<22} = {:<12} {}\n", p.name, p.default_value, p.doc);
+  }
+  if (name.empty()) {
+    std::cout << "\n`rlx list learners NAME` shows every hyperparameter with its default.\n";
+    return 0;
+  }
+  for (const auto& l : reg)
+    if (l.name == name) return 0;
+  return unknown("learner", name, reg, [](const LearnerSpec& l) { return l.name; });
 }
 
 }  // namespace rlx::cli

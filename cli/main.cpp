@@ -46,6 +46,29 @@ int main(int argc, char** argv) {
   sim->add_option("--out", sim_out, "Trajectory CSV to write (default: summary only)");
   sim->add_option("--set", overrides, set_help);
 
+  auto* train = app.add_subcommand(
+      "train", "Train the scenario's learner, one trial per seed of train.seeds, in DIR/seed<k>/");
+  std::string train_file, train_out = "runs";
+  std::vector<unsigned long long> train_seeds;
+  bool train_resume = false;
+  train->add_option("scenario", train_file, "Scenario YAML file")->required();
+  train->add_option("--out", train_out, "Output directory")->capture_default_str();
+  train->add_option("--seed", train_seeds, "Train only these seeds (repeatable; default train.seeds)");
+  train->add_flag("--resume", train_resume,
+                  "Continue the trials in --out from their checkpoints (same scenario required)");
+  train->add_option("--set", overrides, set_help);
+
+  auto* eval = app.add_subcommand(
+      "eval", "Run the greedy policy of a checkpoint on its stored scenario; writes eval.csv");
+  std::string eval_ckpt, eval_out;
+  int eval_episodes = 10;
+  unsigned long long eval_seed = 0;
+  eval->add_option("checkpoint", eval_ckpt, "checkpoint.safetensors written by rlx train")->required();
+  eval->add_option("--episodes", eval_episodes, "Episodes to run")->capture_default_str()->check(CLI::PositiveNumber);
+  eval->add_option("--seed", eval_seed, "Seed of initial states, goals and sensor noise")->capture_default_str();
+  eval->add_option("--out", eval_out, "Directory for eval.csv (default: summary only)");
+  eval->add_option("--set", overrides, "Override a key of the stored scenario, e.g. --set env.sensors=[...]");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -57,5 +80,7 @@ int main(int argc, char** argv) {
   if (validate->parsed()) return rlx::cli::run_validate(validate_files, overrides);
   if (sim->parsed())
     return rlx::cli::run_simulate(sim_file, overrides, sim_policy, sim_steps, sim_seed, sim_out);
+  if (train->parsed()) return rlx::cli::run_train(train_file, overrides, train_out, train_seeds, train_resume);
+  if (eval->parsed()) return rlx::cli::run_eval(eval_ckpt, overrides, eval_episodes, eval_seed, eval_out);
   return 2;
 }

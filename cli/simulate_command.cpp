@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "results/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 #include "results/simulate.hpp"
 
 namespace rlx::cli {

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -13,8 +14,14 @@ int run_validate(const std::vector<std::string>& files, const std::vector<std::s
       const Scenario s = load_scenario(f, overrides);
       // Building the env compiles every formula, so a typo in an observation is caught too.
       auto env = make_env(s);
+      // Building the learner checks the hyperparameters each learner reads itself.
+      if (!s.learner.type.empty()) {
+        Rng rng(0);
+        make_learner(s, *env, s.train.n_envs, rng);
+      }
       std::cout << f << ": ok (plant " << s.plant.type << ", " << env->obs_dim()
-                << " observations, " << env->act_dim() << " inputs)\n";
+                << " observations, " << env->act_dim() << " inputs"
+                << (s.learner.type.empty() ? "" : ", learner " + s.learner.type) << ")\n";
     } catch (const ScenarioError& e) {
       std::cerr << e.what() << "\n";
       code = 2;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/config_error.hpp"
 #include "core/random/distribution.hpp"
 #include "plants/registry.hpp"
 #include "scenarios/scenario.hpp"
@@ -241,7 +242,7 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
   const auto states = names_of(info.states);
   for (const auto& e : r.entries(section.value, section.path,
                                  {"max_steps", "init", "goals", "define", "observe", "terminate_if",
-                                  "success_if", "normalize_actions", "sensors"})) {
+                                  "success_if", "error", "normalize_actions", "sensors"})) {
     if (e.key == "max_steps") {
       env.max_steps = r.integer(e.value, e.path, 1);
     } else if (e.key == "init") {
@@ -281,6 +282,8 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
       // Empty (or `success_if: ""`) means no success criterion.
       env.success_if =
           e.value.IsNull() || r.text(e.value, e.path).empty() ? "" : r.formula(e.value, e.path);
+    } else if (e.key == "error") {
+      env.error = e.value.IsNull() || r.text(e.value, e.path).empty() ? "" : r.formula(e.value, e.path);
     } else if (e.key == "normalize_actions") {
       env.normalize_actions = r.boolean(e.value, e.path);
     } else {
@@ -468,10 +471,88 @@ void read_control(Reader& r, const Entry& section, const PlantInfo& info, Contro
   }
 }
 
+// ---------------------------------------------------------------------------- learner
+
+// A scalar as written, or a flow list "[a, b]" of scalars: hyperparameters travel as text
+// and each learner reads them typed (learners/registry.hpp).
+std::string hyper_text(Reader& r, const Entry& e) {
+  if (e.value.IsSequence()) {
+    std::string out = "[";
+    const auto items = r.elements(e.value, e.path);
+    for (std::size_t i = 0; i < items.size(); ++i)
+      out += (i ? ", " : "") + r.text(items[i], index_path(e.path, i));
+    return out + "]";
+  }
+  return r.text(e.value, e.path);
+}
+
+void read_learner(Reader& r, const Entry& section, LearnerConfig& lc) {
+  r.require_map(section.value, section.path);
+  const auto es = r.named_entries(section.value, section.path);
+  const Entry* type = find_entry(es, "type");
+  if (!type) r.fail(section.value, section.path, "missing required key 'type'", "type: sac, ppo, ...");
+  lc.type = r.text(type->value, type->path);
+  std::vector<std::string> names;
+  for (const auto& s : learner_registry()) names.push_back(s.name);
+  if (!contains(names, lc.type)) r.fail_unknown(type->value, type->path, "unknown learner", lc.type, names);
+  const LearnerSpec& spec = find_learner(lc.type);
+  std::vector<std::string> params;
+  for (const auto& p : spec.params) params.push_back(p.name);
+  lc.values.clear();
+  for (const auto& e : es) {
+    if (e.key == "type") continue;
+    if (!contains(params, e.key))
+      r.fail_unknown(e.key_node, e.path, "unknown " + lc.type + " hyperparameter", e.key, params);
+    lc.values.emplace_back(e.key, hyper_text(r, e));
+  }
+  try {
+    validate_learner_config(lc);
+  } catch (const ConfigError& err) {
+    for (const auto& e : es)
+      if ("learner." + e.key == err.key()) r.fail(e.value, e.path, err.what());
+    r.fail(section.value, section.path, err.what());
+  }
+  // Resolved config: every hyperparameter listed, defaults after the written ones.
+  for (const auto& p : spec.params) {
+    bool written = false;
+    for (const auto& [k, v] : lc.values) written = written || k == p.name;
+    if (!written) lc.values.emplace_back(p.name, p.default_value);
+  }
+}
+
+void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
+  for (const auto& e :
+       r.entries(section.value, section.path, {"steps", "seeds", "n_envs", "eval", "checkpoint_every"})) {
+    if (e.key == "steps") tc.steps = static_cast<long>(r.number_in(e.value, e.path, 1, 1e12));
+    if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
+    if (e.key == "checkpoint_every")
+      tc.checkpoint_every = static_cast<long>(r.number_in(e.value, e.path, 0, 1e12));
+    if (e.key == "seeds") {
+      tc.seeds.clear();
+      if (e.value.IsSequence()) {
+        const auto items = r.elements(e.value, e.path);
+        for (std::size_t i = 0; i < items.size(); ++i)
+          tc.seeds.push_back(static_cast<std::uint64_t>(
+              r.integer(items[i], index_path(e.path, i), 0)));
+        if (tc.seeds.empty()) r.fail(e.value, e.path, "no seeds", "a list such as [0, 1, 2] or a count");
+      } else {
+        // `seeds: 3` means seeds 0, 1, 2.
+        const int n = r.integer(e.value, e.path, 1);
+        for (int i = 0; i < n; ++i) tc.seeds.push_back(static_cast<std::uint64_t>(i));
+      }
+    }
+    if (e.key == "eval")
+      for (const auto& ee : r.entries(e.value, e.path, {"every", "episodes"})) {
+        if (ee.key == "every") tc.eval.every = static_cast<long>(r.number_in(ee.value, ee.path, 0, 1e12));
+        if (ee.key == "episodes") tc.eval.episodes = r.integer(ee.value, ee.path, 1);
+      }
+  }
+}
+
 // ----------------------------------------------------------------------------------- root
 
-const std::vector<std::string> kTopKeys = {"name", "description", "plant",
-                                           "env",  "reward",      "control"};
+const std::vector<std::string> kTopKeys = {"name",    "description", "plant", "env",
+                                           "reward",  "control",     "learner", "train"};
 
 Scenario read_scenario(const YAML::Node& root, const std::string& file,
                        const std::vector<std::string>& override_paths) {
@@ -487,9 +568,6 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file,
            "a mapping with at least name: and plant: {type: ...}");
   const auto es = r.named_entries(root, "");
   for (const auto& e : es) {
-    if (e.key == "learner" || e.key == "train")
-      r.fail(e.key_node, e.path, "'" + e.key + "' is not supported yet in this version",
-             "one of " + join_names(kTopKeys));
     if (!contains(kTopKeys, e.key))
       r.fail_unknown(e.key_node, e.path, "unknown key", e.key, kTopKeys);
   }
@@ -505,6 +583,8 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file,
   if (const Entry* reward = find_entry(es, "reward"))
     if (!reward->value.IsNull()) s.reward = read_reward(r, reward->value, reward->path);
   if (const Entry* control = find_entry(es, "control")) read_control(r, *control, info, s.control);
+  if (const Entry* learner = find_entry(es, "learner")) read_learner(r, *learner, s.learner);
+  if (const Entry* train = find_entry(es, "train")) read_train(r, *train, s.train);
   return s;
 }
 

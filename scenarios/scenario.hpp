@@ -9,6 +9,8 @@
 
 #include "core/control/controller_config.hpp"
 #include "core/env/env_config.hpp"
+#include "core/learn/train_config.hpp"
+#include "learners/registry.hpp"
 #include "core/sim/integrator.hpp"
 #include "rewards/registry.hpp"
 
@@ -36,6 +38,8 @@ struct Scenario {
   EnvConfig env;
   RewardConfig reward;  // term empty = no reward (zero)
   ControlConfig control;
+  LearnerConfig learner;  // type empty = none (simulate and validate only)
+  TrainConfig train;
 
   std::string source_file;
   // Dotted key path ("env.observe[2]", "reward.terms[0].scale") -> where it was written.

@@ -105,6 +105,7 @@ void env(YAML::Emitter& out, const EnvConfig& e) {
   out << YAML::Key << "terminate_if" << YAML::Value;
   texts(out, e.terminate_if);
   out << YAML::Key << "success_if" << YAML::Value << e.success_if;
+  out << YAML::Key << "error" << YAML::Value << e.error;
   out << YAML::Key << "normalize_actions" << YAML::Value << e.normalize_actions;
   out << YAML::Key << "sensors" << YAML::Value;
   if (e.sensors.empty()) out << YAML::Flow;
@@ -168,6 +169,37 @@ void control(YAML::Emitter& out, const ControlConfig& c) {
   out << YAML::EndMap;
 }
 
+void learner(YAML::Emitter& out, const LearnerConfig& l) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "type" << YAML::Value << l.type;
+  for (const auto& [k, v] : l.values) {
+    out << YAML::Key << k << YAML::Value;
+    if (!v.empty() && v.front() == '[') {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (const auto& item : YAML::Load(v)) out << item.as<std::string>();
+      out << YAML::EndSeq;
+    } else {
+      out << v;
+    }
+  }
+  out << YAML::EndMap;
+}
+
+void train(YAML::Emitter& out, const TrainConfig& t) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "steps" << YAML::Value << t.steps;
+  out << YAML::Key << "seeds" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (auto seed : t.seeds) out << seed;
+  out << YAML::EndSeq;
+  out << YAML::Key << "n_envs" << YAML::Value << t.n_envs;
+  out << YAML::Key << "eval" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "every" << YAML::Value << t.eval.every;
+  out << YAML::Key << "episodes" << YAML::Value << t.eval.episodes;
+  out << YAML::EndMap;
+  out << YAML::Key << "checkpoint_every" << YAML::Value << t.checkpoint_every;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string scenario_to_yaml(const Scenario& s) {
@@ -188,6 +220,12 @@ std::string scenario_to_yaml(const Scenario& s) {
   }
   out << YAML::Key << "control" << YAML::Value;
   control(out, s.control);
+  if (!s.learner.type.empty()) {
+    out << YAML::Key << "learner" << YAML::Value;
+    learner(out, s.learner);
+  }
+  out << YAML::Key << "train" << YAML::Value;
+  train(out, s.train);
   out << YAML::EndMap;
   if (!out.good()) throw ScenarioError("cannot write the scenario as YAML: " + out.GetLastError());
   return std::string(out.c_str()) + "\n";

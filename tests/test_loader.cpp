@@ -109,6 +109,7 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(x.observe == y.observe);
   CHECK(x.terminate_if == y.terminate_if);
   CHECK(x.success_if == y.success_if);
+  CHECK(x.error == y.error);
   CHECK(x.normalize_actions == y.normalize_actions);
   REQUIRE(x.sensors.size() == y.sensors.size());
   for (std::size_t i = 0; i < x.sensors.size(); ++i) {
@@ -123,6 +124,14 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.control.lqr.r == b.control.lqr.r);
   CHECK(a.control.lqr.goal == b.control.lqr.goal);
   CHECK(a.control.lqr.sampled == b.control.lqr.sampled);
+  CHECK(a.learner.type == b.learner.type);
+  CHECK(a.learner.values == b.learner.values);
+  CHECK(a.train.steps == b.train.steps);
+  CHECK(a.train.seeds == b.train.seeds);
+  CHECK(a.train.n_envs == b.train.n_envs);
+  CHECK(a.train.eval.every == b.train.eval.every);
+  CHECK(a.train.eval.episodes == b.train.eval.episodes);
+  CHECK(a.train.checkpoint_every == b.train.checkpoint_every);
   REQUIRE(a.control.pd.size() == b.control.pd.size());
   for (std::size_t i = 0; i < a.control.pd.size(); ++i) {
     CHECK(a.control.pd[i].input == b.control.pd[i].input);
@@ -275,8 +284,15 @@ TEST_CASE("unknown keys are rejected with the nearest valid key", "[unit][loader
   CHECK_THAT(error_of(cartpole("env:\n  sensors:\n    - {type: gaussian, variable: x, "
                                "resolution: 0.1}\n")),
              StartsWith("t.yaml:6:37: env.sensors[0].resolution: unknown key 'resolution'"));
-  CHECK_THAT(error_of(cartpole("learner: {type: sac}\n")),
-             StartsWith("t.yaml:4:1: learner: 'learner' is not supported yet in this version"));
+  CHECK_THAT(error_of(cartpole("learner: {type: sax}\n")),
+             StartsWith("t.yaml:4:17: learner.type: unknown learner 'sax' (did you mean 'sac'?)"));
+  CHECK_THAT(error_of(cartpole("learner: {type: sac, learning_rat: 1}\n")),
+             Contains("learner.learning_rat: unknown sac hyperparameter 'learning_rat' (did you "
+                      "mean 'learning_rate'?)"));
+  CHECK_THAT(error_of(cartpole("learner: {type: sac, batch_size: many}\n")),
+             StartsWith("t.yaml:4:34: learner.batch_size:"));
+  CHECK_THAT(error_of(cartpole("train: {stepz: 10}\n")),
+             Contains("train.stepz: unknown key 'stepz' (did you mean 'steps'?)"));
   CHECK_THAT(error_of(cartpole("  dt: 0.1\n  dt: 0.2\n")),
              StartsWith("t.yaml:5:3: plant.dt: duplicate key 'dt'"));
 }
@@ -465,7 +481,7 @@ TEST_CASE("--set errors name the override", "[unit][loader]") {
   CHECK_THAT(error_of(kFull, {"plant..dt=1"}), Contains("empty key name"));
   CHECK_THAT(error_of(kFull, {"env.observe=[x, "}), Contains("is not valid YAML"));
   CHECK_THAT(error_of(kFull, {"learner.hidden=[64, 64]"}),
-             StartsWith("--set learner.hidden: learner: 'learner' is not supported yet"));
+             StartsWith("--set learner.hidden: learner: missing required key 'type'"));
 }
 
 TEST_CASE("the resolved YAML re-loads to equal structs", "[unit][loader]") {

@@ -86,6 +86,8 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
     success_ = std::make_unique<Expression>(compile(cfg_.success_if, vars_, "env.success_if"));
     has_success_ = true;
   }
+  if (!cfg_.error.empty())
+    error_ = std::make_unique<Expression>(compile(cfg_.error, vars_, "env.error"));
 
   // Sensors measure states; observations then read the measured copy.
   for (std::size_t i = 0; i < cfg_.sensors.size(); ++i) {
@@ -243,6 +245,36 @@ StepResult Env::step_input(const double* u, Rng& rng, double* obs) {
   r.truncated = !r.terminated && step_ >= cfg_.max_steps;
   observe(rng, obs, false);
   return r;
+}
+
+std::vector<double> Env::save_state() const {
+  std::vector<double> s;
+  s.push_back(t_);
+  s.push_back(step_);
+  s.insert(s.end(), x_.begin(), x_.end());
+  s.insert(s.end(), u_.begin(), u_.end());
+  for (int i = 0; i < vars_.size(); ++i) s.push_back(vars_[i]);
+  for (const auto& sensor : sensors_) s.push_back(sensor.last_quantized);
+  const auto mem = integrator_->memory();
+  s.push_back(static_cast<double>(mem.size()));
+  s.insert(s.end(), mem.begin(), mem.end());
+  return s;
+}
+
+void Env::load_state(const std::vector<double>& s) {
+  const std::size_t fixed = 2 + x_.size() + u_.size() + static_cast<std::size_t>(vars_.size()) +
+                            sensors_.size() + 1;
+  if (s.size() < fixed) throw std::runtime_error("saved env state does not match this env");
+  std::size_t k = 0;
+  t_ = s[k++];
+  step_ = static_cast<int>(s[k++]);
+  for (auto& v : x_) v = s[k++];
+  for (auto& v : u_) v = s[k++];
+  for (int i = 0; i < vars_.size(); ++i) vars_[i] = s[k++];
+  for (auto& sensor : sensors_) sensor.last_quantized = s[k++];
+  const auto n_mem = static_cast<std::size_t>(s[k++]);
+  if (s.size() != fixed + n_mem) throw std::runtime_error("saved env state does not match this env");
+  integrator_->set_memory(std::vector<double>(s.begin() + static_cast<std::ptrdiff_t>(k), s.end()));
 }
 
 bool Env::success() const { return success_ && success_->eval() != 0.0; }

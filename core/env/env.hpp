@@ -52,8 +52,16 @@ class Env {
   // Input in the plant's units (scripted controllers), clipped to the input bounds.
   StepResult step_input(const double* u, Rng& rng, double* obs);
 
+  // Everything that evolves during an episode (state, time, every variable, sensor and
+  // integrator memory), so a checkpoint can continue an episode bit for bit.
+  std::vector<double> save_state() const;
+  // Throws std::runtime_error if `s` was saved by an env of another layout.
+  void load_state(const std::vector<double>& s);
+
   bool success() const;  // success_if at the current step (false when none is set)
   bool has_success() const { return has_success_; }
+  bool has_error() const { return error_ != nullptr; }
+  double error() const { return error_ ? error_->eval() : 0.0; }  // env.error formula now
   void action_to_input(const double* action, double* u) const;
 
   const Plant& plant() const { return *plant_; }
@@ -88,7 +96,7 @@ class Env {
 
   std::vector<Expression> defines_;
   std::vector<Expression> terminations_;
-  std::unique_ptr<Expression> success_;
+  std::unique_ptr<Expression> success_, error_;
   bool has_success_ = false;
 
   // Observation: formulas over vars_, or over sensor_vars_ (a copy with measured states).

@@ -28,6 +28,7 @@ struct EnvConfig {
   std::vector<std::string> observe;       // formulas; empty = every state
   std::vector<std::string> terminate_if;  // episode ends when any is non-zero
   std::string success_if;                 // optional: success when non-zero at episode end
+  std::string error;  // optional: distance to the goal, reported at episode end (rlx eval)
   std::vector<SensorConfig> sensors;
   // true: actions are given in [-1, 1] and scaled to the plant's input bounds.
   bool normalize_actions = true;

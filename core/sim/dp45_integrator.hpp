@@ -17,6 +17,13 @@ class Dp45Integrator final : public Integrator {
   Dp45Integrator(int n, double rtol, double atol, double max_step);
   void advance(const Plant& plant, double t, double dt, const double* u, double* x) override;
   void reset() override;
+  std::vector<double> memory() const override { return {h_guess_, err_old_}; }
+  void set_memory(const std::vector<double>& m) override {
+    if (m.size() == 2) {
+      h_guess_ = m[0];
+      err_old_ = m[1];
+    }
+  }
   const IntegratorStats& stats() const override { return stats_; }
   std::string name() const override { return "dp45"; }
 

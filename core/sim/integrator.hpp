@@ -38,6 +38,10 @@ class Integrator {
   virtual void advance(const Plant& plant, double t, double dt, const double* u, double* x) = 0;
   // Forget history (step-size guess, CVODE memory) at the start of an episode.
   virtual void reset() {}
+  // Memory carried between control periods (dp45's step-size proposal), for checkpoints:
+  // a resumed run must continue bit for bit.
+  virtual std::vector<double> memory() const { return {}; }
+  virtual void set_memory(const std::vector<double>& /*m*/) {}
   virtual const IntegratorStats& stats() const = 0;
   virtual std::string name() const = 0;
 };

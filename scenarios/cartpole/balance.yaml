@@ -19,6 +19,7 @@ env:
   observe: [x, v, cos(theta), sin(theta), omega, xd]
   terminate_if: [abs(x) > 0.65, abs(theta) > pi/4]
   success_if: abs(x - xd) < 0.05 && abs(theta) < 0.1
+  error: abs(x - xd)
 reward:
   term: exponential
   error: x - xd

@@ -1,4 +1,4 @@
-#include "results/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

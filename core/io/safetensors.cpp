@@ -1,0 +1,133 @@
+#include "core/io/safetensors.hpp"
+
+#include <zlib.h>
+
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/io/atomic_file.hpp"
+
+namespace rlx {
+namespace {
+
+const char* dtype_name(Tensor::DType d) {
+  switch (d) {
+    case Tensor::DType::F32: return "F32";
+    case Tensor::DType::F64: return "F64";
+    case Tensor::DType::I64: return "I64";
+    case Tensor::DType::U8: return "U8";
+  }
+  return "U8";
+}
+
+std::size_t dtype_size(Tensor::DType d) {
+  switch (d) {
+    case Tensor::DType::F32: return 4;
+    case Tensor::DType::F64: return 8;
+    case Tensor::DType::I64: return 8;
+    case Tensor::DType::U8: return 1;
+  }
+  return 1;
+}
+
+std::string crc_of(const std::string& s, std::size_t from) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  crc = crc32(crc, reinterpret_cast<const Bytef*>(s.data() + from),
+              static_cast<uInt>(s.size() - from));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%08lx", crc);
+  return buf;
+}
+
+}  // namespace
+
+std::string serialize_safetensors(const TensorStore& store) {
+  nlohmann::json header = nlohmann::json::object();
+  std::string data;
+  for (const auto& [name, t] : store.tensors()) {  // std::map: sorted, deterministic
+    const std::size_t begin = data.size();
+    data.append(reinterpret_cast<const char*>(t.bytes.data()), t.bytes.size());
+    header[name] = {{"dtype", dtype_name(t.dtype)},
+                    {"shape", t.shape},
+                    {"data_offsets", {begin, data.size()}}};
+  }
+  nlohmann::json meta = nlohmann::json::object();
+  for (const auto& [k, v] : store.metadata()) meta[k] = v;
+  meta["rlx.crc32"] = crc_of(data, 0);
+  header["__metadata__"] = meta;
+  std::string json = header.dump();
+  while ((8 + json.size()) % 8 != 0) json += ' ';  // align the data section to 8 bytes
+  std::string out(8, '\0');
+  const std::uint64_t n = json.size();
+  for (int i = 0; i < 8; ++i) out[static_cast<std::size_t>(i)] = static_cast<char>((n >> (8 * i)) & 0xff);
+  return out + json + data;
+}
+
+TensorStore parse_safetensors(const std::string& bytes, const std::string& what) {
+  auto fail = [&](const std::string& why) -> void {
+    throw CheckpointError("'" + what + "' is not a valid rlx checkpoint: " + why);
+  };
+  if (bytes.size() < 8) fail("file is " + std::to_string(bytes.size()) + " bytes long (truncated)");
+  std::uint64_t n = 0;
+  for (int i = 0; i < 8; ++i)
+    n |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[static_cast<std::size_t>(i)])) << (8 * i);
+  if (n > bytes.size() - 8) fail("header length " + std::to_string(n) + " exceeds the file (truncated)");
+  nlohmann::json header;
+  try {
+    header = nlohmann::json::parse(bytes.substr(8, n));
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("header is not JSON (") + e.what() + ")");
+  }
+  const std::size_t data_start = 8 + n;
+  const std::string data = bytes.substr(data_start);
+  TensorStore store;
+  try {
+    if (header.contains("__metadata__"))
+      for (const auto& [k, v] : header["__metadata__"].items()) store.metadata()[k] = v.get<std::string>();
+    const auto crc = store.metadata().find("rlx.crc32");
+    if (crc == store.metadata().end()) fail("no rlx.crc32 checksum in the metadata");
+    if (crc->second != crc_of(data, 0))
+      fail("checksum mismatch (the file is truncated or corrupted)");
+    store.metadata().erase("rlx.crc32");
+    for (const auto& [name, info] : header.items()) {
+      if (name == "__metadata__") continue;
+      Tensor t;
+      const std::string dt = info.at("dtype").get<std::string>();
+      if (dt == "F32") t.dtype = Tensor::DType::F32;
+      else if (dt == "F64") t.dtype = Tensor::DType::F64;
+      else if (dt == "I64") t.dtype = Tensor::DType::I64;
+      else if (dt == "U8") t.dtype = Tensor::DType::U8;
+      else fail("tensor '" + name + "' has unsupported dtype " + dt);
+      t.shape = info.at("shape").get<std::vector<std::int64_t>>();
+      const auto off = info.at("data_offsets").get<std::vector<std::size_t>>();
+      if (off.size() != 2 || off[0] > off[1] || off[1] > data.size())
+        fail("tensor '" + name + "' lies outside the data section");
+      std::size_t count = 1;
+      for (auto d : t.shape) count *= static_cast<std::size_t>(d);
+      if (count * dtype_size(t.dtype) != off[1] - off[0])
+        fail("tensor '" + name + "' size does not match its shape");
+      t.bytes.assign(data.begin() + static_cast<std::ptrdiff_t>(off[0]),
+                     data.begin() + static_cast<std::ptrdiff_t>(off[1]));
+      store.tensors()[name] = std::move(t);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("malformed header (") + e.what() + ")");
+  }
+  return store;
+}
+
+void save_safetensors(const std::string& path, const TensorStore& store) {
+  write_file_atomic(path, serialize_safetensors(store));
+}
+
+TensorStore load_safetensors(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError("cannot open checkpoint '" + path + "': " + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_safetensors(ss.str(), path);
+}
+
+}  // namespace rlx

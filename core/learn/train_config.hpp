@@ -1,0 +1,21 @@
+#pragma once
+// The `train:` section: budget, seeds and the evaluation schedule of `rlx train`.
+#include <cstdint>
+#include <vector>
+
+namespace rlx {
+
+struct EvalConfig {
+  long every = 5000;  // env steps between greedy evaluations (0 = only at the end)
+  int episodes = 10;  // episodes per evaluation
+};
+
+struct TrainConfig {
+  long steps = 100000;                     // env steps per trial (all envs together)
+  std::vector<std::uint64_t> seeds = {0};  // one trial per seed
+  int n_envs = 1;                          // envs stepped in lockstep (on-policy learners)
+  EvalConfig eval;
+  long checkpoint_every = 0;  // env steps between checkpoints (0 = at the end only)
+};
+
+}  // namespace rlx

@@ -1,0 +1,233 @@
+#include "core/learn/trainer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace rlx {
+namespace {
+
+double now_seconds() {
+  using clock = std::chrono::steady_clock;
+  return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+constexpr std::uint64_t kLearnerStream = 0;
+constexpr std::uint64_t kEnvStream = 100;
+constexpr std::uint64_t kEvalStream = 1000000;
+
+void check_finite_actions(const Eigen::MatrixXf& a) {
+  if (!a.allFinite()) throw std::runtime_error("the learner produced a non-finite action (diverged)");
+}
+
+}  // namespace
+
+EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
+  EvalRecord rec;
+  std::vector<double> obs(static_cast<std::size_t>(env.obs_dim()));
+  std::vector<double> act(static_cast<std::size_t>(env.act_dim()));
+  Eigen::MatrixXf o(env.obs_dim(), 1), a(env.act_dim(), 1);
+  double sum = 0, sum_sq = 0, len = 0;
+  int successes = 0;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(rng, obs.data());
+    double ret = 0;
+    for (;;) {
+      for (int i = 0; i < env.obs_dim(); ++i) o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
+      learner.act_greedy(o, a);
+      check_finite_actions(a);
+      for (int i = 0; i < env.act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
+      const StepResult r = env.step(act.data(), rng, obs.data());
+      ret += r.reward;
+      if (r.done()) break;
+    }
+    sum += ret;
+    sum_sq += ret * ret;
+    len += env.steps();
+    successes += env.success() ? 1 : 0;
+  }
+  rec.mean_return = sum / episodes;
+  rec.std_return = std::sqrt(std::max(0.0, sum_sq / episodes - rec.mean_return * rec.mean_return));
+  rec.mean_length = len / episodes;
+  rec.success_rate = env.has_success() ? static_cast<double>(successes) / episodes : -1.0;
+  return rec;
+}
+
+Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> eval_env,
+                 Learner& learner, const TrainConfig& cfg, std::uint64_t seed)
+    : envs_(std::move(envs)),
+      eval_env_(std::move(eval_env)),
+      learner_(learner),
+      cfg_(cfg),
+      seed_(seed),
+      learner_rng_(Rng::derive_seed(seed, kLearnerStream)) {
+  const int n = static_cast<int>(envs_.size());
+  if (n < 1) throw std::invalid_argument("the trainer needs at least one env");
+  const int od = envs_[0]->obs_dim(), ad = envs_[0]->act_dim();
+  obs_.resize(od, n);
+  next_obs_.resize(od, n);
+  actions_.resize(ad, n);
+  rewards_.resize(n);
+  terminated_.assign(static_cast<std::size_t>(n), 0);
+  truncated_.assign(static_cast<std::size_t>(n), 0);
+  obs_buf_.resize(static_cast<std::size_t>(od));
+  act_buf_.resize(static_cast<std::size_t>(ad));
+  ep_return_.assign(static_cast<std::size_t>(n), 0.0);
+  ep_length_.assign(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    env_rngs_.emplace_back(Rng::derive_seed(seed, kEnvStream + static_cast<std::uint64_t>(i)));
+    envs_[static_cast<std::size_t>(i)]->reset(env_rngs_.back(), obs_buf_.data());
+    for (int k = 0; k < od; ++k) obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+  }
+  start_time_ = now_seconds();
+}
+
+void Trainer::restore_wall(const std::vector<double>& episode_wall_s, double elapsed_s) {
+  for (std::size_t i = 0; i < episodes_.size() && i < episode_wall_s.size(); ++i)
+    episodes_[i].wall_s = episode_wall_s[i];
+  wall_offset_ = elapsed_s;
+  start_time_ = now_seconds();
+}
+
+double Trainer::wall_seconds() const { return wall_offset_ + now_seconds() - start_time_; }
+
+long Trainer::next_boundary() const {
+  long b = cfg_.steps;
+  if (cfg_.checkpoint_every > 0)
+    b = std::min(b, (step_ / cfg_.checkpoint_every + 1) * cfg_.checkpoint_every);
+  return b;
+}
+
+bool Trainer::at_checkpoint() const {
+  return cfg_.checkpoint_every > 0 && step_ > 0 && step_ % cfg_.checkpoint_every == 0;
+}
+
+void Trainer::evaluate_now() {
+  Rng rng(Rng::derive_seed(seed_, kEvalStream + static_cast<std::uint64_t>(evals_done_)));
+  EvalRecord rec = evaluate_greedy(*eval_env_, learner_, cfg_.eval.episodes, rng);
+  rec.steps = step_;
+  evals_.push_back(rec);
+  ++evals_done_;
+}
+
+void Trainer::run_for(long max_steps) {
+  const int n = static_cast<int>(envs_.size());
+  const int od = static_cast<int>(obs_.rows()), ad = static_cast<int>(actions_.rows());
+  // Lockstep steps advance the counter by n; boundaries are crossed, not hit exactly, when
+  // n does not divide them.
+  const long stop = std::min(step_ + std::max(1L, max_steps), next_boundary());
+  TransitionBatch batch{&obs_, &actions_, &rewards_, &next_obs_, &terminated_, &truncated_};
+  while (step_ < stop) {
+    learner_.act(obs_, learner_rng_, actions_);
+    check_finite_actions(actions_);
+    for (int i = 0; i < n; ++i) {
+      Env& env = *envs_[static_cast<std::size_t>(i)];
+      for (int k = 0; k < ad; ++k) act_buf_[static_cast<std::size_t>(k)] = actions_(k, i);
+      const StepResult r = env.step(act_buf_.data(), env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
+      for (int k = 0; k < od; ++k) next_obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+      rewards_(i) = static_cast<float>(r.reward);
+      terminated_[static_cast<std::size_t>(i)] = r.terminated;
+      truncated_[static_cast<std::size_t>(i)] = r.truncated;
+      ep_return_[static_cast<std::size_t>(i)] += r.reward;
+      ++ep_length_[static_cast<std::size_t>(i)];
+    }
+    const long before = step_;
+    step_ += n;
+    learner_.observe(batch);
+    LearnerMetrics m;
+    if (learner_.update(learner_rng_, m)) last_metrics_ = std::move(m);
+    // Episodes that ended: record, reset, and continue from the first observation.
+    for (int i = 0; i < n; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      if (terminated_[si] || truncated_[si]) {
+        EpisodeRecord rec;
+        rec.episode = static_cast<long>(episodes_.size()) + 1;
+        rec.steps = step_;
+        rec.ret = ep_return_[si];
+        rec.length = ep_length_[si];
+        rec.wall_s = wall_seconds();
+        episodes_.push_back(rec);
+        ep_return_[si] = 0;
+        ep_length_[si] = 0;
+        envs_[si]->reset(env_rngs_[si], obs_buf_.data());
+        for (int k = 0; k < od; ++k) obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+      } else {
+        obs_.col(i) = next_obs_.col(i);
+      }
+    }
+    if (cfg_.eval.every > 0 && step_ / cfg_.eval.every > before / cfg_.eval.every) evaluate_now();
+  }
+  // The final evaluation, unless the schedule just made one.
+  if (finished() && (evals_.empty() || evals_.back().steps != step_)) evaluate_now();
+}
+
+void Trainer::save(TensorStore& out) const {
+  out.put_int("trainer.step", step_);
+  out.put_int("trainer.evals_done", evals_done_);
+  auto put_rng = [&](const std::string& name, const Rng& rng) {
+    const Rng::State st = rng.state();
+    std::int64_t w[5];
+    for (int i = 0; i < 4; ++i) w[i] = static_cast<std::int64_t>(st.words[static_cast<std::size_t>(i)]);
+    w[4] = st.has_spare;
+    out.put_i64(name + ".words", w, {5});
+    out.put_scalar(name + ".spare", st.spare);
+  };
+  put_rng("trainer.rng.learner", learner_rng_);
+  for (std::size_t i = 0; i < envs_.size(); ++i) {
+    put_rng("trainer.rng.env" + std::to_string(i), env_rngs_[i]);
+    out.put_vector("trainer.env" + std::to_string(i) + ".state", envs_[i]->save_state());
+  }
+  out.put_f32("trainer.obs", obs_.data(), {obs_.cols(), obs_.rows()});
+  out.put_vector("trainer.ep_return", ep_return_);
+  std::vector<std::int64_t> len(ep_length_.begin(), ep_length_.end());
+  out.put_i64("trainer.ep_length", len.data(), {static_cast<std::int64_t>(len.size())});
+  std::vector<double> ep;
+  for (const auto& e : episodes_)
+    ep.insert(ep.end(), {static_cast<double>(e.episode), static_cast<double>(e.steps), e.ret,
+                         static_cast<double>(e.length)});
+  out.put_f64("trainer.episodes", ep.data(), {static_cast<std::int64_t>(episodes_.size()), 4});
+  std::vector<double> ev;
+  for (const auto& e : evals_)
+    ev.insert(ev.end(), {static_cast<double>(e.steps), e.mean_return, e.std_return,
+                         e.success_rate, e.mean_length});
+  out.put_f64("trainer.evals", ev.data(), {static_cast<std::int64_t>(evals_.size()), 5});
+}
+
+void Trainer::load(const TensorStore& in) {
+  step_ = in.get_int("trainer.step");
+  evals_done_ = in.get_int("trainer.evals_done");
+  auto get_rng = [&](const std::string& name, Rng& rng) {
+    std::int64_t w[5];
+    in.get_i64(name + ".words", w, 5);
+    Rng::State st;
+    for (int i = 0; i < 4; ++i) st.words[static_cast<std::size_t>(i)] = static_cast<std::uint64_t>(w[i]);
+    st.has_spare = w[4] != 0;
+    st.spare = in.get_scalar(name + ".spare");
+    rng.set_state(st);
+  };
+  get_rng("trainer.rng.learner", learner_rng_);
+  for (std::size_t i = 0; i < envs_.size(); ++i) {
+    get_rng("trainer.rng.env" + std::to_string(i), env_rngs_[i]);
+    envs_[i]->load_state(in.get_vector_f64("trainer.env" + std::to_string(i) + ".state"));
+  }
+  in.get_f32("trainer.obs", obs_.data(), static_cast<std::size_t>(obs_.size()));
+  in.get_f64("trainer.ep_return", ep_return_.data(), ep_return_.size());
+  std::vector<std::int64_t> len(ep_length_.size());
+  in.get_i64("trainer.ep_length", len.data(), len.size());
+  for (std::size_t i = 0; i < len.size(); ++i) ep_length_[i] = static_cast<long>(len[i]);
+  const auto& et = in.at("trainer.episodes");
+  std::vector<double> ep(static_cast<std::size_t>(et.shape.at(0)) * 4);
+  in.get_f64("trainer.episodes", ep.data(), ep.size());
+  episodes_.clear();
+  for (std::size_t k = 0; k + 3 < ep.size(); k += 4)
+    episodes_.push_back({static_cast<long>(ep[k]), static_cast<long>(ep[k + 1]), ep[k + 2],
+                         static_cast<long>(ep[k + 3]), 0.0});
+  const auto& vt = in.at("trainer.evals");
+  std::vector<double> ev(static_cast<std::size_t>(vt.shape.at(0)) * 5);
+  in.get_f64("trainer.evals", ev.data(), ev.size());
+  evals_.clear();
+  for (std::size_t k = 0; k + 4 < ev.size(); k += 5)
+    evals_.push_back({static_cast<long>(ev[k]), ev[k + 1], ev[k + 2], ev[k + 3], ev[k + 4]});
+}
+
+}  // namespace rlx

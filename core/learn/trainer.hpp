@@ -1,0 +1,93 @@
+#pragma once
+// The training loop of one trial (DESIGN principle 6: the runner owns the loop). It steps
+// n_envs envs in lockstep, hands each transition to the learner, lets it update, runs the
+// periodic greedy evaluations and records episodes. The caller drives it in chunks (for a
+// progress line and checkpoints) with run_for(); no callbacks.
+//
+// Random streams, all derived from the trial seed so that results depend only on it:
+// stream 0 the learner, 100 + i env i, 1'000'000 + k the k-th evaluation.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/env/env.hpp"
+#include "core/learn/learner.hpp"
+#include "core/learn/train_config.hpp"
+
+namespace rlx {
+
+struct EpisodeRecord {
+  long episode = 0;  // 1-based, over all envs
+  long steps = 0;    // env steps of the trial when it ended
+  double ret = 0.0;
+  long length = 0;
+  double wall_s = 0.0;  // wall-clock seconds since the trial started (not deterministic)
+};
+
+struct EvalRecord {
+  long steps = 0;
+  double mean_return = 0.0;
+  double std_return = 0.0;
+  double success_rate = -1.0;  // -1 when the env defines no success_if
+  double mean_length = 0.0;
+};
+
+// Greedy evaluation of a learner on `env`, `episodes` episodes from `rng`.
+EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng);
+
+class Trainer {
+ public:
+  Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> eval_env,
+          Learner& learner, const TrainConfig& cfg, std::uint64_t seed);
+
+  // Runs until `max_steps` more env steps have been taken, the budget is spent, or a
+  // checkpoint point (train.checkpoint_every) is reached, whichever comes first. Throws
+  // IntegrationError (solver failure) or std::runtime_error (non-finite learner output).
+  void run_for(long max_steps);
+
+  bool finished() const { return step_ >= cfg_.steps; }
+  bool at_checkpoint() const;  // the last run_for() stopped at a checkpoint point
+  long step() const { return step_; }
+  const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
+  const std::vector<EvalRecord>& evals() const { return evals_; }
+  const LearnerMetrics& last_metrics() const { return last_metrics_; }
+  double wall_seconds() const;
+
+  // The loop's own state (RNGs, envs mid-episode, counters, records); the learner saves
+  // its own. load() replaces a freshly constructed trainer's state. Wall-clock times are
+  // not part of it (a checkpoint must be byte-identical between identical runs); the
+  // caller keeps them beside the checkpoint and hands them back with restore_wall().
+  void save(TensorStore& out) const;
+  void load(const TensorStore& in);
+  void restore_wall(const std::vector<double>& episode_wall_s, double elapsed_s);
+
+ private:
+  void evaluate_now();
+  long next_boundary() const;
+
+  std::vector<std::unique_ptr<Env>> envs_;
+  std::unique_ptr<Env> eval_env_;
+  Learner& learner_;
+  TrainConfig cfg_;
+  std::uint64_t seed_;
+  Rng learner_rng_;
+  std::vector<Rng> env_rngs_;
+
+  Eigen::MatrixXf obs_, next_obs_, actions_;
+  Eigen::VectorXf rewards_;
+  std::vector<std::uint8_t> terminated_, truncated_;
+  std::vector<double> obs_buf_;  // one env's observation in double
+  std::vector<double> act_buf_;
+  std::vector<double> ep_return_;
+  std::vector<long> ep_length_;
+
+  long step_ = 0;
+  long evals_done_ = 0;
+  std::vector<EpisodeRecord> episodes_;
+  std::vector<EvalRecord> evals_;
+  LearnerMetrics last_metrics_;
+  double wall_offset_ = 0.0;  // wall seconds of earlier sessions (resume)
+  double start_time_ = 0.0;
+};
+
+}  // namespace rlx

@@ -1,0 +1,68 @@
+#pragma once
+// The explicit, sorted list of learners with every hyperparameter documented. Names and
+// defaults follow Stable-Baselines3 so an RL Zoo hyperparameter file carries over.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/learn/learner.hpp"
+
+namespace rlx {
+
+struct HyperParam {
+  enum class Kind { number, integer, boolean, text, int_list };
+  std::string name;
+  Kind kind = Kind::number;
+  std::string default_value;  // as text: "3e-4", "256", "true", "relu", "[64, 64]"
+  std::string doc;
+  double lo = -1e300, hi = 1e300;  // admissible range of number / integer (and list items)
+};
+
+// The `learner:` section as written: type plus name -> value text (lists as "[64, 64]").
+struct LearnerConfig {
+  std::string type;
+  std::vector<std::pair<std::string, std::string>> values;
+};
+
+struct LearnerSpec;
+using LearnerFactory = std::unique_ptr<Learner> (*)(const LearnerConfig& cfg,
+                                                    const LearnerContext& ctx, Rng& rng);
+
+struct LearnerSpec {
+  std::string name;
+  std::string summary;
+  std::string source;   // paper / reference implementation followed
+  bool continuous_actions = true;  // false: needs a discrete action set
+  bool on_policy = false;          // true: may use n_envs > 1
+  std::vector<HyperParam> params;
+  LearnerFactory make = nullptr;
+};
+
+const std::vector<LearnerSpec>& learner_registry();
+// Throws std::invalid_argument naming the nearest valid learner.
+const LearnerSpec& find_learner(const std::string& name);
+
+// Typed access to a learner's hyperparameters: the written value or the spec default.
+// Throws ConfigError("learner.<name>", ...) for a value of the wrong type or out of range.
+class HyperParams {
+ public:
+  HyperParams(const LearnerConfig& cfg, const LearnerSpec& spec) : cfg_(cfg), spec_(spec) {}
+  double number(const std::string& name) const;
+  long integer(const std::string& name) const;
+  bool boolean(const std::string& name) const;
+  std::string text(const std::string& name) const;
+  std::vector<int> int_list(const std::string& name) const;
+
+ private:
+  const HyperParam& param(const std::string& name) const;
+  std::string raw(const std::string& name) const;
+  const LearnerConfig& cfg_;
+  const LearnerSpec& spec_;
+};
+
+// Checks every written value against the spec (unknown names with a suggestion, types,
+// ranges); throws ConfigError("learner.<name>", ...).
+void validate_learner_config(const LearnerConfig& cfg);
+
+}  // namespace rlx

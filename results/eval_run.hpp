@@ -1,0 +1,28 @@
+#pragma once
+// `rlx eval CHECKPOINT`: the greedy policy of a checkpoint on the scenario stored inside
+// it (with overrides, e.g. sensor noise or a fixed initial state), one row per episode.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rlx {
+
+struct EvalOptions {
+  int episodes = 10;
+  std::uint64_t seed = 0;  // seeds the initial states, goals and sensor noise
+  std::vector<std::string> overrides;
+};
+
+struct EvalOutcome {
+  std::string csv;  // episode, return, length, success, final_error
+  double mean_return = 0, std_return = 0, success_rate = -1, mean_final_error = 0;
+  bool has_error = false;
+  int episodes = 0;
+  std::string scenario_name, learner;
+  long trained_steps = 0;
+};
+
+// Throws CheckpointError for an unreadable checkpoint and ScenarioError for bad overrides.
+EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions& opt);
+
+}  // namespace rlx

@@ -1,0 +1,227 @@
+#include "results/train_run.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "core/config_error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/safetensors.hpp"
+#include "learners/registry.hpp"
+#include "results/csv.hpp"
+#include "scenarios/build_env.hpp"
+
+namespace rlx {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string episodes_csv(const std::vector<EpisodeRecord>& eps) {
+  CsvWriter csv({"episode", "steps", "return", "length"});
+  for (const auto& e : eps) {
+    csv.add(e.episode).add(e.steps).add(e.ret).add(e.length);
+    csv.end_row();
+  }
+  return csv.text();
+}
+
+std::string timing_csv(const std::vector<EpisodeRecord>& eps) {
+  CsvWriter csv({"episode", "steps", "wall_s"});
+  for (const auto& e : eps) {
+    csv.add(e.episode).add(e.steps).add(e.wall_s);
+    csv.end_row();
+  }
+  return csv.text();
+}
+
+std::string evals_csv(const std::vector<EvalRecord>& evs) {
+  CsvWriter csv({"steps", "mean_return", "std_return", "success_rate", "mean_length"});
+  for (const auto& e : evs) {
+    csv.add(e.steps).add(e.mean_return).add(e.std_return);
+    e.success_rate < 0 ? csv.add(std::string()) : csv.add(e.success_rate);
+    csv.add(e.mean_length);
+    csv.end_row();
+  }
+  return csv.text();
+}
+
+nlohmann::json eval_json(const EvalRecord& e) {
+  nlohmann::json j = {{"steps", e.steps},
+                      {"mean_return", e.mean_return},
+                      {"std_return", e.std_return},
+                      {"mean_length", e.mean_length}};
+  if (e.success_rate >= 0) j["success_rate"] = e.success_rate;
+  return j;
+}
+
+// Reads timing.csv back (resume): wall seconds per episode, and the last one.
+std::vector<double> read_timing(const std::string& path) {
+  std::vector<double> out;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const auto c = line.find_last_of(',');
+    if (c != std::string::npos) out.push_back(std::atof(line.c_str() + c + 1));
+  }
+  return out;
+}
+
+void write_outputs(const Scenario& s, const std::string& dir, const Trainer& trainer,
+                   const Learner& learner, std::uint64_t seed, const std::string& status,
+                   const std::string& scenario_yaml) {
+  write_file_atomic(dir + "/episodes.csv", episodes_csv(trainer.episodes()));
+  write_file_atomic(dir + "/timing.csv", timing_csv(trainer.episodes()));
+  write_file_atomic(dir + "/evals.csv", evals_csv(trainer.evals()));
+  TensorStore store;
+  learner.save(store);
+  trainer.save(store);
+  store.metadata()["rlx.version"] = RLX_VERSION;
+  store.metadata()["rlx.scenario"] = scenario_yaml;
+  store.metadata()["rlx.learner"] = s.learner.type;
+  store.metadata()["rlx.seed"] = std::to_string(seed);
+  store.metadata()["rlx.step"] = std::to_string(trainer.step());
+  save_safetensors(dir + "/checkpoint.safetensors", store);
+
+  nlohmann::json summary = {{"scenario", s.name},
+                            {"learner", s.learner.type},
+                            {"seed", seed},
+                            {"status", status},
+                            {"steps", trainer.step()},
+                            {"budget", s.train.steps},
+                            {"episodes", trainer.episodes().size()},
+                            {"wall_s", trainer.wall_seconds()},
+                            {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())}};
+  if (!trainer.evals().empty()) {
+    summary["final_eval"] = eval_json(trainer.evals().back());
+    const EvalRecord* best = &trainer.evals().front();
+    for (const auto& e : trainer.evals())
+      if (e.mean_return > best->mean_return) best = &e;
+    summary["best_eval"] = eval_json(*best);
+  }
+  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+}
+
+void progress(const TrainOptions& opt, std::uint64_t seed, const Trainer& t, long budget,
+              bool final_line) {
+  if (!opt.log) return;
+  const double wall = t.wall_seconds();
+  const double rate = t.step() / std::max(1e-9, wall);
+  std::string eval = "no eval yet";
+  if (!t.evals().empty())
+    eval = fmt::format("eval {:.1f} +- {:.1f}", t.evals().back().mean_return,
+                       t.evals().back().std_return);
+  const double eta = rate > 0 ? (budget - t.step()) / rate : 0.0;
+  const std::string line =
+      fmt::format("seed {}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed,
+                  t.step(), budget, 100.0 * t.step() / budget, rate, eval, eta);
+  if (opt.tty)
+    *opt.log << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
+  else
+    *opt.log << line << "\n" << std::flush;
+}
+
+}  // namespace
+
+std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_envs, Rng& rng) {
+  if (s.learner.type.empty())
+    throw ScenarioError(s.source_file + ": learner: missing; expected learner: {type: ...} "
+                        "(rlx list learners)");
+  LearnerContext ctx;
+  ctx.obs_dim = env.obs_dim();
+  ctx.act_dim = env.act_dim();
+  ctx.n_envs = n_envs;
+  ctx.total_steps = s.train.steps;
+  ctx.dt = static_cast<float>(env.dt());
+  try {
+    const LearnerSpec& spec = find_learner(s.learner.type);
+    if (n_envs > 1 && !spec.on_policy)
+      throw ConfigError("train.n_envs", s.learner.type + " is off-policy: use n_envs 1");
+    return spec.make(s.learner, ctx, rng);
+  } catch (const ConfigError& e) {
+    throw ScenarioError(s.where(e.key()) + ": " + e.key() + ": " + e.what());
+  }
+}
+
+TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const TrainOptions& opt) {
+  // The trial's own scenario names only its seed, so its config.yaml (and the resume check)
+  // does not depend on which other seeds were trained beside it.
+  Scenario s = scenario;
+  s.train.seeds = {seed};
+  TrialOutcome out;
+  out.seed = seed;
+  out.dir = opt.out_dir + "/seed" + std::to_string(seed);
+  const std::string scenario_yaml = scenario_to_yaml(s);
+  const std::string ckpt_path = out.dir + "/checkpoint.safetensors";
+
+  std::vector<std::unique_ptr<Env>> envs;
+  for (int i = 0; i < s.train.n_envs; ++i) envs.push_back(make_env(s));
+  auto eval_env = make_env(s);
+  Rng init_rng(Rng::derive_seed(seed, 7));  // network initialisation
+  auto learner = make_learner(s, *envs[0], s.train.n_envs, init_rng);
+  Trainer trainer(std::move(envs), std::move(eval_env), *learner, s.train, seed);
+
+  if (opt.resume && fs::exists(ckpt_path)) {
+    const TensorStore store = load_safetensors(ckpt_path);
+    const auto it = store.metadata().find("rlx.scenario");
+    if (it == store.metadata().end() || it->second != scenario_yaml)
+      throw ScenarioError(ckpt_path +
+                          ": --resume: the checkpoint was written by a different scenario "
+                          "(or other --set values); refusing to mix them. Use another --out.");
+    learner->load(store);
+    trainer.load(store);
+    const auto walls = read_timing(out.dir + "/timing.csv");
+    std::ifstream sj(out.dir + "/summary.json");
+    double elapsed = walls.empty() ? 0.0 : walls.back();
+    try {
+      elapsed = std::max(elapsed, nlohmann::json::parse(sj).value("wall_s", elapsed));
+    } catch (const std::exception&) {
+    }
+    trainer.restore_wall(walls, elapsed);
+    if (trainer.finished()) {
+      out.skipped = true;
+      out.steps = trainer.step();
+      if (!trainer.evals().empty()) out.final_eval = trainer.evals().back();
+      return out;
+    }
+    if (opt.log) *opt.log << "seed " << seed << ": resuming at step " << trainer.step() << "\n";
+  }
+  fs::create_directories(out.dir);
+  write_file_atomic(out.dir + "/config.yaml", scenario_yaml);
+
+  const long chunk = std::max(1L, std::min(s.train.steps / 100, 20000L));
+  long last_logged_decile = trainer.step() * 10 / s.train.steps;
+  try {
+    while (!trainer.finished()) {
+      trainer.run_for(chunk);
+      if (trainer.at_checkpoint() && !trainer.finished())
+        write_outputs(s, out.dir, trainer, *learner, seed, "running", scenario_yaml);
+      // A terminal gets a live line; a log file a line per 10 % of the budget.
+      const long decile = trainer.step() * 10 / s.train.steps;
+      if (opt.tty || decile > last_logged_decile) progress(opt, seed, trainer, s.train.steps, false);
+      last_logged_decile = decile;
+    }
+    if (opt.tty) progress(opt, seed, trainer, s.train.steps, true);
+  } catch (const std::exception& e) {
+    // A diverging trial (solver failure, NaN) is recorded as failed; the rest go on.
+    out.status = std::string("failed: ") + e.what();
+    if (opt.log) *opt.log << (opt.tty ? "\n" : "") << "seed " << seed << ": " << out.status << "\n";
+  }
+  write_outputs(s, out.dir, trainer, *learner, seed, out.status, scenario_yaml);
+  out.steps = trainer.step();
+  out.wall_s = trainer.wall_seconds();
+  if (!trainer.evals().empty()) out.final_eval = trainer.evals().back();
+  return out;
+}
+
+std::vector<TrialOutcome> train_scenario(const Scenario& s, const TrainOptions& opt) {
+  std::vector<TrialOutcome> outs;
+  for (auto seed : s.train.seeds) outs.push_back(train_trial(s, seed, opt));
+  return outs;
+}
+
+}  // namespace rlx

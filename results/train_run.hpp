@@ -1,0 +1,43 @@
+#pragma once
+// `rlx train`: one trial per seed of `train.seeds`, each in DIR/seed<k>/ with
+//   episodes.csv  episode, steps, return, length                (deterministic)
+//   evals.csv     steps, mean_return, std_return, success_rate, mean_length (deterministic)
+//   timing.csv    episode, steps, wall_s                        (wall clock: not deterministic)
+//   summary.json  final and best evaluation, steps/s, status
+//   config.yaml   the fully resolved scenario
+//   checkpoint.safetensors  weights, optimiser and loop state, scenario in the metadata
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "core/learn/trainer.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace rlx {
+
+struct TrainOptions {
+  std::string out_dir = "runs";
+  bool resume = false;           // continue from DIR/seed<k>/checkpoint.safetensors
+  std::ostream* log = nullptr;   // progress and log lines (stderr), or none
+  bool tty = false;              // overwrite one progress line instead of printing lines
+};
+
+struct TrialOutcome {
+  std::uint64_t seed = 0;
+  std::string dir;
+  std::string status = "ok";  // "ok" or "failed: <reason>"
+  long steps = 0;
+  double wall_s = 0.0;
+  EvalRecord final_eval;
+  bool skipped = false;  // --resume found it finished
+};
+
+TrialOutcome train_trial(const Scenario& s, std::uint64_t seed, const TrainOptions& opt);
+std::vector<TrialOutcome> train_scenario(const Scenario& s, const TrainOptions& opt);
+
+// Builds the learner a scenario describes for an env (throws ScenarioError on a bad
+// hyperparameter, with the file:line:col of the key).
+std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_envs, Rng& rng);
+
+}  // namespace rlx
