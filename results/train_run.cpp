@@ -95,7 +95,12 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
                             {"budget", s.train.steps},
                             {"episodes", trainer.episodes().size()},
                             {"wall_s", trainer.wall_seconds()},
-                            {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())}};
+                            {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())},
+                            {"time_split_s",
+                             {{"act", trainer.timings().act_s},
+                              {"env", trainer.timings().env_s},
+                              {"update", trainer.timings().update_s},
+                              {"eval", trainer.timings().eval_s}}}};
   if (!trainer.evals().empty()) {
     summary["final_eval"] = eval_json(trainer.evals().back());
     const EvalRecord* best = &trainer.evals().front();

@@ -66,8 +66,9 @@ class Learner {
   // rollout buffers, counters, noise processes.
   virtual void save(TensorStore& out) const = 0;
   virtual void load(const TensorStore& in) = 0;
-  // Names of the tensors that are the policy's weights (what `rlx eval` needs); the rest of
-  // the store is training state.
+  // The registry name ("sac", "ppo", ...). By convention the policy's weights are saved as
+  // `actor.<layer>.weight` / `.bias` in PyTorch's [out, in] layout; the rest of the store is
+  // training state.
   virtual std::string name() const = 0;
 };
 

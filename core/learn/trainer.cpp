@@ -103,11 +103,13 @@ bool Trainer::at_checkpoint() const {
 }
 
 void Trainer::evaluate_now() {
+  const double t0 = now_seconds();
   Rng rng(Rng::derive_seed(seed_, kEvalStream + static_cast<std::uint64_t>(evals_done_)));
   EvalRecord rec = evaluate_greedy(*eval_env_, learner_, cfg_.eval.episodes, rng);
   rec.steps = step_;
   evals_.push_back(rec);
   ++evals_done_;
+  timings_.eval_s += now_seconds() - t0;
 }
 
 void Trainer::run_for(long max_steps) {
@@ -118,8 +120,10 @@ void Trainer::run_for(long max_steps) {
   const long stop = std::min(step_ + std::max(1L, max_steps), next_boundary());
   TransitionBatch batch{&obs_, &actions_, &rewards_, &next_obs_, &terminated_, &truncated_};
   while (step_ < stop) {
+    const double t0 = now_seconds();
     learner_.act(obs_, learner_rng_, actions_);
     check_finite_actions(actions_);
+    const double t1 = now_seconds();
     for (int i = 0; i < n; ++i) {
       Env& env = *envs_[static_cast<std::size_t>(i)];
       for (int k = 0; k < ad; ++k) act_buf_[static_cast<std::size_t>(k)] = actions_(k, i);
@@ -133,9 +137,14 @@ void Trainer::run_for(long max_steps) {
     }
     const long before = step_;
     step_ += n;
+    const double t2 = now_seconds();
     learner_.observe(batch);
     LearnerMetrics m;
     if (learner_.update(learner_rng_, m)) last_metrics_ = std::move(m);
+    const double t3 = now_seconds();
+    timings_.act_s += t1 - t0;
+    timings_.env_s += t2 - t1;
+    timings_.update_s += t3 - t2;
     // Episodes that ended: record, reset, and continue from the first observation.
     for (int i = 0; i < n; ++i) {
       const auto si = static_cast<std::size_t>(i);

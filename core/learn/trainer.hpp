@@ -35,6 +35,14 @@ struct EvalRecord {
 // Greedy evaluation of a learner on `env`, `episodes` episodes from `rng`.
 EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng);
 
+// Where the wall time of a trial went (seconds, this session only).
+struct TrainerTimings {
+  double act_s = 0.0;     // learner.act (policy inference and exploration noise)
+  double env_s = 0.0;     // env steps and resets
+  double update_s = 0.0;  // learner.observe + learner.update
+  double eval_s = 0.0;    // greedy evaluations
+};
+
 class Trainer {
  public:
   Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> eval_env,
@@ -52,6 +60,7 @@ class Trainer {
   const std::vector<EvalRecord>& evals() const { return evals_; }
   const LearnerMetrics& last_metrics() const { return last_metrics_; }
   double wall_seconds() const;
+  const TrainerTimings& timings() const { return timings_; }
 
   // The loop's own state (RNGs, envs mid-episode, counters, records); the learner saves
   // its own. load() replaces a freshly constructed trainer's state. Wall-clock times are
@@ -86,6 +95,7 @@ class Trainer {
   std::vector<EpisodeRecord> episodes_;
   std::vector<EvalRecord> evals_;
   LearnerMetrics last_metrics_;
+  TrainerTimings timings_;
   double wall_offset_ = 0.0;  // wall seconds of earlier sessions (resume)
   double start_time_ = 0.0;
 };

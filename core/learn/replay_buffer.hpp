@@ -1,0 +1,66 @@
+#pragma once
+// A fixed-capacity ring buffer of transitions for the off-policy learners (DDPG, TD3, SAC), as a
+// value type (DESIGN principle 5). Stores float obs, action, reward, next_obs and `terminated`
+// (1 = a true terminal state, no bootstrap). A time-limit truncation is stored as
+// terminated = 0 with next_obs = the final observation, so the learner bootstraps from it:
+// SB3's ReplayBuffer with handle_timeout_termination=True.
+//
+// Sampling is uniform with replacement over the filled part (SB3: np.random.randint(0, upper,
+// size=batch)), drawn from the caller's Rng into a caller-owned batch whose matrices keep their
+// storage between calls, so add() and sample() never allocate after the first sample.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "core/io/tensor_store.hpp"
+#include "core/random/rng.hpp"
+
+namespace rlx {
+
+// One sampled mini-batch, column-major (features x batch) like the networks want it.
+struct ReplaySample {
+  Eigen::MatrixXf obs;         // obs_dim x batch
+  Eigen::MatrixXf actions;     // act_dim x batch
+  Eigen::MatrixXf rewards;     // 1 x batch
+  Eigen::MatrixXf next_obs;    // obs_dim x batch
+  Eigen::MatrixXf terminated;  // 1 x batch, 1.0 where the next state is terminal
+};
+
+class ReplayBuffer {
+ public:
+  ReplayBuffer() = default;
+  // Storage for `capacity` transitions is reserved (not touched) up front, like SB3's
+  // preallocated numpy arrays; the OS commits pages only as they are written.
+  ReplayBuffer(long capacity, int obs_dim, int act_dim);
+
+  long capacity() const { return capacity_; }
+  long size() const { return full_ ? capacity_ : pos_; }
+  long pos() const { return pos_; }  // the slot the next add() writes
+  bool full() const { return full_; }
+  int obs_dim() const { return obs_dim_; }
+  int act_dim() const { return act_dim_; }
+
+  // Appends one transition, overwriting the oldest once full. obs/next_obs have obs_dim
+  // entries, action act_dim.
+  void add(const float* obs, const float* action, float reward, const float* next_obs,
+           bool terminated);
+
+  // `batch` transitions uniformly with replacement. Throws std::logic_error when empty.
+  void sample(int batch, Rng& rng, ReplaySample& out) const;
+
+  // Writes the filled part and the positions as `<prefix>obs`, `<prefix>actions`, ... in
+  // row-major (transition x feature) layout; load() checks capacity and dimensions and throws
+  // std::runtime_error naming the tensor on a mismatch.
+  void save(TensorStore& store, const std::string& prefix) const;
+  void load(const TensorStore& store, const std::string& prefix);
+
+ private:
+  long capacity_ = 0;
+  int obs_dim_ = 0, act_dim_ = 0;
+  long pos_ = 0;
+  bool full_ = false;
+  Eigen::MatrixXf obs_, actions_, next_obs_;  // dim x capacity: one column per transition
+  Eigen::VectorXf rewards_, terminated_;
+};
+
+}  // namespace rlx

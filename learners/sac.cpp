@@ -1,0 +1,364 @@
+// SAC, following Stable-Baselines3's sac/sac.py train() line by line (CleanRL's sac_continuous
+// _action.py has the same order). Per gradient step on a replay batch (s, a, r, s', d):
+//   1. a~ ~ pi(.|s) by reparameterisation, with log pi(a~|s)             (SAC eq. 11, 21)
+//   2. alpha = exp(log_alpha) (the value BEFORE this step's alpha update is used below);
+//      ent_coef_loss = -mean(log_alpha (log pi + target_entropy))      (SAC eq. 18)
+//   3. y = r + gamma (1 - d) (min_i Q'_i(s', a') - alpha log pi(a'|s')),  a' ~ pi(.|s')
+//   4. critic_loss = 0.5 sum_i mse(Q_i(s, a), y)                         (SAC eq. 5)
+//   5. actor_loss = mean(alpha log pi(a~|s) - min_i Q_i(s, a~)) with the UPDATED critics (eq. 12)
+//   6. every target_update_interval steps: Q'_i <- tau Q_i + (1 - tau) Q'_i
+#include "learners/sac.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/config_error.hpp"
+#include "core/expr/expression.hpp"
+#include "core/learn/replay_buffer.hpp"
+#include "core/nn/loss.hpp"
+#include "core/nn/param_ops.hpp"
+#include "core/random/distribution.hpp"
+#include "learners/specs.hpp"
+
+namespace rlx {
+namespace sac {
+
+void sample_squashed(const Eigen::MatrixXf& out, Rng& rng, Eigen::MatrixXf& eps, Eigen::MatrixXf& a,
+                     Eigen::MatrixXf& logp) {
+  const Eigen::Index A = out.rows() / 2, n = out.cols();
+  eps.resize(A, n);
+  a.resize(A, n);
+  logp.resize(1, n);
+  const float half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * std::numbers::pi));
+  for (Eigen::Index b = 0; b < n; ++b) {
+    float lp = 0.0f;
+    for (Eigen::Index j = 0; j < A; ++j) {
+      const float log_std = std::clamp(out(A + j, b), kLogStdMin, kLogStdMax);
+      const float e = static_cast<float>(rng.normal());
+      const float u = out(j, b) + std::exp(log_std) * e;
+      const float t = std::tanh(u);
+      eps(j, b) = e;
+      a(j, b) = t;
+      // log N(u; mu, std) = -eps^2/2 - log std - log sqrt(2 pi); tanh change of variables.
+      lp += -0.5f * e * e - log_std - half_log_2pi - std::log(1.0f - t * t + kTanhEps);
+    }
+    logp(0, b) = lp;
+  }
+}
+
+void squashed_backward(const Eigen::MatrixXf& out, const Eigen::MatrixXf& eps,
+                       const Eigen::MatrixXf& a, const Eigen::MatrixXf& dj_da, float alpha_w,
+                       Eigen::MatrixXf& dout) {
+  const Eigen::Index A = a.rows(), n = a.cols();
+  dout.resize(2 * A, n);
+  for (Eigen::Index b = 0; b < n; ++b)
+    for (Eigen::Index j = 0; j < A; ++j) {
+      const float t = a(j, b);
+      const float one_m_t2 = 1.0f - t * t;
+      const float dj_du = (dj_da(j, b) + alpha_w * 2.0f * t / (one_m_t2 + kTanhEps)) * one_m_t2;
+      const float raw = out(A + j, b);
+      const bool inside = raw >= kLogStdMin && raw <= kLogStdMax;  // torch.clamp's gradient
+      const float std = std::exp(std::clamp(raw, kLogStdMin, kLogStdMax));
+      dout(j, b) = dj_du;
+      dout(A + j, b) = inside ? dj_du * std * eps(j, b) - alpha_w : 0.0f;
+    }
+}
+
+}  // namespace sac
+
+namespace {
+
+using Mat = Eigen::MatrixXf;
+using nn::Mlp;
+
+struct SacConfig {
+  offp::CommonConfig common;
+  std::vector<int> actor_hidden, critic_hidden;
+  bool auto_alpha = true;
+  double alpha_init = 1.0;  // "auto" starts at 1 (SB3); "auto_0.1" at 0.1; a number is fixed
+  double target_entropy = 0.0;
+  long target_update_interval = 1;
+};
+
+class SacLearner final : public Learner {
+ public:
+  SacLearner(const SacConfig& cfg, const LearnerContext& ctx, Rng& rng)
+      : cfg_(cfg),
+        ctx_(ctx),
+        buffer_(cfg.common.buffer_size, ctx.obs_dim, ctx.act_dim),
+        noise_(cfg.common.noise, ctx.act_dim, ctx.n_envs) {
+    const auto& c = cfg.common;
+    sched_.learning_starts = c.learning_starts;
+    sched_.train_freq = c.train_freq;
+    sched_.gradient_steps = c.gradient_steps;
+    const nn::AdamConfig adam{.lr = c.learning_rate};
+    // SB3 Actor: latent = mlp(obs); mu = Linear(latent), log_std = Linear(latent). Two linear
+    // heads on one latent are one linear layer with 2 act_dim outputs (same init fan-in).
+    actor_ = Mlp<float>(offp::layer_sizes(ctx.obs_dim, cfg.actor_hidden, 2 * ctx.act_dim),
+                        c.activation, nn::Activation::kLinear);
+    actor_.init(c.init, rng);
+    actor_opt_ = nn::Adam<float>(actor_.num_params(), adam);
+    for (int i = 0; i < 2; ++i) {
+      Mlp<float> q(offp::layer_sizes(ctx.obs_dim + ctx.act_dim, cfg.critic_hidden, 1), c.activation,
+                   nn::Activation::kLinear);
+      q.init(c.init, rng);
+      critics_[i] = q;
+      critic_targets_[i] = q;
+      critic_opts_[i] = nn::Adam<float>(q.num_params(), adam);
+    }
+    log_alpha_ = Eigen::VectorXf::Constant(1, static_cast<float>(std::log(cfg.alpha_init)));
+    alpha_grad_ = Eigen::VectorXf::Zero(1);
+    alpha_opt_ = nn::Adam<float>(1, adam);
+  }
+
+  void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
+    actions.resize(ctx_.act_dim, obs.cols());
+    if (sched_.warmup()) {
+      offp::uniform_actions(rng, actions);  // SB3 warm-up: action_space.sample()
+    } else {
+      sac::sample_squashed(actor_.forward(obs, ws_act_), rng, act_eps_, actions, act_logp_);
+    }
+    if (noise_.active()) {  // SB3 _sample_action: optional noise, then clip to [-1, 1]
+      noise_.add_to(actions, rng);
+      actions = actions.cwiseMax(-1.0f).cwiseMin(1.0f);
+    }
+  }
+
+  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
+    const Mat& out = actor_.forward(obs, ws_greedy_);
+    actions = out.topRows(ctx_.act_dim).array().tanh();  // tanh(mean)
+  }
+
+  void observe(const TransitionBatch& b) override {
+    const auto n = b.obs->cols();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      // Truncation bootstraps (SB3 handle_timeout_termination); only terminal states do not.
+      buffer_.add(b.obs->col(j).data(), b.actions->col(j).data(), (*b.rewards)(j),
+                  b.next_obs->col(j).data(), (*b.terminated)[k] != 0);
+      if ((*b.terminated)[k] || (*b.truncated)[k]) noise_.reset(static_cast<int>(j));
+    }
+    sched_.on_observe(static_cast<int>(n));
+  }
+
+  bool update(Rng& rng, LearnerMetrics& metrics) override {
+    if (sched_.pending == 0) return false;
+    const auto steps = sched_.pending;
+    Sums s;
+    for (std::int64_t k = 0; k < steps; ++k) train_step(rng, s);
+    sched_.pending = 0;
+    const auto n = static_cast<double>(steps);
+    metrics.set("critic_loss", s.critic / n);
+    metrics.set("actor_loss", s.actor / n);
+    metrics.set("ent_coef", s.alpha / n);
+    if (cfg_.auto_alpha) metrics.set("ent_coef_loss", s.alpha_loss / n);
+    metrics.set("n_updates", static_cast<double>(sched_.n_updates));
+    return true;
+  }
+
+  void save(TensorStore& out) const override {
+    offp::save_mlp(out, "actor", actor_);
+    offp::save_adam(out, "actor_opt", actor_opt_);
+    for (int i = 0; i < 2; ++i) {
+      const std::string q = "critic" + std::to_string(i + 1);
+      offp::save_mlp(out, q, critics_[i]);
+      offp::save_mlp(out, q + "_target", critic_targets_[i]);
+      offp::save_adam(out, q + "_opt", critic_opts_[i]);
+    }
+    out.put_f32("log_ent_coef", log_alpha_.data(), {1});
+    offp::save_adam(out, "ent_coef_opt", alpha_opt_);
+    buffer_.save(out, "replay.");
+    sched_.save(out, "counters.");
+    noise_.save(out, "noise.");
+  }
+
+  void load(const TensorStore& in) override {
+    offp::load_mlp(in, "actor", actor_);
+    offp::load_adam(in, "actor_opt", actor_opt_);
+    for (int i = 0; i < 2; ++i) {
+      const std::string q = "critic" + std::to_string(i + 1);
+      offp::load_mlp(in, q, critics_[i]);
+      offp::load_mlp(in, q + "_target", critic_targets_[i]);
+      offp::load_adam(in, q + "_opt", critic_opts_[i]);
+    }
+    in.get_f32("log_ent_coef", log_alpha_.data(), 1);
+    offp::load_adam(in, "ent_coef_opt", alpha_opt_);
+    buffer_.load(in, "replay.");
+    sched_.load(in, "counters.");
+    noise_.load(in, "noise.");
+  }
+
+  std::string name() const override { return "sac"; }
+
+ private:
+  struct Sums {
+    double critic = 0, actor = 0, alpha = 0, alpha_loss = 0;
+  };
+
+  void train_step(Rng& rng, Sums& sums) {
+    const auto& c = cfg_.common;
+    const int B = c.batch_size;
+    const int A = ctx_.act_dim;
+    const float inv_b = 1.0f / static_cast<float>(B);
+    ++sched_.n_updates;
+    buffer_.sample(B, rng, batch_);
+
+    // 1. Reparameterised actions for the current states (the tape is kept for step 5).
+    const Mat& out = actor_.forward_train(batch_.obs, tape_actor_);
+    sac::sample_squashed(out, rng, eps_, a_pi_, logp_);
+
+    // 2. Entropy temperature: d/dlog_alpha of -mean(log_alpha (log pi + H_target)).
+    const float alpha = std::exp(log_alpha_(0));
+    if (cfg_.auto_alpha) {
+      const float m = (logp_.array() + static_cast<float>(cfg_.target_entropy)).mean();
+      sums.alpha_loss += -static_cast<double>(log_alpha_(0)) * m;
+      alpha_grad_(0) = -m;
+      alpha_opt_.step(log_alpha_, alpha_grad_);
+    }
+    sums.alpha += alpha;
+
+    // 3. Soft Bellman target, no gradient.
+    sac::sample_squashed(actor_.forward(batch_.next_obs, ws_actor_next_), rng, eps_next_, next_a_,
+                         next_logp_);
+    offp::concat_rows(batch_.next_obs, next_a_, next_sa_);
+    target_q_ = critic_targets_[0].forward(next_sa_, ws_critic_target_[0]);
+    target_q_ = target_q_.cwiseMin(critic_targets_[1].forward(next_sa_, ws_critic_target_[1]));
+    target_q_.array() =
+        batch_.rewards.array() + static_cast<float>(c.gamma) * (1.0f - batch_.terminated.array()) *
+                                     (target_q_.array() - alpha * next_logp_.array());
+
+    // 4. Twin critics: 0.5 * sum of MSEs.
+    offp::concat_rows(batch_.obs, batch_.actions, sa_);
+    for (int i = 0; i < 2; ++i) {
+      const Mat& q = critics_[i].forward_train(sa_, tape_critic_[i]);
+      sums.critic += 0.5 * nn::mse_loss(q, target_q_, loss_grad_);
+      loss_grad_ *= 0.5f;
+      critics_[i].zero_grad();
+      critics_[i].backward(tape_critic_[i], loss_grad_);
+      critic_opts_[i].step(critics_[i].params(), critics_[i].grad());
+    }
+
+    // 5. Actor: J = mean(alpha log pi(a~|s) - min(Q1, Q2)(s, a~)) through the updated critics.
+    offp::concat_rows(batch_.obs, a_pi_, sa_);
+    q1_pi_ = critics_[0].forward_train(sa_, tape_critic_[0]);
+    const Mat& q2 = critics_[1].forward_train(sa_, tape_critic_[1]);
+    dq1_.resize(1, B);
+    dq2_.resize(1, B);
+    double actor_loss = 0.0;
+    for (int b = 0; b < B; ++b) {
+      // torch.min picks the first critic on ties; the gradient flows to the chosen one only.
+      const bool first = q1_pi_(0, b) <= q2(0, b);
+      dq1_(0, b) = first ? -inv_b : 0.0f;
+      dq2_(0, b) = first ? 0.0f : -inv_b;
+      actor_loss += alpha * logp_(0, b) - (first ? q1_pi_(0, b) : q2(0, b));
+    }
+    sums.actor += actor_loss / B;
+    dlda_ = critics_[0].backward_input(tape_critic_[0], dq1_).bottomRows(A);
+    dlda_ += critics_[1].backward_input(tape_critic_[1], dq2_).bottomRows(A);
+    sac::squashed_backward(out, eps_, a_pi_, dlda_, alpha * inv_b, dout_actor_);
+    actor_.zero_grad();
+    actor_.backward(tape_actor_, dout_actor_);
+    actor_opt_.step(actor_.params(), actor_.grad());
+
+    // 6. Target critics (SB3 tests gradient_step % interval; rlx counts all updates).
+    if (sched_.n_updates % cfg_.target_update_interval == 0) {
+      const auto tau = static_cast<float>(c.tau);
+      for (int i = 0; i < 2; ++i) nn::polyak_update(critic_targets_[i], critics_[i], tau);
+    }
+  }
+
+  SacConfig cfg_;
+  LearnerContext ctx_;
+  Mlp<float> actor_;
+  Mlp<float> critics_[2], critic_targets_[2];
+  nn::Adam<float> actor_opt_, critic_opts_[2], alpha_opt_;
+  Eigen::VectorXf log_alpha_, alpha_grad_;
+  ReplayBuffer buffer_;
+  offp::Schedule sched_;
+  offp::ActionNoise noise_;
+
+  // Preallocated per-step buffers; one workspace / tape per network so shapes never change.
+  ReplaySample batch_;
+  Mlp<float>::Workspace ws_act_, ws_greedy_, ws_actor_next_, ws_critic_target_[2];
+  Mlp<float>::Tape tape_actor_, tape_critic_[2];
+  Mat act_eps_, act_logp_;
+  Mat eps_, a_pi_, logp_, eps_next_, next_a_, next_logp_, next_sa_, sa_, target_q_, loss_grad_;
+  Mat q1_pi_, dq1_, dq2_, dlda_, dout_actor_;
+};
+
+std::unique_ptr<Learner> make_sac(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
+  const LearnerSpec spec = sac_spec();
+  HyperParams hp(cfg, spec);
+  offp::check_context("sac", ctx);
+  SacConfig c;
+  c.common = offp::read_common(hp, ctx);
+  c.actor_hidden = hp.int_list("actor_hidden");
+  if (c.actor_hidden.empty()) c.actor_hidden = c.common.hidden;
+  c.critic_hidden = hp.int_list("critic_hidden");
+  if (c.critic_hidden.empty()) c.critic_hidden = c.common.hidden;
+  c.target_update_interval = hp.integer("target_update_interval");
+
+  const std::string ent = hp.text("ent_coef");
+  try {
+    if (ent.rfind("auto", 0) == 0) {  // SB3: "auto" or "auto_<init>"
+      c.auto_alpha = true;
+      if (ent == "auto")
+        c.alpha_init = 1.0;
+      else if (ent.size() > 5 && ent[4] == '_')
+        c.alpha_init = parse_constant(ent.substr(5));
+      else
+        throw std::invalid_argument(ent);
+    } else {
+      c.auto_alpha = false;
+      c.alpha_init = parse_constant(ent);
+    }
+  } catch (const std::invalid_argument&) {
+    throw ConfigError("learner.ent_coef",
+                      "'" + ent +
+                          "' is not an entropy coefficient; expected auto, auto_<init> "
+                          "(e.g. auto_0.1) or a positive number");
+  }
+  if (!(c.alpha_init > 0))
+    throw ConfigError("learner.ent_coef", "'" + ent + "': the coefficient must be positive");
+
+  const std::string te = hp.text("target_entropy");
+  if (te == "auto") {
+    c.target_entropy = -static_cast<double>(ctx.act_dim);  // SB3: -prod(action shape)
+  } else {
+    try {
+      c.target_entropy = parse_constant(te);
+    } catch (const std::invalid_argument&) {
+      throw ConfigError("learner.target_entropy", "'" + te + "' is not auto or a number");
+    }
+  }
+  return std::make_unique<SacLearner>(c, ctx, rng);
+}
+
+}  // namespace
+
+LearnerSpec sac_spec() {
+  using K = HyperParam::Kind;
+  LearnerSpec s;
+  s.name = "sac";
+  s.summary = "Soft Actor-Critic: twin critics, squashed Gaussian actor, auto entropy tuning";
+  s.source = "Haarnoja et al. 2018 (arXiv:1812.05905); Stable-Baselines3 SAC defaults";
+  s.continuous_actions = true;
+  s.on_policy = false;
+  s.params = offp::common_params({.learning_rate = "3e-4", .hidden = "[256, 256]"});
+  s.params.push_back(
+      {"actor_hidden", K::int_list, "[]", "actor hidden sizes; [] = hidden", 1, 1e6});
+  s.params.push_back(
+      {"critic_hidden", K::int_list, "[]", "critic hidden sizes; [] = hidden", 1, 1e6});
+  s.params.push_back({"ent_coef", K::text, "auto",
+                      "entropy coefficient alpha: auto (learned, starts at 1), auto_<init> "
+                      "(learned, starts at init) or a fixed positive number"});
+  s.params.push_back(
+      {"target_entropy", K::text, "auto", "entropy target of the learned alpha; auto = -act_dim"});
+  s.params.push_back({"target_update_interval", K::integer, "1",
+                      "gradient steps between Polyak updates of the target critics", 1, 1e9});
+  s.make = &make_sac;
+  return s;
+}
+
+}  // namespace rlx

@@ -1,0 +1,281 @@
+// TD3 / DDPG, following Stable-Baselines3's td3.py (DDPG is td3.py with policy_delay=1,
+// n_critics=1, target_noise_clip=0) and CleanRL's td3_continuous_action.py for the layout.
+//
+// Per gradient step (TD3 Algorithm 1):
+//   a'  = clip(pi'(s') + clip(N(0, sigma~), -c, c), -1, 1)          target policy smoothing (14)
+//   y   = r + gamma (1 - terminated) min_i Q'_i(s', a')             clipped double Q (10)
+//   each critic: minimise loss(Q_i(s, a), y)      (SB3: sum over critics of the MSE)
+//   every policy_delay steps: actor maximises Q_1(s, pi(s)) (deterministic policy gradient,
+//   Silver et al. 2014): dL/dtheta = -(1/B) sum_b dQ_1/da|_{a = pi(s_b)} dpi/dtheta, with dQ/da
+//   from the critic's input gradient; then Polyak-average every target network (SB3 updates
+//   the targets inside the delayed branch too).
+#include "learners/td3.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/config_error.hpp"
+#include "core/learn/replay_buffer.hpp"
+#include "core/nn/param_ops.hpp"
+#include "learners/specs.hpp"
+
+namespace rlx {
+namespace {
+
+using Mat = Eigen::MatrixXf;
+using nn::Mlp;
+
+class DeterministicActorCritic final : public Learner {
+ public:
+  DeterministicActorCritic(const Td3Config& cfg, const LearnerContext& ctx, Rng& rng)
+      : cfg_(cfg),
+        ctx_(ctx),
+        buffer_(cfg.common.buffer_size, ctx.obs_dim, ctx.act_dim),
+        noise_(cfg.common.noise, ctx.act_dim, ctx.n_envs) {
+    const auto& c = cfg.common;
+    sched_.learning_starts = c.learning_starts;
+    sched_.train_freq = c.train_freq;
+    sched_.gradient_steps = c.gradient_steps;
+    // SB3 Actor: mlp(obs) -> act_dim with a tanh output (squashes to [-1, 1]).
+    actor_ = Mlp<float>(offp::layer_sizes(ctx.obs_dim, cfg.actor_hidden, ctx.act_dim), c.activation,
+                        nn::Activation::kTanh);
+    actor_.init(c.init, rng);
+    actor_target_ = actor_;
+    actor_opt_ = nn::Adam<float>(actor_.num_params(), {.lr = cfg.actor_lr});
+    for (int i = 0; i < cfg.n_critics; ++i) {
+      // SB3 ContinuousCritic: each q-net is mlp([obs, action]) -> 1, linear output.
+      Mlp<float> q(offp::layer_sizes(ctx.obs_dim + ctx.act_dim, cfg.critic_hidden, 1), c.activation,
+                   nn::Activation::kLinear);
+      q.init(c.init, rng);
+      critics_.push_back(q);
+      critic_targets_.push_back(q);
+      critic_opts_.emplace_back(q.num_params(), nn::AdamConfig{.lr = cfg.critic_lr});
+    }
+    tape_critic_.resize(critics_.size());
+    ws_critic_target_.resize(critics_.size());
+  }
+
+  void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
+    actions.resize(ctx_.act_dim, obs.cols());
+    if (sched_.warmup()) {
+      offp::uniform_actions(rng, actions);  // SB3 warm-up: action_space.sample()
+    } else {
+      actions = actor_.forward(obs, ws_act_);
+    }
+    // SB3 _sample_action adds the noise in warm-up too, then clips to the action box.
+    if (noise_.active()) {
+      noise_.add_to(actions, rng);
+      actions = actions.cwiseMax(-1.0f).cwiseMin(1.0f);
+    }
+  }
+
+  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
+    actions = actor_.forward(obs, ws_greedy_);
+  }
+
+  void observe(const TransitionBatch& b) override {
+    const auto n = b.obs->cols();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      // Only a true terminal state stops the bootstrap; truncation keeps it (SB3
+      // handle_timeout_termination), next_obs being the final observation.
+      buffer_.add(b.obs->col(j).data(), b.actions->col(j).data(), (*b.rewards)(j),
+                  b.next_obs->col(j).data(), (*b.terminated)[k] != 0);
+      if ((*b.terminated)[k] || (*b.truncated)[k]) noise_.reset(static_cast<int>(j));
+    }
+    sched_.on_observe(static_cast<int>(n));
+  }
+
+  bool update(Rng& rng, LearnerMetrics& metrics) override {
+    if (sched_.pending == 0) return false;
+    const auto steps = sched_.pending;
+    double critic_loss = 0.0, actor_loss = 0.0;
+    long actor_steps = 0;
+    for (std::int64_t k = 0; k < steps; ++k) train_step(rng, critic_loss, actor_loss, actor_steps);
+    sched_.pending = 0;
+    metrics.set("critic_loss", critic_loss / static_cast<double>(steps));
+    if (actor_steps > 0) metrics.set("actor_loss", actor_loss / static_cast<double>(actor_steps));
+    metrics.set("n_updates", static_cast<double>(sched_.n_updates));
+    return true;
+  }
+
+  void save(TensorStore& out) const override {
+    offp::save_mlp(out, "actor", actor_);
+    offp::save_mlp(out, "actor_target", actor_target_);
+    offp::save_adam(out, "actor_opt", actor_opt_);
+    for (std::size_t i = 0; i < critics_.size(); ++i) {
+      const std::string q = "critic" + std::to_string(i + 1);
+      offp::save_mlp(out, q, critics_[i]);
+      offp::save_mlp(out, q + "_target", critic_targets_[i]);
+      offp::save_adam(out, q + "_opt", critic_opts_[i]);
+    }
+    buffer_.save(out, "replay.");
+    sched_.save(out, "counters.");
+    noise_.save(out, "noise.");
+  }
+
+  void load(const TensorStore& in) override {
+    offp::load_mlp(in, "actor", actor_);
+    offp::load_mlp(in, "actor_target", actor_target_);
+    offp::load_adam(in, "actor_opt", actor_opt_);
+    for (std::size_t i = 0; i < critics_.size(); ++i) {
+      const std::string q = "critic" + std::to_string(i + 1);
+      offp::load_mlp(in, q, critics_[i]);
+      offp::load_mlp(in, q + "_target", critic_targets_[i]);
+      offp::load_adam(in, q + "_opt", critic_opts_[i]);
+    }
+    buffer_.load(in, "replay.");
+    sched_.load(in, "counters.");
+    noise_.load(in, "noise.");
+  }
+
+  std::string name() const override { return cfg_.name; }
+
+ private:
+  void train_step(Rng& rng, double& critic_loss, double& actor_loss, long& actor_steps) {
+    const auto& c = cfg_.common;
+    const int B = c.batch_size;
+    ++sched_.n_updates;
+    buffer_.sample(B, rng, batch_);
+
+    // ---- Critic target (no gradient): TD3 eqs. (14)-(15).
+    next_actions_ = actor_target_.forward(batch_.next_obs, ws_actor_target_);
+    if (cfg_.target_policy_noise > 0 && cfg_.target_noise_clip > 0) {
+      const float clip = static_cast<float>(cfg_.target_noise_clip);
+      for (Eigen::Index k = 0; k < next_actions_.size(); ++k) {
+        const float eps = static_cast<float>(rng.normal(0.0, cfg_.target_policy_noise));
+        next_actions_(k) = std::clamp(next_actions_(k) + std::clamp(eps, -clip, clip), -1.0f, 1.0f);
+      }
+    }
+    offp::concat_rows(batch_.next_obs, next_actions_, next_sa_);
+    target_q_ = critic_targets_[0].forward(next_sa_, ws_critic_target_[0]);
+    for (std::size_t i = 1; i < critics_.size(); ++i)
+      target_q_ = target_q_.cwiseMin(critic_targets_[i].forward(next_sa_, ws_critic_target_[i]));
+    const auto gamma = static_cast<float>(c.gamma);
+    target_q_.array() =
+        batch_.rewards.array() + gamma * (1.0f - batch_.terminated.array()) * target_q_.array();
+
+    // ---- Critic regression on the stored (s, a).
+    offp::concat_rows(batch_.obs, batch_.actions, sa_);
+    double loss = 0.0;
+    for (std::size_t i = 0; i < critics_.size(); ++i) {
+      const Mat& q = critics_[i].forward_train(sa_, tape_critic_[i]);
+      loss += nn::compute_loss(cfg_.critic_loss, q, target_q_, loss_grad_);
+      critics_[i].zero_grad();
+      critics_[i].backward(tape_critic_[i], loss_grad_);
+      critic_opts_[i].step(critics_[i].params(), critics_[i].grad());
+    }
+    critic_loss += loss;
+
+    // ---- Delayed policy update and target tracking (TD3 Algorithm 1, "if t mod d").
+    if (sched_.n_updates % cfg_.policy_delay != 0) return;
+    const Mat& a = actor_.forward_train(batch_.obs, tape_actor_);
+    offp::concat_rows(batch_.obs, a, sa_);
+    const Mat& q = critics_[0].forward_train(sa_, tape_critic_[0]);  // SB3 q1_forward
+    actor_loss += -static_cast<double>(q.mean());
+    ++actor_steps;
+    dq_.setConstant(1, B, -1.0f / static_cast<float>(B));              // d(-mean Q)/dQ
+    const Mat& dx = critics_[0].backward_input(tape_critic_[0], dq_);  // critic frozen
+    actor_.zero_grad();
+    actor_.backward(tape_actor_, dx.bottomRows(ctx_.act_dim));  // dQ/da rows of dQ/d[s; a]
+    actor_opt_.step(actor_.params(), actor_.grad());
+    const auto tau = static_cast<float>(c.tau);
+    for (std::size_t i = 0; i < critics_.size(); ++i)
+      nn::polyak_update(critic_targets_[i], critics_[i], tau);
+    nn::polyak_update(actor_target_, actor_, tau);
+  }
+
+  Td3Config cfg_;
+  LearnerContext ctx_;
+  Mlp<float> actor_, actor_target_;
+  std::vector<Mlp<float>> critics_, critic_targets_;
+  nn::Adam<float> actor_opt_;
+  std::vector<nn::Adam<float>> critic_opts_;
+  ReplayBuffer buffer_;
+  offp::Schedule sched_;
+  offp::ActionNoise noise_;
+
+  // Preallocated per-step buffers (each network keeps its own workspace/tape so no shape
+  // change ever reallocates).
+  ReplaySample batch_;
+  Mlp<float>::Workspace ws_act_, ws_greedy_, ws_actor_target_;
+  std::vector<Mlp<float>::Workspace> ws_critic_target_;
+  Mlp<float>::Tape tape_actor_;
+  std::vector<Mlp<float>::Tape> tape_critic_;
+  Mat next_actions_, next_sa_, sa_, target_q_, loss_grad_, dq_;
+};
+
+std::unique_ptr<Learner> make_td3(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
+  const LearnerSpec spec = td3_spec();
+  HyperParams hp(cfg, spec);
+  offp::check_context("td3", ctx);
+  Td3Config c;
+  c.name = "td3";
+  c.common = offp::read_common(hp, ctx);
+  read_deterministic_ac(hp, c);
+  c.n_critics = static_cast<int>(hp.integer("n_critics"));
+  c.policy_delay = hp.integer("policy_delay");
+  c.target_policy_noise = hp.number("target_policy_noise");
+  c.target_noise_clip = hp.number("target_noise_clip");
+  return make_td3_learner(c, ctx, rng);
+}
+
+}  // namespace
+
+std::unique_ptr<Learner> make_td3_learner(const Td3Config& cfg, const LearnerContext& ctx,
+                                          Rng& rng) {
+  if (cfg.n_critics < 1) throw std::invalid_argument("td3: n_critics must be >= 1");
+  if (cfg.policy_delay < 1) throw std::invalid_argument("td3: policy_delay must be >= 1");
+  return std::make_unique<DeterministicActorCritic>(cfg, ctx, rng);
+}
+
+std::vector<HyperParam> deterministic_ac_params() {
+  using K = HyperParam::Kind;
+  return {
+      {"actor_hidden", K::int_list, "[]", "actor hidden sizes; [] = hidden", 1, 1e6},
+      {"critic_hidden", K::int_list, "[]", "critic hidden sizes; [] = hidden", 1, 1e6},
+      {"actor_learning_rate", K::number, "0", "actor Adam step size; 0 = learning_rate", 0, 1},
+      {"critic_learning_rate", K::number, "0", "critic Adam step size; 0 = learning_rate", 0, 1},
+      {"critic_loss", K::text, "mse", "critic regression loss: " + nn::loss_names()},
+  };
+}
+
+void read_deterministic_ac(const HyperParams& hp, Td3Config& cfg) {
+  const auto& c = cfg.common;
+  cfg.actor_hidden = hp.int_list("actor_hidden");
+  if (cfg.actor_hidden.empty()) cfg.actor_hidden = c.hidden;
+  cfg.critic_hidden = hp.int_list("critic_hidden");
+  if (cfg.critic_hidden.empty()) cfg.critic_hidden = c.hidden;
+  const double alr = hp.number("actor_learning_rate");
+  const double clr = hp.number("critic_learning_rate");
+  cfg.actor_lr = alr > 0 ? alr : c.learning_rate;
+  cfg.critic_lr = clr > 0 ? clr : c.learning_rate;
+  try {
+    cfg.critic_loss = nn::loss_from_name(hp.text("critic_loss"));
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("learner.critic_loss", e.what());
+  }
+}
+
+LearnerSpec td3_spec() {
+  using K = HyperParam::Kind;
+  LearnerSpec s;
+  s.name = "td3";
+  s.summary = "Twin Delayed DDPG: clipped double Q, delayed policy updates, target smoothing";
+  s.source = "Fujimoto et al. 2018 (arXiv:1802.09477); Stable-Baselines3 TD3 defaults";
+  s.continuous_actions = true;
+  s.on_policy = false;
+  s.params = offp::common_params({.learning_rate = "1e-3", .hidden = "[400, 300]"});
+  for (auto& p : deterministic_ac_params()) s.params.push_back(p);
+  s.params.push_back({"n_critics", K::integer, "2", "number of Q networks (min over them)", 1, 16});
+  s.params.push_back(
+      {"policy_delay", K::integer, "2", "critic updates per actor and target update", 1, 1e9});
+  s.params.push_back({"target_policy_noise", K::number, "0.2",
+                      "std of the target policy smoothing noise (0 = off)", 0, 1e3});
+  s.params.push_back(
+      {"target_noise_clip", K::number, "0.5", "clip of the target policy smoothing noise", 0, 1e3});
+  s.make = &make_td3;
+  return s;
+}
+
+}  // namespace rlx
