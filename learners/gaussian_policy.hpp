@@ -1,0 +1,123 @@
+#pragma once
+// What PPO and A2C share (SB3 ActorCriticPolicy with a DiagGaussianDistribution, plus
+// OnPolicyAlgorithm.collect_rollouts), as one value type so each learner's file holds only
+// its loss:
+//   actor  mu = MLP_pi(s)          (separate network, SB3's default net_arch for PPO/A2C)
+//   critic V  = MLP_vf(s)
+//   pi(a|s) = N(mu, diag(exp(log_std)^2)), log_std a free parameter vector (init 0)
+//   log pi = sum_j [-(a_j - mu_j)^2 / (2 sigma_j^2) - log sigma_j - log(2 pi) / 2]
+//   entropy = sum_j [log sigma_j + (1 + log(2 pi)) / 2]
+// act() samples a ~ pi, stores the UNCLIPPED sample (its log-prob is what the ratio uses)
+// and returns clip(a, -1, 1) for the env, as SB3 does for Box actions.
+// observe() adds SB3's time-limit bootstrap r += gamma V(final_obs) for truncated episodes,
+// and when the rollout is full computes GAE (core/learn/rollout_buffer.hpp).
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/learn/learner.hpp"
+#include "core/learn/rollout_buffer.hpp"
+#include "core/learn/running_mean_std.hpp"
+#include "core/nn/mlp.hpp"
+#include "core/nn/optim.hpp"
+#include "learners/registry.hpp"
+
+namespace rlx {
+
+// torch.nn.init.orthogonal_: a (semi-)orthogonal matrix from the QR decomposition of a
+// standard normal one, signs fixed by diag(R), times gain.
+void orthogonal_init(Eigen::Ref<Eigen::MatrixXf> w, float gain, Rng& rng);
+
+// init "orthogonal": SB3's ortho_init (hidden layers gain sqrt(2), output layer
+// `output_gain`, biases 0); any other name is an nn initialiser (core/nn/init.hpp).
+void init_network(nn::Mlp<float>& net, const std::string& init, float output_gain, Rng& rng);
+// The valid `init` words, for specs and messages.
+std::string on_policy_init_names();
+
+// "none" -> nullopt, else a positive number; ConfigError("learner.<key>") otherwise.
+std::optional<double> none_or_number(const std::string& text, const std::string& key);
+
+// Adam / RMSprop state in a checkpoint: <name>.m, <name>.v, <name>.step (Adam);
+// <name>.square_avg, <name>.step (RMSprop).
+void save_adam(TensorStore& out, const std::string& name, const nn::Adam<float>& opt);
+void load_adam(const TensorStore& in, const std::string& name, nn::Adam<float>& opt);
+
+// Fisher-Yates shuffle of 0..n-1 into idx (np.random.permutation), from the caller's rng.
+void random_permutation(std::vector<int>& idx, int n, Rng& rng);
+
+// Hyperparameters both learners declare (network, normalisation): appended to a spec.
+void add_network_params(std::vector<HyperParam>& params);
+
+struct OnPolicyConfig {
+  int obs_dim = 0, act_dim = 0, n_envs = 1, n_steps = 2048;
+  std::vector<int> hidden{64, 64};
+  nn::Activation activation = nn::Activation::kTanh;
+  std::string init = "orthogonal";
+  float log_std_init = 0.0f;
+  float gamma = 0.99f, gae_lambda = 0.95f;
+  bool normalize_obs = false, normalize_reward = false;
+  double clip_obs = 10.0;
+};
+// Reads the shared hyperparameters of a spec built with add_network_params().
+OnPolicyConfig read_on_policy_config(const HyperParams& hp, const LearnerContext& ctx);
+
+class GaussianActorCritic {
+ public:
+  GaussianActorCritic() = default;
+  GaussianActorCritic(const OnPolicyConfig& cfg, Rng& rng);
+
+  const OnPolicyConfig& config() const { return cfg_; }
+
+  void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions);
+  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions);
+  // Stores the transition whose action the last act() chose. Returns true when the rollout
+  // is full; GAE has then been computed into `buffer`.
+  bool observe(const TransitionBatch& batch);
+
+  // --- training on a minibatch of buffer columns (SB3 policy.evaluate_actions) ---
+  // Copies the columns idx[0..count) of the buffer into the mb_* matrices.
+  void gather(const int* idx, int count);
+  // Forward pass over the gathered minibatch: fills mb_logp and mb_values, keeping tapes.
+  void evaluate_minibatch();
+  // Back-propagates dL/dlog_prob and dL/dvalue (count entries each) and a constant
+  // dL/dlog_std_j (from the entropy term) into actor / critic / log_std gradients.
+  void backward_minibatch(const Eigen::Ref<const Eigen::VectorXf>& dlogp,
+                          const Eigen::Ref<const Eigen::VectorXf>& dvalue, float dlogstd);
+  void zero_grad();
+  // Entropy of pi (state independent here).
+  float entropy() const;
+  // Every trainable vector, for a global grad-norm clip.
+  float clip_grad_norm(float max_norm);
+
+  void save(TensorStore& out, const std::string& prefix) const;
+  void load(const TensorStore& in, const std::string& prefix);
+
+  nn::Mlp<float> actor, critic;
+  Eigen::VectorXf log_std, log_std_grad;
+  RolloutBuffer buffer;
+  RunningMeanStd obs_rms;
+  RewardNormalizer reward_norm;
+
+  // Minibatch (batch_size columns at most; count = mb_count).
+  int mb_count = 0;
+  Eigen::MatrixXf mb_obs, mb_actions;
+  Eigen::VectorXf mb_old_logp, mb_adv, mb_returns, mb_old_values, mb_logp, mb_values;
+
+ private:
+  void prepare_obs(const Eigen::MatrixXf& obs, Eigen::MatrixXf& out) const;
+  void values_of(const Eigen::MatrixXf& obs_norm, Eigen::Ref<Eigen::VectorXf> out);
+
+  OnPolicyConfig cfg_;
+  nn::Mlp<float>::Workspace ws_actor_, ws_critic_;
+  nn::Mlp<float>::Tape tape_actor_, tape_critic_;
+  // The last act(): normalised obs, unclipped sample, its log-prob and V(s).
+  Eigen::MatrixXf pending_obs_, pending_actions_, next_obs_norm_, greedy_obs_;
+  Eigen::VectorXf pending_logp_, pending_values_, rewards_, next_values_;
+  std::vector<std::uint8_t> ended_;
+  bool has_pending_ = false;
+  Eigen::MatrixXf dmu_;  // act_dim x batch
+  Eigen::MatrixXf dv_;   // 1 x batch
+};
+
+}  // namespace rlx

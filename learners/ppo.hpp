@@ -1,0 +1,53 @@
+#pragma once
+// Proximal Policy Optimization (Schulman et al. 2017, clipped surrogate objective, eq. 7),
+// following Stable-Baselines3 PPO (defaults, separate actor and critic MLPs, state-
+// independent log_std, per-minibatch advantage normalisation, global grad-norm clip).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/learn/learner.hpp"
+#include "core/nn/optim.hpp"
+#include "learners/gaussian_policy.hpp"
+#include "learners/registry.hpp"
+
+namespace rlx {
+
+struct PpoConfig {
+  double learning_rate = 3e-4;
+  int n_steps = 2048, batch_size = 64, n_epochs = 10;
+  double clip_range = 0.2;
+  std::optional<double> clip_range_vf, target_kl;
+  bool normalize_advantage = true;
+  double ent_coef = 0.0, vf_coef = 0.5, max_grad_norm = 0.5;
+};
+
+class Ppo final : public Learner {
+ public:
+  Ppo(const PpoConfig& cfg, const OnPolicyConfig& net, Rng& rng);
+
+  void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
+    ac_.act(obs, rng, actions);
+  }
+  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
+    ac_.act_greedy(obs, actions);
+  }
+  void observe(const TransitionBatch& batch) override { ready_ = ac_.observe(batch); }
+  bool update(Rng& rng, LearnerMetrics& metrics) override;
+  void save(TensorStore& out) const override;
+  void load(const TensorStore& in) override;
+  std::string name() const override { return "ppo"; }
+
+  const GaussianActorCritic& policy() const { return ac_; }
+
+ private:
+  PpoConfig cfg_;
+  GaussianActorCritic ac_;
+  nn::Adam<float> opt_actor_, opt_critic_, opt_log_std_;  // = one torch Adam over all three
+  bool ready_ = false;
+  std::int64_t n_updates_ = 0;
+  std::vector<int> perm_;
+  Eigen::VectorXf dlogp_, dvalue_;
+};
+
+}  // namespace rlx
