@@ -34,7 +34,8 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   Rng rng(opt.seed);
   std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
   std::vector<double> act(static_cast<std::size_t>(env->act_dim()));
-  Eigen::MatrixXf o(env->obs_dim(), 1), a(env->act_dim(), 1);
+  const bool discrete = env->n_discrete_actions() > 0;
+  Eigen::MatrixXf o(env->obs_dim(), 1), a(discrete ? 1 : env->act_dim(), 1);
   double sum = 0, sum_sq = 0, err_sum = 0;
   int successes = 0;
   for (int e = 0; e < opt.episodes; ++e) {
@@ -43,8 +44,13 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
     for (;;) {
       for (int i = 0; i < env->obs_dim(); ++i) o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
       learner->act_greedy(o, a);
-      for (int i = 0; i < env->act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
-      const StepResult r = env->step(act.data(), rng, obs.data());
+      StepResult r;
+      if (discrete) {
+        r = env->step_discrete(static_cast<int>(a(0, 0)), rng, obs.data());
+      } else {
+        for (int i = 0; i < env->act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
+        r = env->step(act.data(), rng, obs.data());
+      }
       ret += r.reward;
       if (r.done()) break;
     }

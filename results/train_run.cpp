@@ -138,7 +138,8 @@ std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_e
                         "(rlx list learners)");
   LearnerContext ctx;
   ctx.obs_dim = env.obs_dim();
-  ctx.act_dim = env.act_dim();
+  ctx.act_dim = env.n_discrete_actions() > 0 ? 1 : env.act_dim();
+  ctx.n_actions = env.n_discrete_actions();
   ctx.n_envs = n_envs;
   ctx.total_steps = s.train.steps;
   ctx.dt = static_cast<float>(env.dt());
@@ -146,6 +147,14 @@ std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_e
     const LearnerSpec& spec = find_learner(s.learner.type);
     if (n_envs > 1 && !spec.on_policy)
       throw ConfigError("train.n_envs", s.learner.type + " is off-policy: use n_envs 1");
+    if (!spec.continuous_actions && ctx.n_actions == 0)
+      throw ConfigError("learner.type", s.learner.type +
+                                            " needs a discrete action set: add env.actions, e.g. "
+                                            "[[-10], [10]]");
+    if (spec.continuous_actions && ctx.n_actions > 0)
+      throw ConfigError("env.actions", s.learner.type +
+                                           " acts in a continuous space: remove env.actions or "
+                                           "choose a discrete learner (dqn, q_learning, sarsa, lspi)");
     return spec.make(s.learner, ctx, rng);
   } catch (const ConfigError& e) {
     throw ScenarioError(s.where(e.key()) + ": " + e.key() + ": " + e.what());

@@ -242,7 +242,7 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
   const auto states = names_of(info.states);
   for (const auto& e : r.entries(section.value, section.path,
                                  {"max_steps", "init", "goals", "define", "observe", "terminate_if",
-                                  "success_if", "error", "normalize_actions", "sensors"})) {
+                                  "success_if", "error", "normalize_actions", "actions", "sensors"})) {
     if (e.key == "max_steps") {
       env.max_steps = r.integer(e.value, e.path, 1);
     } else if (e.key == "init") {
@@ -286,6 +286,19 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
       env.error = e.value.IsNull() || r.text(e.value, e.path).empty() ? "" : r.formula(e.value, e.path);
     } else if (e.key == "normalize_actions") {
       env.normalize_actions = r.boolean(e.value, e.path);
+    } else if (e.key == "actions") {
+      // [[-10], [10]] or, for a single-input plant, [-10, 10].
+      env.actions.clear();
+      const auto items = r.elements(e.value, e.path);
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string path = index_path(e.path, i);
+        std::vector<double> a = items[i].IsSequence() ? r.numbers(items[i], path)
+                                                      : std::vector<double>{r.number(items[i], path)};
+        if (a.size() != info.inputs.size())
+          r.fail(items[i], path, fmt::format("{} values for {} inputs", a.size(), info.inputs.size()),
+                 "one value per input (" + join_names(names_of(info.inputs)) + ")");
+        env.actions.push_back(std::move(a));
+      }
     } else {
       env.sensors.clear();
       const auto items = r.elements(e.value, e.path);

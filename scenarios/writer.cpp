@@ -107,6 +107,9 @@ void env(YAML::Emitter& out, const EnvConfig& e) {
   out << YAML::Key << "success_if" << YAML::Value << e.success_if;
   out << YAML::Key << "error" << YAML::Value << e.error;
   out << YAML::Key << "normalize_actions" << YAML::Value << e.normalize_actions;
+  out << YAML::Key << "actions" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& a : e.actions) numbers(out, a);
+  out << YAML::EndSeq;
   out << YAML::Key << "sensors" << YAML::Value;
   if (e.sensors.empty()) out << YAML::Flow;
   out << YAML::BeginSeq;

@@ -110,6 +110,7 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(x.terminate_if == y.terminate_if);
   CHECK(x.success_if == y.success_if);
   CHECK(x.error == y.error);
+  CHECK(x.actions == y.actions);
   CHECK(x.normalize_actions == y.normalize_actions);
   REQUIRE(x.sensors.size() == y.sensors.size());
   for (std::size_t i = 0; i < x.sensors.size(); ++i) {

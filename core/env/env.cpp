@@ -116,6 +116,11 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
   }
   has_sensors_ = !sensors_.empty();
 
+  for (std::size_t i = 0; i < cfg_.actions.size(); ++i)
+    if (cfg_.actions[i].size() != info.inputs.size())
+      throw ConfigError("env.actions[" + std::to_string(i) + "]",
+                        "has " + std::to_string(cfg_.actions[i].size()) + " values; the plant has " +
+                            std::to_string(info.inputs.size()) + " inputs");
   std::vector<std::string> observe = cfg_.observe;
   if (observe.empty()) observe = state_names(info);
   obs_names_ = observe;
@@ -275,6 +280,13 @@ void Env::load_state(const std::vector<double>& s) {
   const auto n_mem = static_cast<std::size_t>(s[k++]);
   if (s.size() != fixed + n_mem) throw std::runtime_error("saved env state does not match this env");
   integrator_->set_memory(std::vector<double>(s.begin() + static_cast<std::ptrdiff_t>(k), s.end()));
+}
+
+StepResult Env::step_discrete(int k, Rng& rng, double* obs) {
+  if (k < 0 || k >= n_discrete_actions())
+    throw std::out_of_range("discrete action " + std::to_string(k) + " is outside [0, " +
+                            std::to_string(n_discrete_actions()) + ")");
+  return step_input(cfg_.actions[static_cast<std::size_t>(k)].data(), rng, obs);
 }
 
 bool Env::success() const { return success_ && success_->eval() != 0.0; }

@@ -51,6 +51,9 @@ class Env {
   StepResult step(const double* action, Rng& rng, double* obs);
   // Input in the plant's units (scripted controllers), clipped to the input bounds.
   StepResult step_input(const double* u, Rng& rng, double* obs);
+  // Discrete action sets (env.actions): the k-th input vector. Throws std::out_of_range.
+  int n_discrete_actions() const { return static_cast<int>(cfg_.actions.size()); }
+  StepResult step_discrete(int k, Rng& rng, double* obs);
 
   // Everything that evolves during an episode (state, time, every variable, sensor and
   // integrator memory), so a checkpoint can continue an episode bit for bit.

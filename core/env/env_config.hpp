@@ -32,6 +32,9 @@ struct EnvConfig {
   std::vector<SensorConfig> sensors;
   // true: actions are given in [-1, 1] and scaled to the plant's input bounds.
   bool normalize_actions = true;
+  // A discrete action set for value-based learners: each entry is one input vector in the
+  // plant's units (e.g. [[-10], [10]] for a push left or right). Empty = continuous actions.
+  std::vector<std::vector<double>> actions;
 };
 
 }  // namespace rlx

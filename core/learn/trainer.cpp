@@ -26,7 +26,8 @@ EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
   EvalRecord rec;
   std::vector<double> obs(static_cast<std::size_t>(env.obs_dim()));
   std::vector<double> act(static_cast<std::size_t>(env.act_dim()));
-  Eigen::MatrixXf o(env.obs_dim(), 1), a(env.act_dim(), 1);
+  const bool discrete = env.n_discrete_actions() > 0;
+  Eigen::MatrixXf o(env.obs_dim(), 1), a(discrete ? 1 : env.act_dim(), 1);
   double sum = 0, sum_sq = 0, len = 0;
   int successes = 0;
   for (int e = 0; e < episodes; ++e) {
@@ -36,8 +37,13 @@ EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
       for (int i = 0; i < env.obs_dim(); ++i) o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
       learner.act_greedy(o, a);
       check_finite_actions(a);
-      for (int i = 0; i < env.act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
-      const StepResult r = env.step(act.data(), rng, obs.data());
+      StepResult r;
+      if (discrete) {
+        r = env.step_discrete(static_cast<int>(a(0, 0)), rng, obs.data());
+      } else {
+        for (int i = 0; i < env.act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
+        r = env.step(act.data(), rng, obs.data());
+      }
       ret += r.reward;
       if (r.done()) break;
     }
@@ -63,7 +69,8 @@ Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> ev
       learner_rng_(Rng::derive_seed(seed, kLearnerStream)) {
   const int n = static_cast<int>(envs_.size());
   if (n < 1) throw std::invalid_argument("the trainer needs at least one env");
-  const int od = envs_[0]->obs_dim(), ad = envs_[0]->act_dim();
+  const int od = envs_[0]->obs_dim();
+  const int ad = envs_[0]->n_discrete_actions() > 0 ? 1 : envs_[0]->act_dim();
   obs_.resize(od, n);
   next_obs_.resize(od, n);
   actions_.resize(ad, n);
@@ -126,8 +133,14 @@ void Trainer::run_for(long max_steps) {
     const double t1 = now_seconds();
     for (int i = 0; i < n; ++i) {
       Env& env = *envs_[static_cast<std::size_t>(i)];
-      for (int k = 0; k < ad; ++k) act_buf_[static_cast<std::size_t>(k)] = actions_(k, i);
-      const StepResult r = env.step(act_buf_.data(), env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
+      StepResult r;
+      if (env.n_discrete_actions() > 0) {
+        r = env.step_discrete(static_cast<int>(actions_(0, i)), env_rngs_[static_cast<std::size_t>(i)],
+                              obs_buf_.data());
+      } else {
+        for (int k = 0; k < ad; ++k) act_buf_[static_cast<std::size_t>(k)] = actions_(k, i);
+        r = env.step(act_buf_.data(), env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
+      }
       for (int k = 0; k < od; ++k) next_obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
       rewards_(i) = static_cast<float>(r.reward);
       terminated_[static_cast<std::size_t>(i)] = r.terminated;
