@@ -7,6 +7,7 @@
 
 #include "core/config_error.hpp"
 #include "core/nn/init.hpp"
+#include "core/nn/mlp_store.hpp"
 #include "core/nn/param_ops.hpp"
 #include "core/random/distribution.hpp"
 
@@ -308,8 +309,8 @@ float GaussianActorCritic::clip_grad_norm(float max_norm) {
 }
 
 void GaussianActorCritic::save(TensorStore& out, const std::string& p) const {
-  out.put_f32(p + "actor", actor.params().data(), {actor.num_params()});
-  out.put_f32(p + "critic", critic.params().data(), {critic.num_params()});
+  save_mlp(out, p + "actor", actor);
+  save_mlp(out, p + "critic", critic);
   out.put_f32(p + "log_std", log_std.data(), {log_std.size()});
   buffer.save(out, p + "rollout");
   obs_rms.save(out, p + "obs_rms");
@@ -317,8 +318,8 @@ void GaussianActorCritic::save(TensorStore& out, const std::string& p) const {
 }
 
 void GaussianActorCritic::load(const TensorStore& in, const std::string& p) {
-  in.get_f32(p + "actor", actor.params().data(), static_cast<std::size_t>(actor.num_params()));
-  in.get_f32(p + "critic", critic.params().data(), static_cast<std::size_t>(critic.num_params()));
+  load_mlp(in, p + "actor", actor);
+  load_mlp(in, p + "critic", critic);
   in.get_f32(p + "log_std", log_std.data(), static_cast<std::size_t>(log_std.size()));
   buffer.load(in, p + "rollout");
   obs_rms.load(in, p + "obs_rms");

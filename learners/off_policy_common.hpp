@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/io/tensor_store.hpp"
+#include "core/nn/mlp_store.hpp"
 #include "core/learn/learner.hpp"
 #include "core/nn/init.hpp"
 #include "core/nn/mlp.hpp"
@@ -115,10 +116,9 @@ void uniform_actions(Rng& rng, Eigen::MatrixXf& actions);
 // Fills the critic input [obs; actions] ((obs_dim + act_dim) x batch) without allocating.
 void concat_rows(const Eigen::MatrixXf& top, const Eigen::MatrixXf& bottom, Eigen::MatrixXf& out);
 
-// Networks are stored per layer in PyTorch's nn.Linear layout (`<name>.<l>.weight` as
-// [out, in] row-major, `<name>.<l>.bias`), so Python loads them straight into torch.
-void save_mlp(TensorStore& store, const std::string& name, const nn::Mlp<float>& net);
-void load_mlp(const TensorStore& store, const std::string& name, nn::Mlp<float>& net);
+// Networks in checkpoints: core/nn/mlp_store.hpp (per layer, PyTorch layout).
+using rlx::load_mlp;
+using rlx::save_mlp;
 // `<name>.m`, `<name>.v` (flat, parameter layout) and `<name>.step`.
 void save_adam(TensorStore& store, const std::string& name, const nn::Adam<float>& opt);
 void load_adam(const TensorStore& store, const std::string& name, nn::Adam<float>& opt);

@@ -218,6 +218,13 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
       const long decile = trainer.step() * 10 / s.train.steps;
       if (opt.tty || decile > last_logged_decile) progress(opt, seed, trainer, s.train.steps, false);
       last_logged_decile = decile;
+      if (opt.stop_requested && *opt.stop_requested && !trainer.finished()) {
+        out.status = "interrupted";
+        if (opt.log)
+          *opt.log << (opt.tty ? "\n" : "") << "seed " << seed << ": interrupted at step "
+                   << trainer.step() << "; continue with --resume\n";
+        break;
+      }
     }
     if (opt.tty) progress(opt, seed, trainer, s.train.steps, true);
   } catch (const std::exception& e) {

@@ -487,13 +487,13 @@ TEST_CASE("pendulum_gym: rhs is refused", "[physics][plants]") {
 
 TEST_CASE("plant registry: sorted, unique, self-consistent", "[unit][plants]") {
   const auto& reg = rlx::plant_registry();
-  REQUIRE(reg.size() == 6);
   std::vector<std::string> names;
   for (const auto& e : reg) names.push_back(e.info().name);
   CHECK(std::is_sorted(names.begin(), names.end()));
   CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
-  const std::vector<std::string> expected = {"cartpole",          "continuum3", "meur_lateral",
-                                             "meur_longitudinal", "pendulum",   "pendulum_gym"};
+  const std::vector<std::string> expected = {"cartpole",     "cartpole_gym",      "continuum3",
+                                             "meur_lateral", "meur_longitudinal", "pendulum",
+                                             "pendulum_gym"};
   CHECK(names == expected);
 
   const std::set<std::string> methods = {"euler", "rk4",         "dp45",
@@ -540,8 +540,8 @@ TEST_CASE("plant registry: unknown names suggest the nearest and list all", "[un
   CHECK_THROWS_WITH(rlx::find_plant("cartpol"),
                     Catch::Contains("unknown plant 'cartpol'") &&
                         Catch::Contains("did you mean 'cartpole'") &&
-                        Catch::Contains("cartpole, continuum3, meur_lateral, meur_longitudinal, "
-                                        "pendulum, pendulum_gym"));
+                        Catch::Contains("cartpole, cartpole_gym, continuum3, meur_lateral, "
+                                        "meur_longitudinal, pendulum, pendulum_gym"));
   CHECK_THROWS_WITH(rlx::find_plant("meur_lateal"), Catch::Contains("did you mean 'meur_lateral'"));
   CHECK_THROWS_WITH(rlx::find_plant("pendulum-gym"),
                     Catch::Contains("did you mean 'pendulum_gym'"));
