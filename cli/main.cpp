@@ -9,7 +9,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "rlx " RLX_VERSION
       ": reproducible reinforcement-learning control experiments from YAML scenarios.\n"
-      "Exit codes: 0 success, 1 a difference or failed check, 2 bad input."};
+      "Exit codes: 0 success, 1 a difference, failed check or failed trial, 2 bad input,\n"
+      "130 interrupted (rlx train: checkpointed, continue with --resume)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("rlx ") + RLX_VERSION);
 
@@ -17,10 +18,10 @@ int main(int argc, char** argv) {
   const char* set_help = "Override a scenario key, e.g. --set plant.dt=0.01 (repeatable)";
 
   auto* list = app.add_subcommand(
-      "list", "Show what the registries hold: plants, rewards, integrators (with units, "
-              "defaults and the seed equation)");
+      "list", "Show what the registries hold: plants, rewards, learners, integrators (with "
+              "units, defaults and the seed equation)");
   std::string list_what, list_name;
-  list->add_option("what", list_what, "plants | rewards | integrators")
+  list->add_option("what", list_what, "plants | rewards | learners | integrators")
       ->required()
       ->check(CLI::IsMember({"plants", "rewards", "integrators", "learners"}));
   list->add_option("name", list_name, "Show one entry in full");
