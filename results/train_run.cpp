@@ -101,6 +101,10 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
                               {"env", trainer.timings().env_s},
                               {"update", trainer.timings().update_s},
                               {"eval", trainer.timings().eval_s}}}};
+  // The learner's losses etc. from its last update (e.g. dqn_continuous's validation loss).
+  nlohmann::json last_update = nlohmann::json::object();
+  for (const auto& [k, v] : trainer.last_metrics().values) last_update[k] = v;
+  summary["last_update"] = last_update;
   if (!trainer.evals().empty()) {
     summary["final_eval"] = eval_json(trainer.evals().back());
     const EvalRecord* best = &trainer.evals().front();

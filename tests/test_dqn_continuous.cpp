@@ -1,0 +1,354 @@
+// dqn_continuous (seed 002's DQN with the action as a network input): golden-section search
+// against known maximisers, the targets of Algorithm 2 line 14 and the Keras-style validation
+// split against independent computations, the per-episode epsilon schedule, determinism,
+// bit-exact checkpoint resume, and learning on the MEUR roll axis with a test-local loop.
+// GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config_error.hpp"
+#include "core/env/env.hpp"
+#include "learners/dqn_continuous.hpp"
+#include "learners/registry.hpp"
+#include "scenarios/build_env.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace {
+
+using rlx::Rng;
+
+const std::string kLateral = std::string(RLX_SOURCE_DIR) + "/scenarios/meur/lateral_dqn.yaml";
+
+std::unique_ptr<rlx::Learner> make_learner(const rlx::Scenario& sc, const rlx::Env& env, Rng& rng) {
+  rlx::LearnerContext ctx;
+  ctx.obs_dim = env.obs_dim();
+  ctx.act_dim = env.act_dim();
+  ctx.n_envs = 1;
+  ctx.dt = static_cast<float>(env.dt());
+  rlx::validate_learner_config(sc.learner);
+  return rlx::find_learner(sc.learner.type).make(sc.learner, ctx, rng);
+}
+
+// A test-local episode loop (the trainer's order: act, step, observe, update, reset).
+struct Loop {
+  std::unique_ptr<rlx::Env> env;
+  Rng env_rng;
+  Eigen::MatrixXf obs, next_obs, actions;
+  Eigen::VectorXf rewards = Eigen::VectorXf::Zero(1);
+  std::vector<std::uint8_t> term{0}, trunc{0};
+  std::vector<double> o;
+  long steps = 0, episodes = 0;
+
+  Loop(const rlx::Scenario& sc, std::uint64_t seed) : env(rlx::make_env(sc)), env_rng(seed) {
+    o.resize(static_cast<std::size_t>(env->obs_dim()));
+    obs.resize(env->obs_dim(), 1);
+    next_obs.resize(env->obs_dim(), 1);
+    actions.resize(1, 1);
+    reset();
+  }
+  void reset() {
+    env->reset(env_rng, o.data());
+    for (std::size_t i = 0; i < o.size(); ++i)
+      obs(static_cast<Eigen::Index>(i), 0) = static_cast<float>(o[i]);
+  }
+  void step(rlx::Learner& l, Rng& rng) {
+    l.act(obs, rng, actions);
+    const double a = actions(0, 0);
+    const rlx::StepResult r = env->step(&a, env_rng, o.data());
+    for (std::size_t i = 0; i < o.size(); ++i)
+      next_obs(static_cast<Eigen::Index>(i), 0) = static_cast<float>(o[i]);
+    rewards(0) = static_cast<float>(r.reward);
+    term[0] = r.terminated;
+    trunc[0] = r.truncated && !r.terminated;
+    rlx::TransitionBatch b{&obs, &actions, &rewards, &next_obs, &term, &trunc};
+    l.observe(b);
+    rlx::LearnerMetrics m;
+    l.update(rng, m);
+    ++steps;
+    if (r.done()) {
+      ++episodes;
+      reset();
+    } else {
+      obs = next_obs;
+    }
+  }
+  void run_episodes(rlx::Learner& l, Rng& rng, long n) {
+    const long target = episodes + n;
+    while (episodes < target) step(l, rng);
+  }
+};
+
+// The thesis's test (002 section 4.2): greedy from (0.2, 0, 0, 0) for 20 s; returns the
+// largest |roll| over the last half (steps 101..200), or +inf when the episode ended early.
+double late_max_roll(rlx::Learner& l, const std::string& path, std::vector<std::string> sets = {}) {
+  sets.push_back("env.init.theta_r=0.2");
+  const rlx::Scenario sc = rlx::load_scenario(path, sets);
+  auto env = rlx::make_env(sc);
+  Rng rng(0);
+  std::vector<double> o(static_cast<std::size_t>(env->obs_dim()));
+  env->reset(rng, o.data());
+  REQUIRE(o[0] == Approx(0.2));
+  Eigen::MatrixXf obs(env->obs_dim(), 1), act(1, 1);
+  double late = 0;
+  for (int k = 1; k <= 200; ++k) {
+    for (std::size_t i = 0; i < o.size(); ++i)
+      obs(static_cast<Eigen::Index>(i), 0) = static_cast<float>(o[i]);
+    l.act_greedy(obs, act);
+    const double a = act(0, 0);
+    const rlx::StepResult r = env->step(&a, rng, o.data());
+    if (k > 100) late = std::max(late, std::abs(o[0]));
+    if (r.terminated) return INFINITY;
+  }
+  return late;
+}
+
+}  // namespace
+
+TEST_CASE("Golden-section search finds each column's maximiser within tol / 2",
+          "[unit][dqn_continuous]") {
+  // f_k(x) = -(x - c_k)^2 (|x - c_k| for one column, not differentiable at its peak): unimodal
+  // on [-1, 1], maximiser clamp(c_k, -1, 1).
+  const Eigen::VectorXf c =
+      (Eigen::VectorXf(6) << -0.83f, -0.1f, 0.0f, 0.377f, 0.99f, 1.7f).finished();
+  for (const float tol : {0.05f, 0.00625f, 1e-3f}) {
+    int calls = 0;
+    auto f = [&](const Eigen::VectorXf& x, Eigen::VectorXf& y) {
+      ++calls;
+      y.resize(x.size());
+      for (Eigen::Index k = 0; k < x.size(); ++k)
+        y(k) = k == 3 ? -std::abs(x(k) - c(k)) : -(x(k) - c(k)) * (x(k) - c(k));
+    };
+    rlx::GoldenScratch s;
+    Eigen::VectorXf best;
+    rlx::golden_section_max(-1.0f, 1.0f, tol, c.size(), f, s, best);
+    for (Eigen::Index k = 0; k < c.size(); ++k) {
+      const float opt = std::clamp(c(k), -1.0f, 1.0f);
+      INFO("tol " << tol << " column " << k << ": best " << best(k) << ", optimum " << opt);
+      CHECK(std::abs(best(k) - opt) <= tol / 2 + 1e-5f);
+    }
+    // Two interior points, then one per shrink by 1/phi: width 2 (1/phi)^(calls - 1) <= tol
+    // for the first time.
+    const double inv_phi = (std::sqrt(5.0) - 1.0) / 2.0;
+    const int expected = 1 + static_cast<int>(std::ceil(std::log(tol / 2.0) / std::log(inv_phi)));
+    CHECK(calls == expected);
+  }
+}
+
+TEST_CASE("dqn_continuous targets follow Algorithm 2 line 14 and eq. 3.1",
+          "[unit][dqn_continuous]") {
+  // A network that is linear in a (hidden activation linear) has its maximum over [-1, 1] at
+  // an end, so max_a' Q'(s', a') can be computed without the golden search.
+  for (const double alpha : {1.0, 0.3}) {
+    rlx::DqnContinuousConfig cfg;
+    cfg.obs_dim = 2;
+    cfg.hidden = {5};
+    cfg.activation = rlx::nn::Activation::kLinear;
+    cfg.learning_rate = 0.0;  // the fit leaves Q unchanged: losses are then checkable
+    cfg.alpha = alpha;
+    cfg.gamma = 0.9;
+    cfg.epochs = 1;
+    cfg.batch_size = 4;
+    cfg.validation_split = 0.3;
+    cfg.learning_starts = 10;
+    cfg.loss = rlx::nn::Loss::kMae;
+    cfg.golden_tol = 1e-4f;
+    Rng rng(7);
+    rlx::DqnContinuous l(cfg, rng);
+    const rlx::nn::Mlp<float> q0 = l.q_network();
+    Eigen::MatrixXf s(2, 10), s2(2, 10), a(1, 10);
+    Eigen::VectorXf r(10);
+    std::vector<std::uint8_t> terminal(10);
+    Rng data(3);
+    for (int i = 0; i < 10; ++i) {
+      s.col(i) << static_cast<float>(data.normal()), static_cast<float>(data.normal());
+      s2.col(i) << static_cast<float>(data.normal()), static_cast<float>(data.normal());
+      a(0, i) = static_cast<float>(data.uniform(-1, 1));
+      r(i) = static_cast<float>(data.normal());
+      terminal[static_cast<std::size_t>(i)] = i % 3 == 0;
+    }
+    rlx::LearnerMetrics m;
+    for (int i = 0; i < 10; ++i) {
+      Eigen::MatrixXf so = s.col(i), sn = s2.col(i), ac = a.col(i);
+      Eigen::VectorXf rw = r.segment(i, 1);
+      std::vector<std::uint8_t> te{terminal[static_cast<std::size_t>(i)]}, tr{1};
+      rlx::TransitionBatch b{&so, &ac, &rw, &sn, &te, &tr};
+      l.observe(b);
+      CHECK(l.update(rng, m) == (i == 9));  // learning_starts = 10 experiences
+    }
+    // Independent targets and losses: y = Q'(s,a) + alpha (r + gamma max(Q'(s',-1), Q'(s',1))
+    // [not terminal] - Q'(s,a)); train on the first 7, validate on the last 3 (Keras).
+    rlx::nn::Mlp<float>::Workspace ws;
+    auto q = [&](const Eigen::VectorXf& obs, float act) {
+      Eigen::VectorXf x(3);
+      x << obs, act;
+      return static_cast<double>(q0.forward(x, ws)(0, 0));
+    };
+    double sum_y = 0, train = 0, val = 0;
+    for (int i = 0; i < 10; ++i) {
+      const double next = std::max(q(s2.col(i), -1.0f), q(s2.col(i), 1.0f));
+      const double td = r(i) + (terminal[static_cast<std::size_t>(i)] ? 0.0 : 0.9 * next);
+      const double qsa = q(s.col(i), a(0, i));
+      const double y = qsa + alpha * (td - qsa);
+      sum_y += y;
+      (i < 7 ? train : val) += std::abs(qsa - y);
+    }
+    auto metric = [&](const std::string& name) {
+      for (const auto& [n, v] : m.values)
+        if (n == name) return v;
+      FAIL("no metric " << name);
+      return 0.0;
+    };
+    INFO("alpha " << alpha);
+    CHECK(metric("mean_target") == Approx(sum_y / 10).epsilon(1e-4));
+    CHECK(metric("loss") == Approx(train / 7).epsilon(1e-4));
+    CHECK(metric("val_loss") == Approx(val / 3).epsilon(1e-4));
+    CHECK(metric("train_steps") == 1);
+    CHECK(l.q_network().params() == q0.params());  // learning_rate 0
+  }
+}
+
+TEST_CASE("dqn_continuous epsilon decays exponentially per finished episode",
+          "[unit][dqn_continuous]") {
+  rlx::Scenario sc = rlx::load_scenario(kLateral, {"learner.epochs=1", "learner.hidden=[8]"});
+  auto env = rlx::make_env(sc);
+  Rng rng(1);
+  auto learner = make_learner(sc, *env, rng);
+  auto& l = dynamic_cast<rlx::DqnContinuous&>(*learner);
+  CHECK(l.epsilon() == 1.0);
+  Loop loop(sc, 5);
+  for (int k = 1; k <= 5; ++k) {
+    loop.run_episodes(l, rng, 1);
+    CHECK(l.epsilon() == Approx(std::pow(0.98, k)));  // lateral_dqn.yaml: Table 4.12's 0.98
+  }
+  loop.run_episodes(l, rng, 300);
+  CHECK(l.epsilon() == 0.01);  // the floor: 0.98^305 < 0.01
+}
+
+TEST_CASE("dqn_continuous refuses multi-dimensional and discrete actions",
+          "[unit][dqn_continuous]") {
+  rlx::LearnerConfig cfg{"dqn_continuous", {}};
+  rlx::LearnerContext ctx;
+  ctx.obs_dim = 3;
+  ctx.act_dim = 2;
+  Rng rng(0);
+  CHECK_THROWS_AS(rlx::find_learner("dqn_continuous").make(cfg, ctx, rng), rlx::ConfigError);
+  ctx.act_dim = 1;
+  ctx.n_actions = 3;
+  CHECK_THROWS_AS(rlx::find_learner("dqn_continuous").make(cfg, ctx, rng), rlx::ConfigError);
+  CHECK(rlx::find_learner("dqn_continuous").continuous_actions);
+}
+
+TEST_CASE("dqn_continuous is deterministic and resumes from a checkpoint bit for bit",
+          "[unit][dqn_continuous]") {
+  const rlx::Scenario sc = rlx::load_scenario(
+      kLateral, {"learner.epochs=3", "learner.hidden=[16, 16]", "learner.memory_window=300",
+                 "learner.learning_starts=20", "learner.target_update_interval=2"});
+  auto env = rlx::make_env(sc);
+  auto run = [&](std::uint64_t seed, int episodes, rlx::TensorStore* save_at) {
+    Rng rng(seed);
+    auto l = make_learner(sc, *env, rng);
+    Loop loop(sc, seed + 100);
+    loop.run_episodes(*l, rng, episodes);
+    if (save_at) l->save(*save_at);
+    return std::make_pair(std::move(l), loop.steps);
+  };
+  // Determinism.
+  auto [a, steps_a] = run(11, 30, nullptr);
+  auto [b, steps_b] = run(11, 30, nullptr);
+  const auto& qa = dynamic_cast<rlx::DqnContinuous&>(*a);
+  const auto& qb = dynamic_cast<rlx::DqnContinuous&>(*b);
+  CHECK(steps_a == steps_b);
+  CHECK(qa.train_steps() > 5);
+  CHECK(qa.q_network().params() == qb.q_network().params());
+  CHECK(qa.target_network().params() == qb.target_network().params());
+
+  // Resume: train 20 episodes, save learner + loop RNG states, continue both.
+  Rng rng(21);
+  auto l1 = make_learner(sc, *env, rng);
+  Loop loop1(sc, 121);
+  loop1.run_episodes(*l1, rng, 20);
+  // Stop mid-episode too: a few more steps.
+  for (int k = 0; k < 3; ++k) loop1.step(*l1, rng);
+  rlx::TensorStore store;
+  l1->save(store);
+  Rng rng_fresh(999);
+  auto l2 = make_learner(sc, *env, rng_fresh);  // different initial weights
+  l2->load(store);
+  Rng rng2 = rng;
+  Loop loop2(sc, 0);
+  loop2.env->load_state(loop1.env->save_state());
+  loop2.env_rng = loop1.env_rng;
+  loop2.obs = loop1.obs;
+  loop2.episodes = loop1.episodes;
+  loop1.run_episodes(*l1, rng, 10);
+  loop2.run_episodes(*l2, rng2, 10);
+  const auto& q1 = dynamic_cast<rlx::DqnContinuous&>(*l1);
+  const auto& q2 = dynamic_cast<rlx::DqnContinuous&>(*l2);
+  CHECK(q1.train_steps() == q2.train_steps());
+  CHECK(q1.q_network().params() == q2.q_network().params());
+  CHECK(q1.target_network().params() == q2.target_network().params());
+  rlx::TensorStore s1, s2;
+  l1->save(s1);
+  l2->save(s2);
+  for (const auto& [name, t] : s1.tensors()) {
+    INFO(name);
+    CHECK(t.bytes == s2.at(name).bytes);
+  }
+
+  // A missing or mis-sized tensor is named.
+  rlx::TensorStore broken = store;
+  broken.tensors().erase("replay.reward");
+  CHECK_THROWS_WITH(l2->load(broken), Catch::Contains("replay.reward"));
+  const rlx::Scenario other = rlx::load_scenario(kLateral, {"learner.hidden=[8]"});
+  Rng r3(0);
+  auto l3 = make_learner(other, *env, r3);
+  CHECK_THROWS_AS(l3->load(store), std::runtime_error);
+}
+
+TEST_CASE("dqn_continuous learns to hold the MEUR roll axis upright (short)",
+          "[learning][dqn_continuous]") {
+  // 100 episodes with 50 epochs per fit and 64-64 networks (a few seconds): the greedy
+  // policy from the thesis's start (roll 0.2 rad) must hold it within 0.05 rad.
+  const rlx::Scenario sc =
+      rlx::load_scenario(kLateral, {"learner.epochs=50", "learner.hidden=[64, 64]"});
+  auto env = rlx::make_env(sc);
+  Rng rng(0);
+  auto l = make_learner(sc, *env, rng);
+  Loop loop(sc, 100);
+  loop.run_episodes(*l, rng, 100);
+  const double late = late_max_roll(*l, kLateral);
+  std::printf("dqn_continuous short run: %ld steps in 100 episodes, late max |roll| %.4f rad\n",
+              loop.steps, late);
+  CHECK(late < 0.05);
+}
+
+TEST_CASE("dqn_continuous acceptance: MEUR roll from 0.2 rad within 100 training episodes",
+          "[slow][dqn_continuous]") {
+  // Issue 4: Table 4.12's settings (scenarios/meur/lateral_dqn.yaml), 100 training episodes
+  // (= 100 training steps, one per episode), then |roll| < 0.05 rad over the last half of a
+  // 20 s greedy run from (0.2, 0, 0, 0), for seeds 0, 1, 2.
+  const rlx::Scenario sc = rlx::load_scenario(kLateral);
+  auto env = rlx::make_env(sc);
+  for (const std::uint64_t seed : {0u, 1u, 2u}) {
+    Rng rng(seed);
+    auto l = make_learner(sc, *env, rng);
+    Loop loop(sc, 100 + seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    loop.run_episodes(*l, rng, 100);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double late = late_max_roll(*l, kLateral);
+    std::printf(
+        "dqn_continuous seed %lu: 100 episodes = %ld env steps, %.1f s (%.0f steps/s, %.3f s "
+        "per training step), late max |roll| %.4f rad\n",
+        static_cast<unsigned long>(seed), loop.steps, wall, loop.steps / wall, wall / 100, late);
+    CHECK(late < 0.05);
+  }
+}
