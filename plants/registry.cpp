@@ -4,6 +4,7 @@
 
 #include "core/expr/expression.hpp"
 #include "plants/cartpole.hpp"
+#include "plants/cartpole_gym.hpp"
 #include "plants/continuum3.hpp"
 #include "plants/meur_lateral.hpp"
 #include "plants/meur_longitudinal.hpp"
@@ -16,6 +17,7 @@ namespace rlx {
 const std::vector<PlantEntry>& plant_registry() {
   static const std::vector<PlantEntry> entries = {
       {&CartPole::static_info, &CartPole::make},
+      {&CartPoleGym::static_info, &CartPoleGym::make},
       {&Continuum3::static_info, &Continuum3::make},
       {&MeurLateral::static_info, &MeurLateral::make},
       {&MeurLongitudinal::static_info, &MeurLongitudinal::make},
