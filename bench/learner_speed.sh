@@ -29,3 +29,10 @@ run ddpg_20k pendulum/gym.yaml --set learner.type=ddpg --set "learner.hidden=[64
 run ppo_200k_4envs pendulum/gym_ppo.yaml --set train.steps=200000
 run a2c_100k pendulum/gym.yaml --set learner.type=a2c --set train.steps=100000
 run sac_cartpole_10k cartpole/balance.yaml --set learner.type=sac --set train.steps=10000
+run dqn_zoo_50k cartpole/gym_dqn.yaml
+run q_learning_50k cartpole/gym_q_learning.yaml
+run sarsa_50k cartpole/gym_q_learning.yaml --set learner.type=sarsa
+run td_rbf_300ep pendulum/swingup_td_rbf.yaml
+run lspi_20k pendulum/balance_lspi.yaml
+run dqn_continuous_20k meur/lateral_dqn.yaml
+run reinforce_1M pendulum/gym_reinforce.yaml
