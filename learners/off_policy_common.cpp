@@ -169,6 +169,18 @@ void concat_rows(const Eigen::MatrixXf& top, const Eigen::MatrixXf& bottom, Eige
   out.bottomRows(bottom.rows()) = bottom;
 }
 
+void store_transitions(const TransitionBatch& b, ReplayBuffer& buffer, ActionNoise& noise,
+                       Schedule& sched) {
+  const auto n = b.obs->cols();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    buffer.add(b.obs->col(j).data(), b.actions->col(j).data(), (*b.rewards)(j),
+               b.next_obs->col(j).data(), (*b.terminated)[k] != 0);
+    if ((*b.terminated)[k] || (*b.truncated)[k]) noise.reset(static_cast<int>(j));
+  }
+  sched.on_observe(static_cast<int>(n));
+}
+
 void save_adam(TensorStore& store, const std::string& name, const nn::Adam<float>& opt) {
   const auto& s = opt.state();
   store.put_f32(name + ".m", s.m.data(), {s.m.size()});

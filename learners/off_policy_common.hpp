@@ -9,10 +9,11 @@
 #include <vector>
 
 #include "core/io/tensor_store.hpp"
-#include "core/nn/mlp_store.hpp"
 #include "core/learn/learner.hpp"
+#include "core/learn/replay_buffer.hpp"
 #include "core/nn/init.hpp"
 #include "core/nn/mlp.hpp"
+#include "core/nn/mlp_store.hpp"
 #include "core/nn/optim.hpp"
 #include "core/random/rng.hpp"
 #include "learners/registry.hpp"
@@ -74,6 +75,13 @@ struct Schedule {
 
 // ---- Hyperparameters ------------------------------------------------------------------------
 // Defaults that differ between the three learners (SB3's per-algorithm defaults).
+// Stores every env's transition of a lockstep batch in the replay buffer, resets the
+// exploration noise of the envs whose episode ended and advances the update schedule. Only
+// a true terminal state stops the bootstrap; truncation keeps it (SB3
+// handle_timeout_termination), next_obs being the final observation.
+void store_transitions(const TransitionBatch& b, ReplayBuffer& buffer, ActionNoise& noise,
+                       Schedule& sched);
+
 struct ParamDefaults {
   std::string learning_rate;
   std::string hidden;

@@ -131,15 +131,7 @@ class SacLearner final : public Learner {
   }
 
   void observe(const TransitionBatch& b) override {
-    const auto n = b.obs->cols();
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      // Truncation bootstraps (SB3 handle_timeout_termination); only terminal states do not.
-      buffer_.add(b.obs->col(j).data(), b.actions->col(j).data(), (*b.rewards)(j),
-                  b.next_obs->col(j).data(), (*b.terminated)[k] != 0);
-      if ((*b.terminated)[k] || (*b.truncated)[k]) noise_.reset(static_cast<int>(j));
-    }
-    sched_.on_observe(static_cast<int>(n));
+    offp::store_transitions(b, buffer_, noise_, sched_);
   }
 
   bool update(Rng& rng, LearnerMetrics& metrics) override {
