@@ -197,15 +197,6 @@ class Dqn final : public Learner {
   Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1> action_;
 };
 
-template <class Fn>
-auto keyed(const std::string& key, Fn fn) {
-  try {
-    return fn();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError("learner." + key, e.what());
-  }
-}
-
 std::unique_ptr<Learner> make_dqn(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
   const LearnerSpec spec = dqn_spec();
   HyperParams hp(cfg, spec);

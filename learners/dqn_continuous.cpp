@@ -234,15 +234,6 @@ void DqnContinuous::load(const TensorStore& in) {
 
 namespace {
 
-template <class Fn>
-auto keyed(const std::string& key, Fn fn) {
-  try {
-    return fn();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError("learner." + key, e.what());
-  }
-}
-
 std::unique_ptr<Learner> make_dqn_continuous(const LearnerConfig& cfg, const LearnerContext& ctx,
                                              Rng& rng) {
   const LearnerSpec spec = dqn_continuous_spec();

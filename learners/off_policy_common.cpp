@@ -105,17 +105,6 @@ std::vector<HyperParam> common_params(const ParamDefaults& d) {
   };
 }
 
-namespace {
-template <class Fn>
-auto keyed(const std::string& key, Fn fn) {
-  try {
-    return fn();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError("learner." + key, e.what());
-  }
-}
-}  // namespace
-
 CommonConfig read_common(const HyperParams& hp, const LearnerContext& ctx) {
   CommonConfig c;
   c.learning_rate = hp.number("learning_rate");

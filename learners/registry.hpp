@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/config_error.hpp"
 #include "core/learn/learner.hpp"
 
 namespace rlx {
@@ -60,6 +61,18 @@ class HyperParams {
   const LearnerConfig& cfg_;
   const LearnerSpec& spec_;
 };
+
+// Runs `fn` (e.g. an initialiser or activation lookup by name) and turns the
+// std::invalid_argument it throws into ConfigError("learner.<key>", ...), so the CLI can
+// point at the line of that hyperparameter.
+template <class Fn>
+auto keyed(const std::string& key, Fn fn) {
+  try {
+    return fn();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("learner." + key, e.what());
+  }
+}
 
 // Checks every written value against the spec (unknown names with a suggestion, types,
 // ranges); throws ConfigError("learner.<name>", ...).

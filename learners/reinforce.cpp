@@ -242,15 +242,6 @@ void Reinforce::load(const TensorStore& in) {
 
 namespace {
 
-template <class Fn>
-auto keyed(const std::string& key, Fn fn) {
-  try {
-    return fn();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError("learner." + key, e.what());
-  }
-}
-
 std::unique_ptr<Learner> make_reinforce(const LearnerConfig& cfg, const LearnerContext& ctx,
                                         Rng& rng) {
   const LearnerSpec spec = reinforce_spec();
