@@ -133,8 +133,10 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
     }
     for (std::size_t i = 0; i < info.states.size(); ++i)
       sensor_state_slot_.push_back(sensor_vars_.address(static_cast<int>(i)));
-    for (const auto& [name, formula] : cfg_.define)
+    for (const auto& [name, formula] : cfg_.define) {
       sensor_defines_.push_back(compile(formula, sensor_vars_, "env.define." + name));
+      sensor_define_slot_.push_back(sensor_vars_.address(sensor_vars_.find(name)));
+    }
     obs_table = &sensor_vars_;
   }
   for (std::size_t i = 0; i < observe.size(); ++i)
@@ -175,10 +177,8 @@ void Env::observe(Rng& rng, double* obs, bool first) {
     *sensor_copy_to_[i] = *sensor_copy_from_[i];
   for (std::size_t i = 0; i < x_.size(); ++i) *sensor_state_slot_[i] = x_measured_[i];
   // Defined variables seen by observations are recomputed from the measurements.
-  const int first_define = static_cast<int>(x_.size() + u_.size() + goal_slot_.size() +
-                                            plant_->info().params.size());
   for (std::size_t i = 0; i < sensor_defines_.size(); ++i)
-    sensor_vars_[first_define + static_cast<int>(i)] = sensor_defines_[i].eval();
+    *sensor_define_slot_[i] = sensor_defines_[i].eval();
   observation_.eval(obs);
 }
 

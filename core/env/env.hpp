@@ -109,7 +109,7 @@ class Env {
   bool has_sensors_ = false;
   VarTable sensor_vars_;
   std::vector<double*> sensor_copy_from_, sensor_copy_to_;  // all non-state slots
-  std::vector<double*> sensor_state_slot_;
+  std::vector<double*> sensor_state_slot_, sensor_define_slot_;
   std::vector<Expression> sensor_defines_;
   struct SensorRuntime {
     int kind = 0;  // 0 gaussian, 1 encoder
