@@ -68,28 +68,32 @@ void bare_integrator(benchmark::State& state, std::string rel, std::vector<std::
 // loop of every shipped scenario with its own integrator; cart-pole also under rk4 and dp45.
 int main(int argc, char** argv) {
   const std::vector<std::pair<std::string, std::string>> plants = {
-      {"cartpole", "cartpole/balance.yaml"},   {"pendulum", "pendulum/swingup.yaml"},
-      {"meur_lateral", "meur/lateral.yaml"},   {"meur_longitudinal", "meur/longitudinal.yaml"},
+      {"cartpole", "cartpole/balance.yaml"},
+      {"pendulum", "pendulum/swingup.yaml"},
+      {"meur_lateral", "meur/lateral.yaml"},
+      {"meur_longitudinal", "meur/longitudinal.yaml"},
       {"continuum3", "continuum/reach_r3.yaml"}};
   for (const auto& [plant, file] : plants)
     for (const std::string method : {"euler", "rk4", "dp45", "cvode", "cvode_adams"}) {
       std::vector<std::string> sets = {"plant.integrator.method=" + method};
-      if (method == "euler" || method == "rk4") sets.push_back("plant.integrator.substeps=1");
-      else sets.push_back("plant.integrator.rtol=1e-6");
+      if (method == "euler" || method == "rk4")
+        sets.push_back("plant.integrator.substeps=1");
+      else
+        sets.push_back("plant.integrator.rtol=1e-6");
       benchmark::RegisterBenchmark(("bare_step/" + plant + "/" + method).c_str(), bare_integrator,
                                    file, sets);
     }
   benchmark::RegisterBenchmark("bare_step/pendulum_gym/discrete", bare_integrator,
                                "pendulum/gym.yaml", std::vector<std::string>{});
-  benchmark::RegisterBenchmark("env_loop/cartpole_balance/rk4", env_loop, "cartpole/balance.yaml",
-                               std::vector<std::string>{"plant.integrator.method=rk4",
-                                                        "plant.integrator.substeps=1"});
-  benchmark::RegisterBenchmark("env_loop/cartpole_balance/dp45", env_loop, "cartpole/balance.yaml",
-                               std::vector<std::string>{"plant.integrator.method=dp45",
-                                                        "plant.integrator.rtol=1e-6"});
-  benchmark::RegisterBenchmark("env_loop/cartpole_balance/cvode", env_loop, "cartpole/balance.yaml",
-                               std::vector<std::string>{"plant.integrator.method=cvode",
-                                                        "plant.integrator.rtol=1e-6"});
+  benchmark::RegisterBenchmark(
+      "env_loop/cartpole_balance/rk4", env_loop, "cartpole/balance.yaml",
+      std::vector<std::string>{"plant.integrator.method=rk4", "plant.integrator.substeps=1"});
+  benchmark::RegisterBenchmark(
+      "env_loop/cartpole_balance/dp45", env_loop, "cartpole/balance.yaml",
+      std::vector<std::string>{"plant.integrator.method=dp45", "plant.integrator.rtol=1e-6"});
+  benchmark::RegisterBenchmark(
+      "env_loop/cartpole_balance/cvode", env_loop, "cartpole/balance.yaml",
+      std::vector<std::string>{"plant.integrator.method=cvode", "plant.integrator.rtol=1e-6"});
   for (const std::string file :
        {"cartpole/swingup.yaml", "pendulum/gym.yaml", "pendulum/swingup.yaml", "meur/lateral.yaml",
         "meur/longitudinal.yaml", "continuum/reach_r3.yaml", "continuum/reach_r4.yaml"})

@@ -30,8 +30,9 @@ int run_eval(const std::string& checkpoint, const std::vector<std::string>& over
     std::cerr << e.what() << "\n";
     return 2;
   }
-  std::cout << fmt::format("{} ({} after {} steps): {} episodes, return {:.6g} +- {:.3g}", r.scenario_name,
-                           r.learner, r.trained_steps, r.episodes, r.mean_return, r.std_return);
+  std::cout << fmt::format("{} ({} after {} steps): {} episodes, return {:.6g} +- {:.3g}",
+                           r.scenario_name, r.learner, r.trained_steps, r.episodes, r.mean_return,
+                           r.std_return);
   if (r.success_rate >= 0) std::cout << fmt::format(", success {:.0f}%", 100 * r.success_rate);
   if (r.has_error) std::cout << fmt::format(", mean final error {:.4g}", r.mean_final_error);
   std::cout << (out.empty() ? "" : ", episodes in " + out + "/eval.csv") << "\n";

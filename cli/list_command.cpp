@@ -33,15 +33,14 @@ void print_plant(const PlantInfo& p, bool full) {
   print_quantities("inputs", p.inputs);
   std::cout << "  params (plant.params.<name>):\n";
   for (const auto& q : p.params)
-    std::cout << fmt::format("    {:<10} = {:<10} [{}] {}{}\n", q.name,
-                             q.is_flag ? (q.value != 0 ? "true" : "false") : fmt::format("{}", q.value),
-                             q.unit.empty() ? "-" : q.unit, q.doc,
-                             q.is_flag ? "" : " range " + range(q.lo, q.hi));
-  std::cout << fmt::format("  default: integrator {}{}, dt {} s\n", p.default_integrator,
-                           p.default_substeps > 1
-                               ? fmt::format(" ({} substeps)", p.default_substeps)
-                               : std::string(),
-                           p.default_dt);
+    std::cout << fmt::format(
+        "    {:<10} = {:<10} [{}] {}{}\n", q.name,
+        q.is_flag ? (q.value != 0 ? "true" : "false") : fmt::format("{}", q.value),
+        q.unit.empty() ? "-" : q.unit, q.doc, q.is_flag ? "" : " range " + range(q.lo, q.hi));
+  std::cout << fmt::format(
+      "  default: integrator {}{}, dt {} s\n", p.default_integrator,
+      p.default_substeps > 1 ? fmt::format(" ({} substeps)", p.default_substeps) : std::string(),
+      p.default_dt);
   if (!p.assumptions.empty()) std::cout << "  assumptions: " << p.assumptions << "\n";
 }
 

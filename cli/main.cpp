@@ -1,16 +1,14 @@
 // rlx: train, compare and reproduce reinforcement-learning controllers from YAML scenarios.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "rlx " RLX_VERSION
-      ": reproducible reinforcement-learning control experiments from YAML scenarios.\n"
-      "Exit codes: 0 success, 1 a difference, failed check or failed trial, 2 bad input,\n"
-      "130 interrupted (rlx train: checkpointed, continue with --resume)."};
+  CLI::App app{"rlx " RLX_VERSION
+               ": reproducible reinforcement-learning control experiments from YAML scenarios.\n"
+               "Exit codes: 0 success, 1 a difference, failed check or failed trial, 2 bad input,\n"
+               "130 interrupted (rlx train: checkpointed, continue with --resume)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("rlx ") + RLX_VERSION);
 
@@ -18,8 +16,9 @@ int main(int argc, char** argv) {
   const char* set_help = "Override a scenario key, e.g. --set plant.dt=0.01 (repeatable)";
 
   auto* list = app.add_subcommand(
-      "list", "Show what the registries hold: plants, rewards, learners, integrators (with "
-              "units, defaults and the seed equation)");
+      "list",
+      "Show what the registries hold: plants, rewards, learners, integrators (with "
+      "units, defaults and the seed equation)");
   std::string list_what, list_name;
   list->add_option("what", list_what, "plants | rewards | learners | integrators")
       ->required()
@@ -33,7 +32,8 @@ int main(int argc, char** argv) {
   validate->add_option("--set", overrides, set_help);
 
   auto* sim = app.add_subcommand(
-      "simulate", "Roll a scenario's plant out under a scripted controller and write the trajectory");
+      "simulate",
+      "Roll a scenario's plant out under a scripted controller and write the trajectory");
   std::string sim_file, sim_policy = "zero", sim_out;
   long sim_steps = 0;
   unsigned long long sim_seed = 0;
@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
   bool train_resume = false;
   train->add_option("scenario", train_file, "Scenario YAML file")->required();
   train->add_option("--out", train_out, "Output directory")->capture_default_str();
-  train->add_option("--seed", train_seeds, "Train only these seeds (repeatable; default train.seeds)");
+  train->add_option("--seed", train_seeds,
+                    "Train only these seeds (repeatable; default train.seeds)");
   train->add_flag("--resume", train_resume,
                   "Continue the trials in --out from their checkpoints (same scenario required)");
   train->add_option("--set", overrides, set_help);
@@ -64,11 +65,16 @@ int main(int argc, char** argv) {
   std::string eval_ckpt, eval_out;
   int eval_episodes = 10;
   unsigned long long eval_seed = 0;
-  eval->add_option("checkpoint", eval_ckpt, "checkpoint.safetensors written by rlx train")->required();
-  eval->add_option("--episodes", eval_episodes, "Episodes to run")->capture_default_str()->check(CLI::PositiveNumber);
-  eval->add_option("--seed", eval_seed, "Seed of initial states, goals and sensor noise")->capture_default_str();
+  eval->add_option("checkpoint", eval_ckpt, "checkpoint.safetensors written by rlx train")
+      ->required();
+  eval->add_option("--episodes", eval_episodes, "Episodes to run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  eval->add_option("--seed", eval_seed, "Seed of initial states, goals and sensor noise")
+      ->capture_default_str();
   eval->add_option("--out", eval_out, "Directory for eval.csv (default: summary only)");
-  eval->add_option("--set", overrides, "Override a key of the stored scenario, e.g. --set env.sensors=[...]");
+  eval->add_option("--set", overrides,
+                   "Override a key of the stored scenario, e.g. --set env.sensors=[...]");
 
   try {
     app.parse(argc, argv);
@@ -81,7 +87,9 @@ int main(int argc, char** argv) {
   if (validate->parsed()) return rlx::cli::run_validate(validate_files, overrides);
   if (sim->parsed())
     return rlx::cli::run_simulate(sim_file, overrides, sim_policy, sim_steps, sim_seed, sim_out);
-  if (train->parsed()) return rlx::cli::run_train(train_file, overrides, train_out, train_seeds, train_resume);
-  if (eval->parsed()) return rlx::cli::run_eval(eval_ckpt, overrides, eval_episodes, eval_seed, eval_out);
+  if (train->parsed())
+    return rlx::cli::run_train(train_file, overrides, train_out, train_seeds, train_resume);
+  if (eval->parsed())
+    return rlx::cli::run_eval(eval_ckpt, overrides, eval_episodes, eval_seed, eval_out);
   return 2;
 }

@@ -38,13 +38,14 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
       const TrialOutcome t = train_trial(s, seed, opt);
       if (t.status == "interrupted") return 130;
       if (t.status != "ok") ++failed;
-      std::cout << fmt::format("seed {}: {}{}, {} steps, final eval {:.6g} +- {:.3g}{} -> {}\n",
-                               t.seed, t.status, t.skipped ? " (already finished)" : "", t.steps,
-                               t.final_eval.mean_return, t.final_eval.std_return,
-                               t.final_eval.success_rate >= 0
-                                   ? fmt::format(", success {:.0f}%", 100 * t.final_eval.success_rate)
-                                   : std::string(),
-                               t.dir);
+      std::cout << fmt::format(
+          "seed {}: {}{}, {} steps, final eval {:.6g} +- {:.3g}{} -> {}\n", t.seed, t.status,
+          t.skipped ? " (already finished)" : "", t.steps, t.final_eval.mean_return,
+          t.final_eval.std_return,
+          t.final_eval.success_rate >= 0
+              ? fmt::format(", success {:.0f}%", 100 * t.final_eval.success_rate)
+              : std::string(),
+          t.dir);
     }
     return failed ? 1 : 0;
   } catch (const ScenarioError& e) {

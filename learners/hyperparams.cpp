@@ -16,9 +16,7 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
-std::string range_text(const HyperParam& p) {
-  return fmt::format("[{}, {}]", p.lo, p.hi);
-}
+std::string range_text(const HyperParam& p) { return fmt::format("[{}, {}]", p.lo, p.hi); }
 
 }  // namespace
 
@@ -57,9 +55,8 @@ double HyperParams::number(const std::string& name) const {
     throw ConfigError("learner." + name, std::string(e.what()) + "; expected a number");
   }
   if (!(v >= p.lo && v <= p.hi))
-    throw ConfigError("learner." + name,
-                      fmt::format("{} is out of range; expected a value in {}", raw(name),
-                                  range_text(p)));
+    throw ConfigError("learner." + name, fmt::format("{} is out of range; expected a value in {}",
+                                                     raw(name), range_text(p)));
   return v;
 }
 
@@ -89,15 +86,15 @@ std::vector<int> HyperParams::int_list(const std::string& name) const {
   std::size_t start = 0;
   while (start <= v.size()) {
     const auto comma = v.find(',', start);
-    const std::string item = trim(v.substr(start, comma == std::string::npos ? std::string::npos
-                                                                              : comma - start));
+    const std::string item =
+        trim(v.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (!item.empty()) {
       double d;
       try {
         d = parse_constant(item);
       } catch (const std::invalid_argument&) {
-        throw ConfigError("learner." + name, "'" + item + "' in " + raw(name) +
-                                                 " is not a whole number");
+        throw ConfigError("learner." + name,
+                          "'" + item + "' in " + raw(name) + " is not a whole number");
       }
       if (d != std::floor(d) || d < p.lo || d > p.hi)
         throw ConfigError("learner." + name,
@@ -128,17 +125,25 @@ void validate_learner_config(const LearnerConfig& cfg) {
     if (!p) {
       const std::string near = nearest_name(k, names);
       throw ConfigError("learner." + k,
-                        fmt::format("'{}' is not a hyperparameter of {}{}; valid: {}", k,
-                                    cfg.type,
+                        fmt::format("'{}' is not a hyperparameter of {}{}; valid: {}", k, cfg.type,
                                     near.empty() ? "" : " (did you mean '" + near + "'?)",
                                     fmt::join(names, ", ")));
     }
     switch (p->kind) {
-      case HyperParam::Kind::number: hp.number(k); break;
-      case HyperParam::Kind::integer: hp.integer(k); break;
-      case HyperParam::Kind::boolean: hp.boolean(k); break;
-      case HyperParam::Kind::text: break;  // each learner checks its allowed words
-      case HyperParam::Kind::int_list: hp.int_list(k); break;
+      case HyperParam::Kind::number:
+        hp.number(k);
+        break;
+      case HyperParam::Kind::integer:
+        hp.integer(k);
+        break;
+      case HyperParam::Kind::boolean:
+        hp.boolean(k);
+        break;
+      case HyperParam::Kind::text:
+        break;  // each learner checks its allowed words
+      case HyperParam::Kind::int_list:
+        hp.int_list(k);
+        break;
     }
   }
 }

@@ -33,7 +33,7 @@ using LearnerFactory = std::unique_ptr<Learner> (*)(const LearnerConfig& cfg,
 struct LearnerSpec {
   std::string name;
   std::string summary;
-  std::string source;   // paper / reference implementation followed
+  std::string source;              // paper / reference implementation followed
   bool continuous_actions = true;  // false: needs a discrete action set
   bool on_policy = false;          // true: may use n_envs > 1
   std::vector<HyperParam> params;

@@ -13,8 +13,10 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   const TensorStore store = load_safetensors(checkpoint);
   const auto it = store.metadata().find("rlx.scenario");
   if (it == store.metadata().end())
-    throw CheckpointError("'" + checkpoint + "' has no rlx.scenario metadata: not an rlx checkpoint");
-  const Scenario s = load_scenario_text(it->second, checkpoint + " (stored scenario)", opt.overrides);
+    throw CheckpointError("'" + checkpoint +
+                          "' has no rlx.scenario metadata: not an rlx checkpoint");
+  const Scenario s =
+      load_scenario_text(it->second, checkpoint + " (stored scenario)", opt.overrides);
   auto env = make_env(s);
   Rng init_rng(0);
   auto learner = make_learner(s, *env, s.train.n_envs, init_rng);
@@ -42,7 +44,8 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
     env->reset(rng, obs.data());
     double ret = 0;
     for (;;) {
-      for (int i = 0; i < env->obs_dim(); ++i) o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < env->obs_dim(); ++i)
+        o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
       learner->act_greedy(o, a);
       StepResult r;
       if (discrete) {
@@ -67,7 +70,8 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   }
   out.episodes = opt.episodes;
   out.mean_return = sum / opt.episodes;
-  out.std_return = std::sqrt(std::max(0.0, sum_sq / opt.episodes - out.mean_return * out.mean_return));
+  out.std_return =
+      std::sqrt(std::max(0.0, sum_sq / opt.episodes - out.mean_return * out.mean_return));
   out.success_rate = env->has_success() ? static_cast<double>(successes) / opt.episodes : -1.0;
   out.mean_final_error = err_sum / opt.episodes;
   out.csv = csv.text();

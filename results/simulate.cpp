@@ -37,8 +37,7 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   auto write_row = [&](bool with_input) {
     csv.add(env->time());
     for (double v : env->state()) csv.add(v);
-    for (std::size_t i = 0; i < u.size(); ++i)
-      with_input ? csv.add(u[i]) : csv.add(std::string());
+    for (std::size_t i = 0; i < u.size(); ++i) with_input ? csv.add(u[i]) : csv.add(std::string());
     csv.add(last_reward);
     for (double v : obs) csv.add(v);
     csv.end_row();

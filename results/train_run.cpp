@@ -87,20 +87,21 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   store.metadata()["rlx.step"] = std::to_string(trainer.step());
   save_safetensors(dir + "/checkpoint.safetensors", store);
 
-  nlohmann::json summary = {{"scenario", s.name},
-                            {"learner", s.learner.type},
-                            {"seed", seed},
-                            {"status", status},
-                            {"steps", trainer.step()},
-                            {"budget", s.train.steps},
-                            {"episodes", trainer.episodes().size()},
-                            {"wall_s", trainer.wall_seconds()},
-                            {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())},
-                            {"time_split_s",
-                             {{"act", trainer.timings().act_s},
-                              {"env", trainer.timings().env_s},
-                              {"update", trainer.timings().update_s},
-                              {"eval", trainer.timings().eval_s}}}};
+  nlohmann::json summary = {
+      {"scenario", s.name},
+      {"learner", s.learner.type},
+      {"seed", seed},
+      {"status", status},
+      {"steps", trainer.step()},
+      {"budget", s.train.steps},
+      {"episodes", trainer.episodes().size()},
+      {"wall_s", trainer.wall_seconds()},
+      {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())},
+      {"time_split_s",
+       {{"act", trainer.timings().act_s},
+        {"env", trainer.timings().env_s},
+        {"update", trainer.timings().update_s},
+        {"eval", trainer.timings().eval_s}}}};
   // The learner's losses etc. from its last update (e.g. dqn_continuous's validation loss).
   nlohmann::json last_update = nlohmann::json::object();
   for (const auto& [k, v] : trainer.last_metrics().values) last_update[k] = v;
@@ -126,8 +127,8 @@ void progress(const TrainOptions& opt, std::uint64_t seed, const Trainer& t, lon
                        t.evals().back().std_return);
   const double eta = rate > 0 ? (budget - t.step()) / rate : 0.0;
   const std::string line =
-      fmt::format("seed {}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed,
-                  t.step(), budget, 100.0 * t.step() / budget, rate, eval, eta);
+      fmt::format("seed {}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed, t.step(),
+                  budget, 100.0 * t.step() / budget, rate, eval, eta);
   if (opt.tty)
     *opt.log << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
   else
@@ -138,7 +139,8 @@ void progress(const TrainOptions& opt, std::uint64_t seed, const Trainer& t, lon
 
 std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_envs, Rng& rng) {
   if (s.learner.type.empty())
-    throw ScenarioError(s.source_file + ": learner: missing; expected learner: {type: ...} "
+    throw ScenarioError(s.source_file +
+                        ": learner: missing; expected learner: {type: ...} "
                         "(rlx list learners)");
   LearnerContext ctx;
   ctx.obs_dim = env.obs_dim();
@@ -156,9 +158,10 @@ std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_e
                                             " needs a discrete action set: add env.actions, e.g. "
                                             "[[-10], [10]]");
     if (spec.continuous_actions && ctx.n_actions > 0)
-      throw ConfigError("env.actions", s.learner.type +
-                                           " acts in a continuous space: remove env.actions or "
-                                           "choose a discrete learner (dqn, q_learning, sarsa, lspi)");
+      throw ConfigError("env.actions",
+                        s.learner.type +
+                            " acts in a continuous space: remove env.actions or "
+                            "choose a discrete learner (dqn, q_learning, sarsa, lspi)");
     return spec.make(s.learner, ctx, rng);
   } catch (const ConfigError& e) {
     throw ScenarioError(s.where(e.key()) + ": " + e.key() + ": " + e.what());
@@ -220,7 +223,8 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
         write_outputs(s, out.dir, trainer, *learner, seed, "running", scenario_yaml);
       // A terminal gets a live line; a log file a line per 10 % of the budget.
       const long decile = trainer.step() * 10 / s.train.steps;
-      if (opt.tty || decile > last_logged_decile) progress(opt, seed, trainer, s.train.steps, false);
+      if (opt.tty || decile > last_logged_decile)
+        progress(opt, seed, trainer, s.train.steps, false);
       last_logged_decile = decile;
       if (opt.stop_requested && *opt.stop_requested && !trainer.finished()) {
         out.status = "interrupted";

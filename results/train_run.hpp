@@ -18,9 +18,9 @@ namespace rlx {
 
 struct TrainOptions {
   std::string out_dir = "runs";
-  bool resume = false;           // continue from DIR/seed<k>/checkpoint.safetensors
-  std::ostream* log = nullptr;   // progress and log lines (stderr), or none
-  bool tty = false;              // overwrite one progress line instead of printing lines
+  bool resume = false;          // continue from DIR/seed<k>/checkpoint.safetensors
+  std::ostream* log = nullptr;  // progress and log lines (stderr), or none
+  bool tty = false;             // overwrite one progress line instead of printing lines
   // Polled between chunks of training (set by the CLI's SIGINT handler): when it turns
   // true the trial writes a checkpoint and its files and stops with status "interrupted".
   const volatile int* stop_requested = nullptr;

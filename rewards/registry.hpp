@@ -24,8 +24,8 @@ struct RewardParam {
 struct RewardConfig {
   std::string term;  // registry name: "exponential", "product", "expr", ...
   std::vector<std::pair<std::string, std::string>> values;  // param name -> text as written
-  std::vector<RewardConfig> terms;  // children of sum / product
-  std::vector<double> weights;      // sum / product weights (empty = all 1)
+  std::vector<RewardConfig> terms;                          // children of sum / product
+  std::vector<double> weights;                              // sum / product weights (empty = all 1)
 };
 
 struct RewardSpec;

@@ -43,8 +43,8 @@ std::unique_ptr<Env> make_env(const Scenario& s) {
     } catch (const std::invalid_argument& e) {
       throw ConfigError("plant.integrator.method", e.what());
     }
-    auto env = std::make_unique<Env>(std::move(plant), std::move(integrator),
-                                     resolved_dt(s.plant), s.env);
+    auto env =
+        std::make_unique<Env>(std::move(plant), std::move(integrator), resolved_dt(s.plant), s.env);
     if (!s.reward.term.empty()) env->set_reward(build_reward(s.reward, env->vars(), "reward"));
     return env;
   } catch (const ConfigError& e) {

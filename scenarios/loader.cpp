@@ -240,9 +240,10 @@ SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path
 void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig& env) {
   TakenNames taken(info);
   const auto states = names_of(info.states);
-  for (const auto& e : r.entries(section.value, section.path,
-                                 {"max_steps", "init", "goals", "define", "observe", "terminate_if",
-                                  "success_if", "error", "normalize_actions", "actions", "sensors"})) {
+  for (const auto& e :
+       r.entries(section.value, section.path,
+                 {"max_steps", "init", "goals", "define", "observe", "terminate_if", "success_if",
+                  "error", "normalize_actions", "actions", "sensors"})) {
     if (e.key == "max_steps") {
       env.max_steps = r.integer(e.value, e.path, 1);
     } else if (e.key == "init") {
@@ -283,7 +284,8 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
       env.success_if =
           e.value.IsNull() || r.text(e.value, e.path).empty() ? "" : r.formula(e.value, e.path);
     } else if (e.key == "error") {
-      env.error = e.value.IsNull() || r.text(e.value, e.path).empty() ? "" : r.formula(e.value, e.path);
+      env.error =
+          e.value.IsNull() || r.text(e.value, e.path).empty() ? "" : r.formula(e.value, e.path);
     } else if (e.key == "normalize_actions") {
       env.normalize_actions = r.boolean(e.value, e.path);
     } else if (e.key == "actions") {
@@ -292,10 +294,12 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
       const auto items = r.elements(e.value, e.path);
       for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string path = index_path(e.path, i);
-        std::vector<double> a = items[i].IsSequence() ? r.numbers(items[i], path)
-                                                      : std::vector<double>{r.number(items[i], path)};
+        std::vector<double> a = items[i].IsSequence()
+                                    ? r.numbers(items[i], path)
+                                    : std::vector<double>{r.number(items[i], path)};
         if (a.size() != info.inputs.size())
-          r.fail(items[i], path, fmt::format("{} values for {} inputs", a.size(), info.inputs.size()),
+          r.fail(items[i], path,
+                 fmt::format("{} values for {} inputs", a.size(), info.inputs.size()),
                  "one value per input (" + join_names(names_of(info.inputs)) + ")");
         env.actions.push_back(std::move(a));
       }
@@ -503,11 +507,13 @@ void read_learner(Reader& r, const Entry& section, LearnerConfig& lc) {
   r.require_map(section.value, section.path);
   const auto es = r.named_entries(section.value, section.path);
   const Entry* type = find_entry(es, "type");
-  if (!type) r.fail(section.value, section.path, "missing required key 'type'", "type: sac, ppo, ...");
+  if (!type)
+    r.fail(section.value, section.path, "missing required key 'type'", "type: sac, ppo, ...");
   lc.type = r.text(type->value, type->path);
   std::vector<std::string> names;
   for (const auto& s : learner_registry()) names.push_back(s.name);
-  if (!contains(names, lc.type)) r.fail_unknown(type->value, type->path, "unknown learner", lc.type, names);
+  if (!contains(names, lc.type))
+    r.fail_unknown(type->value, type->path, "unknown learner", lc.type, names);
   const LearnerSpec& spec = find_learner(lc.type);
   std::vector<std::string> params;
   for (const auto& p : spec.params) params.push_back(p.name);
@@ -534,8 +540,8 @@ void read_learner(Reader& r, const Entry& section, LearnerConfig& lc) {
 }
 
 void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
-  for (const auto& e :
-       r.entries(section.value, section.path, {"steps", "seeds", "n_envs", "eval", "checkpoint_every"})) {
+  for (const auto& e : r.entries(section.value, section.path,
+                                 {"steps", "seeds", "n_envs", "eval", "checkpoint_every"})) {
     if (e.key == "steps") tc.steps = static_cast<long>(r.number_in(e.value, e.path, 1, 1e12));
     if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
     if (e.key == "checkpoint_every")
@@ -545,9 +551,10 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
       if (e.value.IsSequence()) {
         const auto items = r.elements(e.value, e.path);
         for (std::size_t i = 0; i < items.size(); ++i)
-          tc.seeds.push_back(static_cast<std::uint64_t>(
-              r.integer(items[i], index_path(e.path, i), 0)));
-        if (tc.seeds.empty()) r.fail(e.value, e.path, "no seeds", "a list such as [0, 1, 2] or a count");
+          tc.seeds.push_back(
+              static_cast<std::uint64_t>(r.integer(items[i], index_path(e.path, i), 0)));
+        if (tc.seeds.empty())
+          r.fail(e.value, e.path, "no seeds", "a list such as [0, 1, 2] or a count");
       } else {
         // `seeds: 3` means seeds 0, 1, 2.
         const int n = r.integer(e.value, e.path, 1);
@@ -556,7 +563,8 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
     }
     if (e.key == "eval")
       for (const auto& ee : r.entries(e.value, e.path, {"every", "episodes"})) {
-        if (ee.key == "every") tc.eval.every = static_cast<long>(r.number_in(ee.value, ee.path, 0, 1e12));
+        if (ee.key == "every")
+          tc.eval.every = static_cast<long>(r.number_in(ee.value, ee.path, 0, 1e12));
         if (ee.key == "episodes") tc.eval.episodes = r.integer(ee.value, ee.path, 1);
       }
   }
@@ -564,8 +572,8 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
 
 // ----------------------------------------------------------------------------------- root
 
-const std::vector<std::string> kTopKeys = {"name",    "description", "plant", "env",
-                                           "reward",  "control",     "learner", "train"};
+const std::vector<std::string> kTopKeys = {"name",   "description", "plant",   "env",
+                                           "reward", "control",     "learner", "train"};
 
 Scenario read_scenario(const YAML::Node& root, const std::string& file,
                        const std::vector<std::string>& override_paths) {

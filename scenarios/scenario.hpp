@@ -10,8 +10,8 @@
 #include "core/control/controller_config.hpp"
 #include "core/env/env_config.hpp"
 #include "core/learn/train_config.hpp"
-#include "learners/registry.hpp"
 #include "core/sim/integrator.hpp"
+#include "learners/registry.hpp"
 #include "rewards/registry.hpp"
 
 namespace rlx {

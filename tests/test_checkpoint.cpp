@@ -1,12 +1,12 @@
 // Checkpoints: the safetensors container, corruption detection, and a trainer that is
 // stopped, saved, loaded and continued ends bit for bit where an uninterrupted one does.
-#include <catch2/catch.hpp>
+#include <sys/wait.h>
 
+#include <catch2/catch.hpp>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "core/io/safetensors.hpp"
 #include "core/learn/trainer.hpp"
@@ -23,9 +23,12 @@ class NoisyLinearLearner final : public Learner {
   NoisyLinearLearner(int obs_dim, int act_dim) : w_(Eigen::MatrixXf::Zero(act_dim, obs_dim)) {}
   void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& a) override {
     a = w_ * obs;
-    for (int i = 0; i < a.size(); ++i) a.data()[i] = std::tanh(a.data()[i] + 0.3f * static_cast<float>(rng.normal()));
+    for (int i = 0; i < a.size(); ++i)
+      a.data()[i] = std::tanh(a.data()[i] + 0.3f * static_cast<float>(rng.normal()));
   }
-  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& a) override { a = (w_ * obs).array().tanh(); }
+  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& a) override {
+    a = (w_ * obs).array().tanh();
+  }
   void observe(const TransitionBatch& b) override {
     last_ = (*b.rewards)(0);
     obs_ = *b.obs;
@@ -37,8 +40,12 @@ class NoisyLinearLearner final : public Learner {
     m.set("w00", w_(0, 0));
     return true;
   }
-  void save(TensorStore& out) const override { out.put_f32("policy.w", w_.data(), {w_.rows(), w_.cols()}); }
-  void load(const TensorStore& in) override { in.get_f32("policy.w", w_.data(), static_cast<std::size_t>(w_.size())); }
+  void save(TensorStore& out) const override {
+    out.put_f32("policy.w", w_.data(), {w_.rows(), w_.cols()});
+  }
+  void load(const TensorStore& in) override {
+    in.get_f32("policy.w", w_.data(), static_cast<std::size_t>(w_.size()));
+  }
   std::string name() const override { return "noisy_linear"; }
 
  private:
@@ -84,7 +91,8 @@ TEST_CASE("safetensors round trip keeps dtypes, shapes, bytes and metadata", "[u
   CHECK_THROWS_WITH(r.get_scalar("beta"), Catch::Contains("no tensor 'beta'"));
 }
 
-TEST_CASE("truncated or corrupted checkpoints are refused with a clear error", "[unit][checkpoint]") {
+TEST_CASE("truncated or corrupted checkpoints are refused with a clear error",
+          "[unit][checkpoint]") {
   TensorStore s;
   std::vector<double> v(100, 1.5);
   s.put_vector("x", v);
@@ -98,7 +106,8 @@ TEST_CASE("truncated or corrupted checkpoints are refused with a clear error", "
   std::string bad_json = bytes;
   bad_json[9] = '#';
   CHECK_THROWS_AS(parse_safetensors(bad_json, "c"), CheckpointError);
-  CHECK_THROWS_WITH(load_safetensors("/nonexistent/ck.safetensors"), Catch::Contains("cannot open"));
+  CHECK_THROWS_WITH(load_safetensors("/nonexistent/ck.safetensors"),
+                    Catch::Contains("cannot open"));
 }
 
 TEST_CASE("env state round trip continues an episode bit for bit", "[unit][checkpoint]") {
@@ -120,9 +129,10 @@ TEST_CASE("env state round trip continues an episode bit for bit", "[unit][check
   CHECK(a->state() == b->state());
 }
 
-TEST_CASE("a trainer stopped, saved and resumed ends where an uninterrupted one does", "[unit][checkpoint]") {
-  const Scenario s = balance({"train.steps=3000", "train.eval.every=1000", "train.eval.episodes=2",
-                              "train.n_envs=2"});
+TEST_CASE("a trainer stopped, saved and resumed ends where an uninterrupted one does",
+          "[unit][checkpoint]") {
+  const Scenario s = balance(
+      {"train.steps=3000", "train.eval.every=1000", "train.eval.episodes=2", "train.n_envs=2"});
   auto run = [&](bool interrupt) {
     auto learner = std::make_unique<NoisyLinearLearner>(6, 1);
     auto trainer = std::make_unique<Trainer>(envs_of(s, 2), make_env(s), *learner, s.train, 11);
@@ -180,8 +190,11 @@ TEST_CASE("rlx train killed mid-run and resumed ends byte for byte like an unint
 
   // Start a second run and kill it (SIGKILL, no chance to clean up) once a checkpoint exists.
   const fs::path ck = root / "killed" / "seed0" / "checkpoint.safetensors";
-  REQUIRE(sh(train + " --out " + (root / "killed").string() + " >/dev/null 2>&1 & pid=$!; "
-             "for i in $(seq 1 2000); do [ -f " + ck.string() + " ] && break; sleep 0.005; done; "
+  REQUIRE(sh(train + " --out " + (root / "killed").string() +
+             " >/dev/null 2>&1 & pid=$!; "
+             "for i in $(seq 1 2000); do [ -f " +
+             ck.string() +
+             " ] && break; sleep 0.005; done; "
              "kill -9 $pid; wait $pid; exit 0") == 0);
   REQUIRE(fs::exists(ck));
   const TensorStore partial = load_safetensors(ck.string());
@@ -190,7 +203,8 @@ TEST_CASE("rlx train killed mid-run and resumed ends byte for byte like an unint
   CHECK(stopped_at < 6000);
 
   REQUIRE(sh(train + " --out " + (root / "killed").string() + " --resume >/dev/null 2>&1") == 0);
-  for (const std::string f : {"episodes.csv", "evals.csv", "checkpoint.safetensors", "config.yaml"}) {
+  for (const std::string f :
+       {"episodes.csv", "evals.csv", "checkpoint.safetensors", "config.yaml"}) {
     INFO(f);
     CHECK(slurp((root / "straight" / "seed0" / f).string()) ==
           slurp((root / "killed" / "seed0" / f).string()));

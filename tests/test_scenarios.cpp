@@ -1,7 +1,6 @@
 // The shipped scenarios, end to end: each one builds (every formula compiles), and the
 // scripted controllers of `rlx simulate` stabilise the plants the issue names.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -65,7 +64,8 @@ TEST_CASE("every shipped scenario builds its env", "[unit][scenarios]") {
   CHECK(count >= 9);
 }
 
-TEST_CASE("LQR from the linearisation stabilises the upright cart-pole from 0.1 rad", "[physics][lqr]") {
+TEST_CASE("LQR from the linearisation stabilises the upright cart-pole from 0.1 rad",
+          "[physics][lqr]") {
   const Scenario s = load_scenario(scenario_path("cartpole/balance.yaml"),
                                    {"env.init.theta=0.1", "env.max_steps=500"});
   SimulateOptions opt;
@@ -84,9 +84,9 @@ TEST_CASE("LQR stabilises both MEUR plants from 0.2 rad, nonlinear and linear", 
     for (const auto& [file, angle] : {std::pair{"meur/lateral.yaml", "theta_r"},
                                       std::pair{"meur/longitudinal.yaml", "theta_p"}}) {
       INFO(file << " linear=" << linear);
-      const Scenario s = load_scenario(scenario_path(file),
-                                       {std::string("env.init.") + angle + "=0.2",
-                                        "plant.params.linear=" + linear});
+      const Scenario s = load_scenario(
+          scenario_path(file),
+          {std::string("env.init.") + angle + "=0.2", "plant.params.linear=" + linear});
       SimulateOptions opt;
       opt.policy = "lqr";
       opt.steps = 200;  // 20 s at 0.1 s
@@ -101,7 +101,8 @@ TEST_CASE("LQR stabilises both MEUR plants from 0.2 rad, nonlinear and linear", 
   }
 }
 
-TEST_CASE("simulate writes time, state, input, reward and observation columns", "[unit][scenarios]") {
+TEST_CASE("simulate writes time, state, input, reward and observation columns",
+          "[unit][scenarios]") {
   const Scenario s = load_scenario(scenario_path("pendulum/gym.yaml"));
   SimulateOptions opt;
   opt.policy = "random";

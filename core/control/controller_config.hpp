@@ -23,7 +23,7 @@ struct PdConfig {
   std::string error;  // formula of the error to drive to zero, e.g. "theta"
   std::string rate;   // formula of its rate, e.g. "omega"
   double kp = 0.0;
-  double kd = 0.0;    // u = -(kp * error + kd * rate)
+  double kd = 0.0;  // u = -(kp * error + kd * rate)
 };
 struct ControlConfig {
   LqrConfig lqr;

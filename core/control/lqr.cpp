@@ -1,9 +1,8 @@
 #include "core/control/lqr.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <cmath>
 #include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace rlx {
 
@@ -63,8 +62,8 @@ Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   rhs << -(Z.topLeftCorner(n, n) + I), -Z.bottomLeftCorner(n, n);
   Eigen::MatrixXd P = lhs.colPivHouseholderQr().solve(rhs);
   P = 0.5 * (P + P.transpose());
-  const Eigen::MatrixXd residual = A.transpose() * P + P * A -
-                                   P * B * R.ldlt().solve(B.transpose()) * P + Q;
+  const Eigen::MatrixXd residual =
+      A.transpose() * P + P * A - P * B * R.ldlt().solve(B.transpose()) * P + Q;
   if (!P.allFinite() || residual.norm() > 1e-6 * std::max(1.0, P.norm()))
     throw std::runtime_error("Riccati equation has no stabilising solution (residual " +
                              std::to_string(residual.norm()) +

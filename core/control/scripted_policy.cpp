@@ -12,9 +12,7 @@ namespace {
 
 class ZeroPolicy final : public ScriptedPolicy {
  public:
-  void act(const Env& env, Rng&, double* u) override {
-    std::fill(u, u + env.act_dim(), 0.0);
-  }
+  void act(const Env& env, Rng&, double* u) override { std::fill(u, u + env.act_dim(), 0.0); }
 };
 
 class RandomPolicy final : public ScriptedPolicy {
@@ -45,8 +43,8 @@ class LqrPolicy final : public ScriptedPolicy {
     auto diag = [](const std::vector<double>& v, int size, const std::string& key) {
       if (v.empty()) return Eigen::MatrixXd(Eigen::MatrixXd::Identity(size, size));
       if (static_cast<int>(v.size()) != size)
-        throw ConfigError(key, "needs " + std::to_string(size) + " values, got " +
-                                   std::to_string(v.size()));
+        throw ConfigError(
+            key, "needs " + std::to_string(size) + " values, got " + std::to_string(v.size()));
       Eigen::VectorXd d(size);
       for (int i = 0; i < size; ++i) d(i) = v[static_cast<std::size_t>(i)];
       return Eigen::MatrixXd(d.asDiagonal());
@@ -63,7 +61,8 @@ class LqrPolicy final : public ScriptedPolicy {
     dx_.resize(n);
   }
   void act(const Env& env, Rng&, double* u) override {
-    for (int i = 0; i < dx_.size(); ++i) dx_(i) = env.state()[static_cast<std::size_t>(i)] - x_goal_(i);
+    for (int i = 0; i < dx_.size(); ++i)
+      dx_(i) = env.state()[static_cast<std::size_t>(i)] - x_goal_(i);
     const Eigen::VectorXd uu = -K_ * dx_;
     for (int i = 0; i < uu.size(); ++i) u[i] = uu(i);
   }
@@ -86,7 +85,8 @@ class PdPolicy final : public ScriptedPolicy {
         loop.input = -1;
         for (std::size_t i = 0; i < inputs.size(); ++i)
           if (inputs[i].name == cfg[k].input) loop.input = static_cast<int>(i);
-        if (loop.input < 0) throw ConfigError(key + ".input", "'" + cfg[k].input + "' is not an input");
+        if (loop.input < 0)
+          throw ConfigError(key + ".input", "'" + cfg[k].input + "' is not an input");
       }
       try {
         loop.error = std::make_unique<Expression>(cfg[k].error, env.vars());

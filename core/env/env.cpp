@@ -44,8 +44,8 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
 
   auto add = [&](const std::string& name, const std::string& key) {
     if (vars_.find(name) >= 0)
-      throw ConfigError(key, "the name '" + name +
-                                 "' is already used by a state, input, goal or parameter");
+      throw ConfigError(
+          key, "the name '" + name + "' is already used by a state, input, goal or parameter");
     return vars_.address(vars_.add(name));
   };
   for (const auto& s : info.states) state_slot_.push_back(add(s.name, "plant.type"));
@@ -78,10 +78,10 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
   for (const auto& [name, formula] : cfg_.define)
     defines_.push_back(compile(formula, vars_, "env.define." + name));
   for (std::size_t i = 0; i < cfg_.terminate_if.size(); ++i)
-    terminations_.push_back(compile(cfg_.terminate_if[i], vars_,
-                                    "env.terminate_if" + (cfg_.terminate_if.size() > 1
-                                                              ? "[" + std::to_string(i) + "]"
-                                                              : std::string())));
+    terminations_.push_back(compile(
+        cfg_.terminate_if[i], vars_,
+        "env.terminate_if" +
+            (cfg_.terminate_if.size() > 1 ? "[" + std::to_string(i) + "]" : std::string())));
   if (!cfg_.success_if.empty()) {
     success_ = std::make_unique<Expression>(compile(cfg_.success_if, vars_, "env.success_if"));
     has_success_ = true;
@@ -109,8 +109,8 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
           throw ConfigError(key + ".velocity", "'" + sc.velocity + "' is not a state");
       }
     } else {
-      throw ConfigError(key + ".type", "unknown sensor '" + sc.type +
-                                           "'; expected gaussian or encoder");
+      throw ConfigError(key + ".type",
+                        "unknown sensor '" + sc.type + "'; expected gaussian or encoder");
     }
     sensors_.push_back(rt);
   }
@@ -119,8 +119,9 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
   for (std::size_t i = 0; i < cfg_.actions.size(); ++i)
     if (cfg_.actions[i].size() != info.inputs.size())
       throw ConfigError("env.actions[" + std::to_string(i) + "]",
-                        "has " + std::to_string(cfg_.actions[i].size()) + " values; the plant has " +
-                            std::to_string(info.inputs.size()) + " inputs");
+                        "has " + std::to_string(cfg_.actions[i].size()) +
+                            " values; the plant has " + std::to_string(info.inputs.size()) +
+                            " inputs");
   std::vector<std::string> observe = cfg_.observe;
   if (observe.empty()) observe = state_names(info);
   obs_names_ = observe;
@@ -190,7 +191,8 @@ void Env::reset(Rng& rng, double* obs) {
   for (std::size_t i = 0; i < cfg_.init.size(); ++i)
     x_[init_index_[i]] = cfg_.init[i].second.sample(rng);
   plant_->complete_state(x_.data());
-  for (std::size_t i = 0; i < cfg_.goals.size(); ++i) *goal_slot_[i] = cfg_.goals[i].second.sample(rng);
+  for (std::size_t i = 0; i < cfg_.goals.size(); ++i)
+    *goal_slot_[i] = cfg_.goals[i].second.sample(rng);
   for (std::size_t i = 0; i < u_.size(); ++i) *input_slot_[i] = 0.0;
   write_state_slots();
   evaluate_defines();
@@ -267,8 +269,8 @@ std::vector<double> Env::save_state() const {
 }
 
 void Env::load_state(const std::vector<double>& s) {
-  const std::size_t fixed = 2 + x_.size() + u_.size() + static_cast<std::size_t>(vars_.size()) +
-                            sensors_.size() + 1;
+  const std::size_t fixed =
+      2 + x_.size() + u_.size() + static_cast<std::size_t>(vars_.size()) + sensors_.size() + 1;
   if (s.size() < fixed) throw std::runtime_error("saved env state does not match this env");
   std::size_t k = 0;
   t_ = s[k++];
@@ -278,7 +280,8 @@ void Env::load_state(const std::vector<double>& s) {
   for (int i = 0; i < vars_.size(); ++i) vars_[i] = s[k++];
   for (auto& sensor : sensors_) sensor.last_quantized = s[k++];
   const auto n_mem = static_cast<std::size_t>(s[k++]);
-  if (s.size() != fixed + n_mem) throw std::runtime_error("saved env state does not match this env");
+  if (s.size() != fixed + n_mem)
+    throw std::runtime_error("saved env state does not match this env");
   integrator_->set_memory(std::vector<double>(s.begin() + static_cast<std::ptrdiff_t>(k), s.end()));
 }
 

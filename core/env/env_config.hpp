@@ -10,11 +10,11 @@ namespace rlx {
 
 // A sensor model applied to the measured copy of the state before observations are formed.
 struct SensorConfig {
-  std::string type;      // "gaussian" | "encoder"
-  std::string variable;  // state name the sensor measures (a position, for an encoder)
-  double sigma = 0.0;    // gaussian: standard deviation, in the variable's unit
+  std::string type;         // "gaussian" | "encoder"
+  std::string variable;     // state name the sensor measures (a position, for an encoder)
+  double sigma = 0.0;       // gaussian: standard deviation, in the variable's unit
   double resolution = 0.0;  // encoder: quantisation step, in the variable's unit
-  std::string velocity;  // encoder: state name replaced by the differentiated quantised position
+  std::string velocity;     // encoder: state name replaced by the differentiated quantised position
 };
 
 struct EnvConfig {

@@ -37,7 +37,8 @@ std::unique_ptr<mu::Parser> make_parser(const std::string& text, VarTable& vars)
   } catch (const mu::Parser::exception_type& e) {
     std::string msg = "in formula '" + text + "': " + e.GetMsg();
     const std::string token = e.GetToken();
-    if (!token.empty() && vars.find(token) < 0 && std::isalpha(static_cast<unsigned char>(token[0]))) {
+    if (!token.empty() && vars.find(token) < 0 &&
+        std::isalpha(static_cast<unsigned char>(token[0]))) {
       const std::string near = nearest_name(token, vars.names());
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
       msg += "; known names: ";

@@ -14,20 +14,28 @@ namespace {
 
 const char* dtype_name(Tensor::DType d) {
   switch (d) {
-    case Tensor::DType::F32: return "F32";
-    case Tensor::DType::F64: return "F64";
-    case Tensor::DType::I64: return "I64";
-    case Tensor::DType::U8: return "U8";
+    case Tensor::DType::F32:
+      return "F32";
+    case Tensor::DType::F64:
+      return "F64";
+    case Tensor::DType::I64:
+      return "I64";
+    case Tensor::DType::U8:
+      return "U8";
   }
   return "U8";
 }
 
 std::size_t dtype_size(Tensor::DType d) {
   switch (d) {
-    case Tensor::DType::F32: return 4;
-    case Tensor::DType::F64: return 8;
-    case Tensor::DType::I64: return 8;
-    case Tensor::DType::U8: return 1;
+    case Tensor::DType::F32:
+      return 4;
+    case Tensor::DType::F64:
+      return 8;
+    case Tensor::DType::I64:
+      return 8;
+    case Tensor::DType::U8:
+      return 1;
   }
   return 1;
 }
@@ -49,9 +57,8 @@ std::string serialize_safetensors(const TensorStore& store) {
   for (const auto& [name, t] : store.tensors()) {  // std::map: sorted, deterministic
     const std::size_t begin = data.size();
     data.append(reinterpret_cast<const char*>(t.bytes.data()), t.bytes.size());
-    header[name] = {{"dtype", dtype_name(t.dtype)},
-                    {"shape", t.shape},
-                    {"data_offsets", {begin, data.size()}}};
+    header[name] = {
+        {"dtype", dtype_name(t.dtype)}, {"shape", t.shape}, {"data_offsets", {begin, data.size()}}};
   }
   nlohmann::json meta = nlohmann::json::object();
   for (const auto& [k, v] : store.metadata()) meta[k] = v;
@@ -61,7 +68,8 @@ std::string serialize_safetensors(const TensorStore& store) {
   while ((8 + json.size()) % 8 != 0) json += ' ';  // align the data section to 8 bytes
   std::string out(8, '\0');
   const std::uint64_t n = json.size();
-  for (int i = 0; i < 8; ++i) out[static_cast<std::size_t>(i)] = static_cast<char>((n >> (8 * i)) & 0xff);
+  for (int i = 0; i < 8; ++i)
+    out[static_cast<std::size_t>(i)] = static_cast<char>((n >> (8 * i)) & 0xff);
   return out + json + data;
 }
 
@@ -72,8 +80,10 @@ TensorStore parse_safetensors(const std::string& bytes, const std::string& what)
   if (bytes.size() < 8) fail("file is " + std::to_string(bytes.size()) + " bytes long (truncated)");
   std::uint64_t n = 0;
   for (int i = 0; i < 8; ++i)
-    n |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[static_cast<std::size_t>(i)])) << (8 * i);
-  if (n > bytes.size() - 8) fail("header length " + std::to_string(n) + " exceeds the file (truncated)");
+    n |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[static_cast<std::size_t>(i)]))
+         << (8 * i);
+  if (n > bytes.size() - 8)
+    fail("header length " + std::to_string(n) + " exceeds the file (truncated)");
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(bytes.substr(8, n));
@@ -85,7 +95,8 @@ TensorStore parse_safetensors(const std::string& bytes, const std::string& what)
   TensorStore store;
   try {
     if (header.contains("__metadata__"))
-      for (const auto& [k, v] : header["__metadata__"].items()) store.metadata()[k] = v.get<std::string>();
+      for (const auto& [k, v] : header["__metadata__"].items())
+        store.metadata()[k] = v.get<std::string>();
     const auto crc = store.metadata().find("rlx.crc32");
     if (crc == store.metadata().end()) fail("no rlx.crc32 checksum in the metadata");
     if (crc->second != crc_of(data, 0))
@@ -95,11 +106,16 @@ TensorStore parse_safetensors(const std::string& bytes, const std::string& what)
       if (name == "__metadata__") continue;
       Tensor t;
       const std::string dt = info.at("dtype").get<std::string>();
-      if (dt == "F32") t.dtype = Tensor::DType::F32;
-      else if (dt == "F64") t.dtype = Tensor::DType::F64;
-      else if (dt == "I64") t.dtype = Tensor::DType::I64;
-      else if (dt == "U8") t.dtype = Tensor::DType::U8;
-      else fail("tensor '" + name + "' has unsupported dtype " + dt);
+      if (dt == "F32")
+        t.dtype = Tensor::DType::F32;
+      else if (dt == "F64")
+        t.dtype = Tensor::DType::F64;
+      else if (dt == "I64")
+        t.dtype = Tensor::DType::I64;
+      else if (dt == "U8")
+        t.dtype = Tensor::DType::U8;
+      else
+        fail("tensor '" + name + "' has unsupported dtype " + dt);
       t.shape = info.at("shape").get<std::vector<std::int64_t>>();
       const auto off = info.at("data_offsets").get<std::vector<std::size_t>>();
       if (off.size() != 2 || off[0] > off[1] || off[1] > data.size())

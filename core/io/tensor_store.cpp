@@ -24,10 +24,14 @@ Tensor make_tensor(Tensor::DType dt, const T* data, std::vector<std::int64_t> sh
 
 const char* dtype_name(Tensor::DType d) {
   switch (d) {
-    case Tensor::DType::F32: return "F32";
-    case Tensor::DType::F64: return "F64";
-    case Tensor::DType::I64: return "I64";
-    case Tensor::DType::U8: return "U8";
+    case Tensor::DType::F32:
+      return "F32";
+    case Tensor::DType::F64:
+      return "F64";
+    case Tensor::DType::I64:
+      return "I64";
+    case Tensor::DType::U8:
+      return "U8";
   }
   return "?";
 }
@@ -70,8 +74,7 @@ void TensorStore::put_vector(const std::string& name, const std::vector<double>&
 
 const Tensor& TensorStore::at(const std::string& name) const {
   const auto it = tensors_.find(name);
-  if (it == tensors_.end())
-    throw std::runtime_error("checkpoint has no tensor '" + name + "'");
+  if (it == tensors_.end()) throw std::runtime_error("checkpoint has no tensor '" + name + "'");
   return it->second;
 }
 

@@ -17,7 +17,8 @@ constexpr std::uint64_t kEnvStream = 100;
 constexpr std::uint64_t kEvalStream = 1000000;
 
 void check_finite_actions(const Eigen::MatrixXf& a) {
-  if (!a.allFinite()) throw std::runtime_error("the learner produced a non-finite action (diverged)");
+  if (!a.allFinite())
+    throw std::runtime_error("the learner produced a non-finite action (diverged)");
 }
 
 }  // namespace
@@ -34,7 +35,8 @@ EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
     env.reset(rng, obs.data());
     double ret = 0;
     for (;;) {
-      for (int i = 0; i < env.obs_dim(); ++i) o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < env.obs_dim(); ++i)
+        o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
       learner.act_greedy(o, a);
       check_finite_actions(a);
       StepResult r;
@@ -84,7 +86,8 @@ Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> ev
   for (int i = 0; i < n; ++i) {
     env_rngs_.emplace_back(Rng::derive_seed(seed, kEnvStream + static_cast<std::uint64_t>(i)));
     envs_[static_cast<std::size_t>(i)]->reset(env_rngs_.back(), obs_buf_.data());
-    for (int k = 0; k < od; ++k) obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < od; ++k)
+      obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
   }
   start_time_ = now_seconds();
 }
@@ -135,13 +138,14 @@ void Trainer::run_for(long max_steps) {
       Env& env = *envs_[static_cast<std::size_t>(i)];
       StepResult r;
       if (env.n_discrete_actions() > 0) {
-        r = env.step_discrete(static_cast<int>(actions_(0, i)), env_rngs_[static_cast<std::size_t>(i)],
-                              obs_buf_.data());
+        r = env.step_discrete(static_cast<int>(actions_(0, i)),
+                              env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
       } else {
         for (int k = 0; k < ad; ++k) act_buf_[static_cast<std::size_t>(k)] = actions_(k, i);
         r = env.step(act_buf_.data(), env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
       }
-      for (int k = 0; k < od; ++k) next_obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+      for (int k = 0; k < od; ++k)
+        next_obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
       rewards_(i) = static_cast<float>(r.reward);
       terminated_[static_cast<std::size_t>(i)] = r.terminated;
       truncated_[static_cast<std::size_t>(i)] = r.truncated;
@@ -172,7 +176,8 @@ void Trainer::run_for(long max_steps) {
         ep_return_[si] = 0;
         ep_length_[si] = 0;
         envs_[si]->reset(env_rngs_[si], obs_buf_.data());
-        for (int k = 0; k < od; ++k) obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+        for (int k = 0; k < od; ++k)
+          obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
       } else {
         obs_.col(i) = next_obs_.col(i);
       }
@@ -189,7 +194,8 @@ void Trainer::save(TensorStore& out) const {
   auto put_rng = [&](const std::string& name, const Rng& rng) {
     const Rng::State st = rng.state();
     std::int64_t w[5];
-    for (int i = 0; i < 4; ++i) w[i] = static_cast<std::int64_t>(st.words[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 4; ++i)
+      w[i] = static_cast<std::int64_t>(st.words[static_cast<std::size_t>(i)]);
     w[4] = st.has_spare;
     out.put_i64(name + ".words", w, {5});
     out.put_scalar(name + ".spare", st.spare);
@@ -210,8 +216,8 @@ void Trainer::save(TensorStore& out) const {
   out.put_f64("trainer.episodes", ep.data(), {static_cast<std::int64_t>(episodes_.size()), 4});
   std::vector<double> ev;
   for (const auto& e : evals_)
-    ev.insert(ev.end(), {static_cast<double>(e.steps), e.mean_return, e.std_return,
-                         e.success_rate, e.mean_length});
+    ev.insert(ev.end(), {static_cast<double>(e.steps), e.mean_return, e.std_return, e.success_rate,
+                         e.mean_length});
   out.put_f64("trainer.evals", ev.data(), {static_cast<std::int64_t>(evals_.size()), 5});
 }
 
@@ -222,7 +228,8 @@ void Trainer::load(const TensorStore& in) {
     std::int64_t w[5];
     in.get_i64(name + ".words", w, 5);
     Rng::State st;
-    for (int i = 0; i < 4; ++i) st.words[static_cast<std::size_t>(i)] = static_cast<std::uint64_t>(w[i]);
+    for (int i = 0; i < 4; ++i)
+      st.words[static_cast<std::size_t>(i)] = static_cast<std::uint64_t>(w[i]);
     st.has_spare = w[4] != 0;
     st.spare = in.get_scalar(name + ".spare");
     rng.set_state(st);

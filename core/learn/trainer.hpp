@@ -45,8 +45,8 @@ struct TrainerTimings {
 
 class Trainer {
  public:
-  Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> eval_env,
-          Learner& learner, const TrainConfig& cfg, std::uint64_t seed);
+  Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> eval_env, Learner& learner,
+          const TrainConfig& cfg, std::uint64_t seed);
 
   // Runs until `max_steps` more env steps have been taken, the budget is spent, or a
   // checkpoint point (train.checkpoint_every) is reached, whichever comes first. Throws

@@ -74,8 +74,8 @@ Distribution parse_distribution(const std::string& text) {
   if (head == "uniform") {
     d.kind = Distribution::Kind::uniform;
     if (d.args.size() != 2 || !(d.args[0] <= d.args[1]))
-      throw std::invalid_argument("uniform(a, b) needs two arguments with a <= b, got '" +
-                                  d.text + "'");
+      throw std::invalid_argument("uniform(a, b) needs two arguments with a <= b, got '" + d.text +
+                                  "'");
   } else if (head == "normal") {
     d.kind = Distribution::Kind::normal;
     if (d.args.size() != 2 || !(d.args[1] >= 0))

@@ -12,8 +12,9 @@ namespace rlx {
 struct Distribution {
   enum class Kind { constant, uniform, normal, choice };
   Kind kind = Kind::constant;
-  std::vector<double> args;  // constant: {v}; uniform: {lo, hi}; normal: {mu, sigma}; choice: values
-  std::string text;          // as written, for error messages and config write-back
+  std::vector<double>
+      args;          // constant: {v}; uniform: {lo, hi}; normal: {mu, sigma}; choice: values
+  std::string text;  // as written, for error messages and config write-back
 
   double sample(Rng& rng) const;
   double mean() const;  // the nominal value (used by `rlx simulate` goals and LQR set points)

@@ -11,11 +11,11 @@
 namespace rlx {
 
 struct IntegratorConfig {
-  std::string method;    // "" = the plant's documented default
-  double rtol = 1e-6;    // dp45, cvode, cvode_adams
-  double atol = 1e-9;    // dp45, cvode, cvode_adams
-  int substeps = 0;      // euler, rk4: fixed steps per control period (0 = plant default)
-  double max_step = 0;   // dp45, cvode*: largest internal step [s] (0 = no limit)
+  std::string method;   // "" = the plant's documented default
+  double rtol = 1e-6;   // dp45, cvode, cvode_adams
+  double atol = 1e-9;   // dp45, cvode, cvode_adams
+  int substeps = 0;     // euler, rk4: fixed steps per control period (0 = plant default)
+  double max_step = 0;  // dp45, cvode*: largest internal step [s] (0 = no limit)
 };
 
 // A solver failure (step size underflow, CVODE error flag, non-finite state). The trial

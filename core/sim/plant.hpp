@@ -32,8 +32,8 @@ struct ParamSpec {
 
 struct PlantInfo {
   std::string name;
-  std::string summary;    // one line for `rlx list plants`
-  std::string equation;   // the seed equation(s) implemented, e.g. "001 eq. (3.1), Table 3.1"
+  std::string summary;   // one line for `rlx list plants`
+  std::string equation;  // the seed equation(s) implemented, e.g. "001 eq. (3.1), Table 3.1"
   std::string assumptions;
   std::vector<Quantity> states;
   std::vector<Quantity> inputs;
