@@ -76,6 +76,24 @@ int main(int argc, char** argv) {
   eval->add_option("--set", overrides,
                    "Override a key of the stored scenario, e.g. --set env.sensors=[...]");
 
+  auto* diff = app.add_subcommand(
+      "diff", "Compare two result CSVs; print each difference and exit 1 on any (0 when equal)");
+  std::string diff_a, diff_b;
+  double diff_rtol = 1e-9, diff_atol = 0.0;
+  std::vector<std::string> diff_keys, diff_include;
+  diff->add_option("a", diff_a, "First CSV")->required();
+  diff->add_option("b", diff_b, "Second CSV")->required();
+  diff->add_option("--rtol", diff_rtol, "Relative tolerance of numeric cells")
+      ->capture_default_str();
+  diff->add_option("--atol", diff_atol, "Absolute tolerance of numeric cells")
+      ->capture_default_str();
+  diff->add_option("--key", diff_keys,
+                   "Columns that identify a row (comma-separated; default: row order)")
+      ->delimiter(',');
+  diff->add_option("--include", diff_include,
+                   "Time columns (wall, time, *per_s) to compare anyway (comma-separated)")
+      ->delimiter(',');
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -87,6 +105,8 @@ int main(int argc, char** argv) {
   if (validate->parsed()) return rlx::cli::run_validate(validate_files, overrides);
   if (sim->parsed())
     return rlx::cli::run_simulate(sim_file, overrides, sim_policy, sim_steps, sim_seed, sim_out);
+  if (diff->parsed())
+    return rlx::cli::run_diff(diff_a, diff_b, diff_rtol, diff_atol, diff_keys, diff_include);
   if (train->parsed())
     return rlx::cli::run_train(train_file, overrides, train_out, train_seeds, train_resume);
   if (eval->parsed())

@@ -153,4 +153,13 @@ TEST_CASE("rlx exits 2 on bad input and writes nothing", "[unit][cli]") {
   CHECK(run_rlx("list plants cartpole", out) == 0);
   CHECK_THAT(out, Catch::Contains("3.1"));
   CHECK(run_rlx("list plants cartpol", out) == 2);
+
+  // rlx diff: 0 when equal, 1 with each difference printed, 2 for a missing file.
+  const auto a = dir / "a.csv", b = dir / "b.csv";
+  std::ofstream(a) << "seed,return,wall_s\n0,-150,1.0\n1,-160,2.0\n";
+  std::ofstream(b) << "seed,return,wall_s\n1,-160,7.0\n0,-150,3.0\n";
+  CHECK(run_rlx("diff " + a.string() + " " + b.string() + " --key seed", out) == 0);
+  CHECK(run_rlx("diff " + a.string() + " " + b.string(), out) == 1);
+  CHECK_THAT(out, Catch::Contains("row 1: return"));
+  CHECK(run_rlx("diff " + a.string() + " " + (dir / "none.csv").string(), out) == 2);
 }
