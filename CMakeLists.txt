@@ -23,6 +23,7 @@ find_package(fmt REQUIRED)
 find_package(muparser REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 
 # GCC 12 raises false -Wmaybe-uninitialized warnings inside its own AVX-512 headers (GCC bug
 # 105593) for every Eigen user; they drown real warnings.
@@ -44,7 +45,7 @@ target_include_directories(rlx_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rlx_lib PUBLIC
   Eigen3::Eigen yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
-  SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
 
 file(GLOB RLX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(rlx ${RLX_CLI_SOURCES})

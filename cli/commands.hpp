@@ -17,6 +17,10 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
 int run_eval(const std::string& checkpoint, const std::vector<std::string>& overrides, int episodes,
              unsigned long long seed, const std::string& out);
 
+int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
+              const std::string& out, int jobs, bool resume, const std::string& shard);
+int run_merge(const std::vector<std::string>& dirs, const std::string& out);
+
 int run_diff(const std::string& a, const std::string& b, double rtol, double atol,
              const std::vector<std::string>& keys, const std::vector<std::string>& include);
 

@@ -60,6 +60,37 @@ int main(int argc, char** argv) {
                   "Continue the trials in --out from their checkpoints (same scenario required)");
   train->add_option("--set", overrides, set_help);
 
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "Run every (setting, seed) of a grid file in parallel; write results.csv (one row per "
+      "trial), table.csv and table.md (grouped by setting)");
+  std::string sweep_file, sweep_out, sweep_shard;
+  int sweep_jobs = 0;
+  bool sweep_resume = false;
+  sweep->add_option("grid", sweep_file, "Grid YAML file (base:, grid:, seeds:, metrics:)")
+      ->required();
+  sweep
+      ->add_option("--jobs,-j", sweep_jobs,
+                   "Trials run at once, each single-threaded "
+                   "(default: the number of cores)")
+      ->check(CLI::NonNegativeNumber);
+  sweep->add_option("--out", sweep_out, "Output directory (default: sweeps/<grid name>)");
+  sweep->add_flag("--resume", sweep_resume,
+                  "Run only the trials missing in --out (same grid required)");
+  sweep->add_option("--shard", sweep_shard,
+                    "Run the K-th of N disjoint slices of the trials, K/N with 1 <= K <= N "
+                    "(default: SLURM_ARRAY_TASK_ID/COUNT when set, else all)");
+  sweep->add_option("--set", overrides,
+                    "Override a key of the base scenario for every trial, "
+                    "e.g. --set train.steps=2000 (repeatable)");
+
+  auto* merge = app.add_subcommand(
+      "merge", "Join the output directories of sweep shards into one results.csv and table");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  merge->add_option("dirs", merge_dirs, "Shard output directories")->required();
+  merge->add_option("--out", merge_out, "Directory for the merged results")->required();
+
   auto* eval = app.add_subcommand(
       "eval", "Run the greedy policy of a checkpoint on its stored scenario; writes eval.csv");
   std::string eval_ckpt, eval_out;
@@ -107,6 +138,10 @@ int main(int argc, char** argv) {
     return rlx::cli::run_simulate(sim_file, overrides, sim_policy, sim_steps, sim_seed, sim_out);
   if (diff->parsed())
     return rlx::cli::run_diff(diff_a, diff_b, diff_rtol, diff_atol, diff_keys, diff_include);
+  if (sweep->parsed())
+    return rlx::cli::run_sweep(sweep_file, overrides, sweep_out, sweep_jobs, sweep_resume,
+                               sweep_shard);
+  if (merge->parsed()) return rlx::cli::run_merge(merge_dirs, merge_out);
   if (train->parsed())
     return rlx::cli::run_train(train_file, overrides, train_out, train_seeds, train_resume);
   if (eval->parsed())

@@ -1,26 +1,15 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdlib>
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/train_run.hpp"
 
 namespace rlx::cli {
-namespace {
-
-// Ctrl-C asks the running trial to checkpoint and stop; a second Ctrl-C kills at once.
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_sigint(int) {
-  if (g_stop) std::_Exit(130);
-  g_stop = 1;
-}
-
-}  // namespace
-
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, const std::vector<unsigned long long>& seeds, bool resume) {
   try {
@@ -31,8 +20,7 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     opt.resume = resume;
     opt.log = &std::cerr;
     opt.tty = ::isatty(STDERR_FILENO) != 0;
-    opt.stop_requested = &g_stop;
-    std::signal(SIGINT, on_sigint);
+    opt.stop_requested = install_interrupt_handler();
     int failed = 0;
     for (auto seed : s.train.seeds) {
       const TrialOutcome t = train_trial(s, seed, opt);

@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
+#include "scenarios/grid.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace rlx::cli {
@@ -11,6 +12,18 @@ int run_validate(const std::vector<std::string>& files, const std::vector<std::s
   int code = 0;
   for (const auto& f : files) {
     try {
+      if (is_grid_file(f)) {
+        const Grid g = load_grid(f, overrides);
+        for (const auto& setting : g.settings) {
+          auto env = make_env(setting.scenario);
+          Rng rng(0);
+          make_learner(setting.scenario, *env, setting.scenario.train.n_envs, rng);
+        }
+        std::cout << f << ": ok (grid over " << g.base_file << ", " << g.settings.size()
+                  << " settings x " << g.seeds.size() << " seeds = " << g.trial_count()
+                  << " trials, " << g.metrics.size() << " metrics)\n";
+        continue;
+      }
       const Scenario s = load_scenario(f, overrides);
       // Building the env compiles every formula, so a typo in an observation is caught too.
       auto env = make_env(s);

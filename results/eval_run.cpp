@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/io/safetensors.hpp"
+#include "core/learn/trainer.hpp"
 #include "results/csv.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
@@ -32,48 +33,33 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   if (const auto st = store.metadata().find("rlx.step"); st != store.metadata().end())
     out.trained_steps = std::atol(st->second.c_str());
   out.has_error = env->has_error();
-  CsvWriter csv({"episode", "return", "length", "success", "final_error"});
+  CsvWriter csv({"episode", "return", "length", "success", "final_error", "steps_to_goal"});
   Rng rng(opt.seed);
-  std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
-  std::vector<double> act(static_cast<std::size_t>(env->act_dim()));
-  const bool discrete = env->n_discrete_actions() > 0;
-  Eigen::MatrixXf o(env->obs_dim(), 1), a(discrete ? 1 : env->act_dim(), 1);
-  double sum = 0, sum_sq = 0, err_sum = 0;
+  const auto episodes = run_greedy_episodes(*env, *learner, opt.episodes, rng);
+  double sum = 0, sum_sq = 0, err_sum = 0, len_sum = 0, goal_sum = 0;
   int successes = 0;
-  for (int e = 0; e < opt.episodes; ++e) {
-    env->reset(rng, obs.data());
-    double ret = 0;
-    for (;;) {
-      for (int i = 0; i < env->obs_dim(); ++i)
-        o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
-      learner->act_greedy(o, a);
-      StepResult r;
-      if (discrete) {
-        r = env->step_discrete(static_cast<int>(a(0, 0)), rng, obs.data());
-      } else {
-        for (int i = 0; i < env->act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
-        r = env->step(act.data(), rng, obs.data());
-      }
-      ret += r.reward;
-      if (r.done()) break;
-    }
-    const bool success = env->success();
-    const double err = env->has_error() ? env->error() : 0.0;
-    csv.add(static_cast<long>(e + 1)).add(ret).add(static_cast<long>(env->steps()));
-    env->has_success() ? csv.add(static_cast<long>(success)) : csv.add(std::string());
-    env->has_error() ? csv.add(err) : csv.add(std::string());
+  long index = 0;
+  for (const GreedyEpisode& ep : episodes) {
+    csv.add(++index).add(ep.ret).add(ep.length);
+    env->has_success() ? csv.add(static_cast<long>(ep.success)) : csv.add(std::string());
+    env->has_error() ? csv.add(ep.final_error) : csv.add(std::string());
+    env->has_success() ? csv.add(ep.steps_to_goal) : csv.add(std::string());
     csv.end_row();
-    sum += ret;
-    sum_sq += ret * ret;
-    err_sum += err;
-    successes += success;
+    sum += ep.ret;
+    sum_sq += ep.ret * ep.ret;
+    err_sum += ep.final_error;
+    len_sum += static_cast<double>(ep.length);
+    goal_sum += static_cast<double>(ep.steps_to_goal);
+    successes += ep.success;
   }
+  const double n = opt.episodes;
   out.episodes = opt.episodes;
-  out.mean_return = sum / opt.episodes;
-  out.std_return =
-      std::sqrt(std::max(0.0, sum_sq / opt.episodes - out.mean_return * out.mean_return));
-  out.success_rate = env->has_success() ? static_cast<double>(successes) / opt.episodes : -1.0;
-  out.mean_final_error = err_sum / opt.episodes;
+  out.mean_return = sum / n;
+  out.std_return = std::sqrt(std::max(0.0, sum_sq / n - out.mean_return * out.mean_return));
+  out.success_rate = env->has_success() ? successes / n : -1.0;
+  out.mean_final_error = err_sum / n;
+  out.mean_length = len_sum / n;
+  out.mean_steps_to_goal = goal_sum / n;
   out.csv = csv.text();
   return out;
 }

@@ -14,8 +14,10 @@ struct EvalOptions {
 };
 
 struct EvalOutcome {
-  std::string csv;  // episode, return, length, success, final_error
+  std::string csv;  // episode, return, length, success, final_error, steps_to_goal
   double mean_return = 0, std_return = 0, success_rate = -1, mean_final_error = 0;
+  double mean_length = 0;
+  double mean_steps_to_goal = 0;  // first step with success_if, env.max_steps if never
   bool has_error = false;
   int episodes = 0;
   std::string scenario_name, learner;

@@ -20,10 +20,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string episodes_csv(const std::vector<EpisodeRecord>& eps) {
-  CsvWriter csv({"episode", "steps", "return", "length"});
+std::string episodes_csv(const std::vector<EpisodeRecord>& eps, bool has_success) {
+  CsvWriter csv({"episode", "steps", "return", "length", "success"});
   for (const auto& e : eps) {
     csv.add(e.episode).add(e.steps).add(e.ret).add(e.length);
+    has_success ? csv.add(static_cast<long>(e.success)) : csv.add(std::string());
     csv.end_row();
   }
   return csv.text();
@@ -74,7 +75,8 @@ std::vector<double> read_timing(const std::string& path) {
 void write_outputs(const Scenario& s, const std::string& dir, const Trainer& trainer,
                    const Learner& learner, std::uint64_t seed, const std::string& status,
                    const std::string& scenario_yaml) {
-  write_file_atomic(dir + "/episodes.csv", episodes_csv(trainer.episodes()));
+  const bool has_success = !s.env.success_if.empty();
+  write_file_atomic(dir + "/episodes.csv", episodes_csv(trainer.episodes(), has_success));
   write_file_atomic(dir + "/timing.csv", timing_csv(trainer.episodes()));
   write_file_atomic(dir + "/evals.csv", evals_csv(trainer.evals()));
   TensorStore store;
@@ -87,6 +89,8 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   store.metadata()["rlx.step"] = std::to_string(trainer.step());
   save_safetensors(dir + "/checkpoint.safetensors", store);
 
+  long successful = 0;
+  for (const auto& e : trainer.episodes()) successful += e.success ? 1 : 0;
   nlohmann::json summary = {
       {"scenario", s.name},
       {"learner", s.learner.type},
@@ -95,6 +99,7 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
       {"steps", trainer.step()},
       {"budget", s.train.steps},
       {"episodes", trainer.episodes().size()},
+      {"successful_episodes", successful},
       {"wall_s", trainer.wall_seconds()},
       {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())},
       {"time_split_s",

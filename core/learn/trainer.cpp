@@ -23,17 +23,16 @@ void check_finite_actions(const Eigen::MatrixXf& a) {
 
 }  // namespace
 
-EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
-  EvalRecord rec;
+std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int episodes, Rng& rng) {
+  std::vector<GreedyEpisode> out;
   std::vector<double> obs(static_cast<std::size_t>(env.obs_dim()));
   std::vector<double> act(static_cast<std::size_t>(env.act_dim()));
   const bool discrete = env.n_discrete_actions() > 0;
   Eigen::MatrixXf o(env.obs_dim(), 1), a(discrete ? 1 : env.act_dim(), 1);
-  double sum = 0, sum_sq = 0, len = 0;
-  int successes = 0;
   for (int e = 0; e < episodes; ++e) {
     env.reset(rng, obs.data());
-    double ret = 0;
+    GreedyEpisode ep;
+    ep.steps_to_goal = -1;
     for (;;) {
       for (int i = 0; i < env.obs_dim(); ++i)
         o(i, 0) = static_cast<float>(obs[static_cast<std::size_t>(i)]);
@@ -46,13 +45,29 @@ EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
         for (int i = 0; i < env.act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
         r = env.step(act.data(), rng, obs.data());
       }
-      ret += r.reward;
+      ep.ret += r.reward;
+      if (ep.steps_to_goal < 0 && env.has_success() && env.success())
+        ep.steps_to_goal = env.steps();
       if (r.done()) break;
     }
-    sum += ret;
-    sum_sq += ret * ret;
-    len += env.steps();
-    successes += env.success() ? 1 : 0;
+    ep.length = env.steps();
+    ep.success = env.success();
+    ep.final_error = env.has_error() ? env.error() : 0.0;
+    if (ep.steps_to_goal < 0) ep.steps_to_goal = env.config().max_steps;
+    out.push_back(ep);
+  }
+  return out;
+}
+
+EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
+  EvalRecord rec;
+  double sum = 0, sum_sq = 0, len = 0;
+  int successes = 0;
+  for (const GreedyEpisode& ep : run_greedy_episodes(env, learner, episodes, rng)) {
+    sum += ep.ret;
+    sum_sq += ep.ret * ep.ret;
+    len += static_cast<double>(ep.length);
+    successes += ep.success ? 1 : 0;
   }
   rec.mean_return = sum / episodes;
   rec.std_return = std::sqrt(std::max(0.0, sum_sq / episodes - rec.mean_return * rec.mean_return));
@@ -172,6 +187,7 @@ void Trainer::run_for(long max_steps) {
         rec.ret = ep_return_[si];
         rec.length = ep_length_[si];
         rec.wall_s = wall_seconds();
+        rec.success = envs_[si]->success();
         episodes_.push_back(rec);
         ep_return_[si] = 0;
         ep_length_[si] = 0;
@@ -212,8 +228,8 @@ void Trainer::save(TensorStore& out) const {
   std::vector<double> ep;
   for (const auto& e : episodes_)
     ep.insert(ep.end(), {static_cast<double>(e.episode), static_cast<double>(e.steps), e.ret,
-                         static_cast<double>(e.length)});
-  out.put_f64("trainer.episodes", ep.data(), {static_cast<std::int64_t>(episodes_.size()), 4});
+                         static_cast<double>(e.length), e.success ? 1.0 : 0.0});
+  out.put_f64("trainer.episodes", ep.data(), {static_cast<std::int64_t>(episodes_.size()), 5});
   std::vector<double> ev;
   for (const auto& e : evals_)
     ev.insert(ev.end(), {static_cast<double>(e.steps), e.mean_return, e.std_return, e.success_rate,
@@ -244,13 +260,19 @@ void Trainer::load(const TensorStore& in) {
   std::vector<std::int64_t> len(ep_length_.size());
   in.get_i64("trainer.ep_length", len.data(), len.size());
   for (std::size_t i = 0; i < len.size(); ++i) ep_length_[i] = static_cast<long>(len[i]);
+  // Rows of (episode, steps, return, length, success); checkpoints before rlx 0.1 had no
+  // success column.
   const auto& et = in.at("trainer.episodes");
-  std::vector<double> ep(static_cast<std::size_t>(et.shape.at(0)) * 4);
+  const std::size_t cols = et.shape.size() > 1 ? static_cast<std::size_t>(et.shape[1]) : 4;
+  if (cols != 4 && cols != 5)
+    throw std::runtime_error("trainer.episodes has " + std::to_string(cols) +
+                             " columns; expected 5");
+  std::vector<double> ep(static_cast<std::size_t>(et.shape.at(0)) * cols);
   in.get_f64("trainer.episodes", ep.data(), ep.size());
   episodes_.clear();
-  for (std::size_t k = 0; k + 3 < ep.size(); k += 4)
+  for (std::size_t k = 0; k + cols - 1 < ep.size(); k += cols)
     episodes_.push_back({static_cast<long>(ep[k]), static_cast<long>(ep[k + 1]), ep[k + 2],
-                         static_cast<long>(ep[k + 3]), 0.0});
+                         static_cast<long>(ep[k + 3]), 0.0, cols == 5 && ep[k + 4] != 0.0});
   const auto& vt = in.at("trainer.evals");
   std::vector<double> ev(static_cast<std::size_t>(vt.shape.at(0)) * 5);
   in.get_f64("trainer.evals", ev.data(), ev.size());

@@ -21,7 +21,8 @@ struct EpisodeRecord {
   long steps = 0;    // env steps of the trial when it ended
   double ret = 0.0;
   long length = 0;
-  double wall_s = 0.0;  // wall-clock seconds since the trial started (not deterministic)
+  double wall_s = 0.0;   // wall-clock seconds since the trial started (not deterministic)
+  bool success = false;  // success_if held when the episode ended (false without one)
 };
 
 struct EvalRecord {
@@ -31,6 +32,21 @@ struct EvalRecord {
   double success_rate = -1.0;  // -1 when the env defines no success_if
   double mean_length = 0.0;
 };
+
+// One greedy episode, as evaluations report it.
+struct GreedyEpisode {
+  double ret = 0.0;
+  long length = 0;
+  bool success = false;      // success_if at the last step
+  double final_error = 0.0;  // env.error at the last step (0 without one)
+  // The first step at which success_if held, or env.max_steps when it never did (so a
+  // mean over episodes is "steps to reach the goal" with failures counted as the budget).
+  long steps_to_goal = 0;
+};
+
+// `episodes` greedy episodes of a learner on `env`, initial states from `rng`. Throws
+// std::runtime_error when the learner produces a non-finite action.
+std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int episodes, Rng& rng);
 
 // Greedy evaluation of a learner on `env`, `episodes` episodes from `rng`.
 EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng);

@@ -1,0 +1,90 @@
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "core/io/safetensors.hpp"
+#include "results/sweep_merge.hpp"
+#include "results/sweep_run.hpp"
+
+namespace rlx::cli {
+namespace {
+
+// "K/N" from --shard, else Slurm's job-array variables, else 1/1.
+bool parse_shard(const std::string& text, int& k, int& n) {
+  if (text.empty()) {
+    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+    const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+    if (!id || !count) return true;
+    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+    // Arrays may start at 0 or 1 (--array=0-3 or 1-4): the K-th task is ID - MIN + 1.
+    k = std::atoi(id) - (min ? std::atoi(min) : 0) + 1;
+    n = std::atoi(count);
+    std::cerr << fmt::format("sweep: shard {}/{} from SLURM_ARRAY_TASK_ID={}\n", k, n, id);
+    return k >= 1 && k <= n;
+  }
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return false;
+  char* end = nullptr;
+  k = static_cast<int>(std::strtol(text.c_str(), &end, 10));
+  if (end != text.c_str() + slash) return false;
+  n = static_cast<int>(std::strtol(text.c_str() + slash + 1, &end, 10));
+  return *end == '\0' && n >= 1 && k >= 1 && k <= n;
+}
+
+}  // namespace
+
+int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
+              const std::string& out, int jobs, bool resume, const std::string& shard) {
+  try {
+    SweepOptions opt;
+    if (!parse_shard(shard, opt.shard_index, opt.shard_count)) {
+      std::cerr << "--shard " << (shard.empty() ? "(from SLURM_ARRAY_TASK_ID/COUNT)" : shard)
+                << ": expected K/N with 1 <= K <= N, e.g. --shard 2/4\n";
+      return 2;
+    }
+    const Grid g = load_grid(file, overrides);
+    opt.out_dir = out.empty() ? "sweeps/" + g.name : out;
+    opt.jobs = jobs;
+    opt.resume = resume;
+    opt.log = &std::cerr;
+    opt.tty = ::isatty(STDERR_FILENO) != 0;
+    opt.stop_requested = install_interrupt_handler();
+    const SweepSummary s = run_sweep(g, opt);
+    if (s.interrupted) {
+      std::cerr << fmt::format(
+          "sweep: interrupted; {} of {} trials finished; continue with rlx sweep {} --out {} "
+          "--resume\n",
+          s.skipped + s.ran, s.trials, file, s.out_dir);
+      return 130;
+    }
+    std::cout << fmt::format(
+        "{}: {} trials ({} run now, {} already done), {} failed -> {}/results.csv, table.csv, "
+        "table.md\n",
+        g.name, s.trials, s.ran, s.skipped, s.failed, s.out_dir);
+    return s.failed ? 1 : 0;
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const CheckpointError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}
+
+int run_merge(const std::vector<std::string>& dirs, const std::string& out) {
+  try {
+    const MergeSummary s = merge_sweeps(dirs, out);
+    std::cout << fmt::format("merged {} directories: {} trials, {} failed -> {}/results.csv\n",
+                             s.inputs, s.trials, s.failed, out);
+    return 0;
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace rlx::cli

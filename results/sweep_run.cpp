@@ -1,0 +1,210 @@
+#include "results/sweep_run.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <ostream>
+#include <thread>
+
+#include "core/io/atomic_file.hpp"
+#include "results/sweep_manifest.hpp"
+#include "results/sweep_outputs.hpp"
+#include "results/sweep_trial.hpp"
+#include "results/train_run.hpp"
+#include "scenarios/build_env.hpp"
+
+namespace rlx {
+namespace {
+
+namespace fs = std::filesystem;
+
+double now_s() {
+  using clock = std::chrono::steady_clock;
+  return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+// "trials 5/12 done (1 failed), 2 running, 35 s, ETA 48 s", one line, under a mutex.
+class Progress {
+ public:
+  Progress(const SweepOptions& opt, int total, int done, int failed)
+      : opt_(opt), total_(total), done_(done), failed_(failed), start_done_(done), t0_(now_s()) {}
+
+  void started() {
+    std::lock_guard lock(mu_);
+    ++running_;
+    if (opt_.tty) print(false);  // a log file gets a line per finished trial only
+  }
+  void finished(bool failed, bool interrupted) {
+    std::lock_guard lock(mu_);
+    --running_;
+    if (!interrupted) {
+      ++done_;
+      failed_ += failed ? 1 : 0;
+    }
+    print(false);
+  }
+  void close() {
+    std::lock_guard lock(mu_);
+    print(true);
+  }
+
+ private:
+  void print(bool final_line) {
+    if (!opt_.log) return;
+    const double elapsed = now_s() - t0_;
+    const int fresh = done_ - start_done_;
+    std::string eta = "ETA -";
+    if (fresh > 0) eta = fmt::format("ETA {:.0f} s", elapsed / fresh * (total_ - done_));
+    const std::string line =
+        fmt::format("sweep: trials {}/{} done ({} failed), {} running, {:.0f} s, {}", done_, total_,
+                    failed_, running_, elapsed, eta);
+    if (opt_.tty) {
+      *opt_.log << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
+    } else if (!final_line && line != last_) {
+      *opt_.log << line << "\n" << std::flush;
+    }
+    last_ = line;
+  }
+
+  const SweepOptions& opt_;
+  std::mutex mu_;
+  int total_, done_, failed_, start_done_, running_ = 0;
+  double t0_;
+  std::string last_;
+};
+
+// Every setting's env and learner are built once before anything is written, so a
+// hyperparameter that the loader cannot check (the learner reads it) fails as bad input.
+void check_settings_build(const Grid& g) {
+  for (const auto& s : g.settings) {
+    auto env = make_env(s.scenario);
+    Rng rng(0);
+    make_learner(s.scenario, *env, s.scenario.train.n_envs, rng);
+  }
+}
+
+void prepare_directory(const Grid& g, const SweepManifest& m, const SweepOptions& opt) {
+  const std::string manifest_path = opt.out_dir + "/sweep.json";
+  if (fs::exists(manifest_path)) {
+    if (!opt.resume)
+      throw ScenarioError(opt.out_dir +
+                          ": already holds a sweep (sweep.json); continue it with --resume or "
+                          "choose another --out");
+    SweepManifest old;
+    try {
+      old = read_manifest(manifest_path);
+    } catch (const std::runtime_error& e) {
+      throw ScenarioError(std::string(e.what()) + "; choose another --out");
+    }
+    if (old.hash != m.hash)
+      throw ScenarioError(fmt::format(
+          "{}: --resume: the grid changed since this sweep started (content hash {} then, {} "
+          "now: the grid file, its base scenario or --set values were edited); refusing to mix "
+          "results of two grids. Run it into another --out.",
+          manifest_path, old.hash, m.hash));
+    if (old.shard_index != m.shard_index || old.shard_count != m.shard_count)
+      throw ScenarioError(fmt::format(
+          "{}: --resume: this directory holds shard {}/{}, not {}/{}; expected the same --shard",
+          manifest_path, old.shard_index, old.shard_count, m.shard_index, m.shard_count));
+    return;
+  }
+  if (fs::exists(opt.out_dir) && !fs::is_empty(opt.out_dir))
+    throw ScenarioError(opt.out_dir +
+                        ": exists and is not empty (and holds no sweep.json); expected a new or "
+                        "empty --out directory");
+  (void)g;
+  fs::create_directories(opt.out_dir);
+  write_file_atomic(manifest_path, manifest_json(m));
+}
+
+}  // namespace
+
+SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
+  if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
+    throw ScenarioError(fmt::format("--shard {}/{}: expected K/N with 1 <= K <= N", opt.shard_index,
+                                    opt.shard_count));
+  const SweepManifest m = make_manifest(g, opt.shard_index, opt.shard_count);
+  check_settings_build(g);
+  prepare_directory(g, m, opt);
+
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < m.trial_count(); ++i)
+    if (m.in_shard(i)) mine.push_back(i);
+  std::vector<std::optional<TrialResult>> results(mine.size());
+  SweepSummary sum;
+  sum.trials = static_cast<int>(mine.size());
+  sum.out_dir = opt.out_dir;
+  std::vector<std::size_t> todo;  // positions in `mine`
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const std::size_t s = m.setting_of(mine[k]);
+    const std::string path =
+        trial_result_path(opt.out_dir + "/" + m.setting_dir(s), m.seed_of(mine[k]));
+    try {
+      results[k] = read_trial_result(path, g.metrics);
+    } catch (const std::runtime_error& e) {
+      throw ScenarioError(e.what());
+    }
+    if (results[k]) {
+      ++sum.skipped;
+      sum.failed += results[k]->status != "ok";
+    } else {
+      todo.push_back(k);
+    }
+  }
+
+  unsigned jobs = opt.jobs > 0 ? static_cast<unsigned>(opt.jobs)
+                               : std::max(1u, std::thread::hardware_concurrency());
+  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, todo.size())));
+  if (opt.log)
+    *opt.log << fmt::format(
+        "sweep {}: {} trials{}, {} to run on {} worker{} -> {}\n", m.name, sum.trials,
+        m.shard_count > 1 ? fmt::format(" (shard {}/{})", m.shard_index, m.shard_count) : "",
+        todo.size(), jobs, jobs == 1 ? "" : "s", opt.out_dir);
+  Progress progress(opt, sum.trials, sum.skipped, sum.failed);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> interrupted{false};
+  auto worker = [&]() {
+    for (;;) {
+      if (opt.stop_requested && *opt.stop_requested) return;
+      const std::size_t q = next.fetch_add(1);
+      if (q >= todo.size()) return;
+      const std::size_t k = todo[q];
+      const std::size_t trial = mine[k];
+      const std::string dir = opt.out_dir + "/" + m.setting_dir(m.setting_of(trial));
+      progress.started();
+      std::optional<TrialResult> r = run_sweep_trial(g, trial, dir, opt.stop_requested);
+      if (r) {
+        write_trial_result(trial_result_path(dir, m.seed_of(trial)), *r, g.metrics);
+      } else {
+        interrupted = true;
+      }
+      progress.finished(r && r->status != "ok", !r);
+      results[k] = std::move(r);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  progress.close();
+
+  std::vector<TrialResult> done;
+  for (const auto& r : results) {
+    if (!r) continue;
+    done.push_back(*r);
+  }
+  sum.ran = static_cast<int>(done.size()) - sum.skipped;
+  sum.failed = 0;
+  for (const auto& r : done) sum.failed += r.status != "ok";
+  if (interrupted || done.size() != mine.size()) {
+    sum.interrupted = true;
+    return sum;
+  }
+  write_sweep_files(opt.out_dir, sweep_files(m, done));
+  return sum;
+}
+
+}  // namespace rlx

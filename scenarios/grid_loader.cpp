@@ -1,0 +1,397 @@
+// Grid YAML -> Grid, as strictly as scenarios are read: unknown keys, wrong types, unequal
+// zip lists, unknown metrics and table keys are errors with file:line:col, and every
+// setting's scenario is loaded and validated before anything runs. Format: docs/sweeps.md.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/expr/expression.hpp"
+#include "scenarios/grid.hpp"
+#include "scenarios/yaml_reader.hpp"
+
+namespace rlx {
+namespace {
+
+using scenario_detail::Entry;
+using scenario_detail::join_names;
+using scenario_detail::Reader;
+
+const std::vector<std::string> kGridKeys = {"name", "description", "base",    "set",  "grid",
+                                            "zip",  "seeds",       "metrics", "table"};
+
+const std::vector<std::string> kEvalFields = {"mean_return", "std_return", "success_rate",
+                                              "mean_length"};
+const std::vector<std::string> kTrainFields = {"steps", "episodes", "successful_episodes", "wall_s",
+                                               "steps_per_s"};
+const std::vector<std::string> kEvaluateFields = {"mean_return",      "std_return",
+                                                  "success_rate",     "mean_length",
+                                                  "mean_final_error", "mean_steps_to_goal"};
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+const Entry* find_entry(const std::vector<Entry>& es, const std::string& key) {
+  for (const auto& e : es)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+// A YAML value as one line of flow text, the form used in results.csv and in overrides.
+std::string flow_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  return out.c_str();
+}
+
+// `key: value` mapping of --set style overrides (a grid's `set:` or an evaluation's `set:`).
+std::vector<std::string> read_overrides(Reader& r, const Entry& e) {
+  std::vector<std::string> out;
+  for (const auto& kv : r.named_entries(e.value, e.path))
+    out.push_back(kv.key + "=" + flow_text(kv.value));
+  return out;
+}
+
+// One axis of the product: keys varied together (one key for a grid entry, several for a
+// zip group) and, per step along it, one value text per key.
+struct Axis {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> values;  // values[i][k]
+  std::vector<YAML::Node> nodes;                 // where step i was written (for errors)
+};
+
+std::vector<YAML::Node> value_list(Reader& r, const Entry& e) {
+  if (!e.value.IsSequence() || e.value.size() == 0)
+    r.fail(e.value, e.path, "is " + scenario_detail::describe(e.value),
+           "a non-empty list of values, e.g. [0.9, 0.99]");
+  return r.elements(e.value, e.path);
+}
+
+Axis read_grid_axis(Reader& r, const Entry& e) {
+  Axis a;
+  a.keys = {e.key};
+  for (const auto& v : value_list(r, e)) {
+    a.values.push_back({flow_text(v)});
+    a.nodes.push_back(v);
+  }
+  return a;
+}
+
+Axis read_zip_group(Reader& r, const YAML::Node& group, const std::string& path) {
+  r.require_map(group, path);
+  Axis a;
+  std::size_t len = 0;
+  for (const auto& e : r.named_entries(group, path)) {
+    const auto vs = value_list(r, e);
+    if (a.keys.empty()) {
+      len = vs.size();
+      a.values.resize(len);
+      a.nodes = vs;
+    } else if (vs.size() != len) {
+      r.fail(e.value, e.path,
+             fmt::format("has {} values but '{}' has {}", vs.size(), a.keys.front(), len),
+             "lists of equal length in one zip group (they are varied together)");
+    }
+    a.keys.push_back(e.key);
+    for (std::size_t i = 0; i < len; ++i) a.values[i].push_back(flow_text(vs[i]));
+  }
+  if (a.keys.empty()) r.fail(group, path, "is an empty zip group", "key: [values] entries");
+  return a;
+}
+
+std::vector<std::uint64_t> read_seeds(Reader& r, const Entry& e) {
+  std::vector<std::uint64_t> seeds;
+  if (e.value.IsScalar()) {
+    const int n = r.integer(e.value, e.path, 1);
+    for (int i = 0; i < n; ++i) seeds.push_back(static_cast<std::uint64_t>(i));
+    return seeds;
+  }
+  if (!e.value.IsSequence() || e.value.size() == 0)
+    r.fail(e.value, e.path, "is " + scenario_detail::describe(e.value),
+           "a count (seeds: 5 means 0..4) or a non-empty list of seeds");
+  const auto els = r.elements(e.value, e.path);
+  for (std::size_t i = 0; i < els.size(); ++i) {
+    const auto s =
+        static_cast<std::uint64_t>(r.integer(els[i], scenario_detail::index_path(e.path, i), 0));
+    if (std::find(seeds.begin(), seeds.end(), s) != seeds.end())
+      r.fail(els[i], scenario_detail::index_path(e.path, i),
+             fmt::format("seed {} is listed twice", s), "distinct seeds");
+    seeds.push_back(s);
+  }
+  return seeds;
+}
+
+// "eval.mean_return", "best_eval.success_rate", "train.wall_s".
+MetricSpec read_metric_name(Reader& r, const YAML::Node& n, const std::string& path) {
+  const std::string t = r.text(n, path);
+  MetricSpec m;
+  m.name = t;
+  const auto dot = t.find('.');
+  const std::string group = dot == std::string::npos ? t : t.substr(0, dot);
+  const std::string field = dot == std::string::npos ? "" : t.substr(dot + 1);
+  std::vector<std::string> all;
+  for (const auto& f : kEvalFields) all.push_back("eval." + f);
+  for (const auto& f : kEvalFields) all.push_back("best_eval." + f);
+  for (const auto& f : kTrainFields) all.push_back("train." + f);
+  const std::string expected =
+      "one of " + join_names(all) + ", or {name: ..., evaluate: {...}, value: ...}";
+  const std::vector<std::string>* fields = nullptr;
+  if (group == "eval") {
+    m.source = MetricSpec::Source::final_eval;
+    fields = &kEvalFields;
+  } else if (group == "best_eval") {
+    m.source = MetricSpec::Source::best_eval;
+    fields = &kEvalFields;
+  } else if (group == "train") {
+    m.source = MetricSpec::Source::training;
+    fields = &kTrainFields;
+  }
+  if (!fields || !contains(*fields, field))
+    r.fail(n, path, "unknown metric '" + t + "'", expected, nearest_name(t, all));
+  m.field = field;
+  return m;
+}
+
+// {name: start_return, evaluate: {episodes: 1, seed: 0, set: {...}}, value: mean_return}
+MetricSpec read_metric_map(Reader& r, const YAML::Node& n, const std::string& path) {
+  const auto es = r.entries(n, path, {"name", "evaluate", "value"});
+  MetricSpec m;
+  m.source = MetricSpec::Source::evaluate;
+  const Entry* name = find_entry(es, "name");
+  if (!name) r.fail(n, path, "missing required key 'name'", "name: the results.csv column");
+  m.name = r.text(name->value, name->path);
+  const Entry* value = find_entry(es, "value");
+  if (!value)
+    r.fail(n, path, "missing required key 'value'", "value: one of " + join_names(kEvaluateFields));
+  m.field = r.text(value->value, value->path);
+  if (!contains(kEvaluateFields, m.field))
+    r.fail_unknown(value->value, value->path, "unknown evaluation value", m.field, kEvaluateFields);
+  if (const Entry* ev = find_entry(es, "evaluate")) {
+    for (const auto& e : r.entries(ev->value, ev->path, {"episodes", "seed", "set"})) {
+      if (e.key == "episodes") m.episodes = r.integer(e.value, e.path, 1);
+      if (e.key == "seed") m.eval_seed = static_cast<std::uint64_t>(r.integer(e.value, e.path, 0));
+      if (e.key == "set") m.overrides = read_overrides(r, e);
+    }
+  }
+  return m;
+}
+
+std::vector<MetricSpec> read_metrics(Reader& r, const Entry& e) {
+  std::vector<MetricSpec> out;
+  const auto els =
+      e.value.IsScalar() ? std::vector<YAML::Node>{e.value} : r.elements(e.value, e.path);
+  for (std::size_t i = 0; i < els.size(); ++i) {
+    const std::string path = e.value.IsScalar() ? e.path : scenario_detail::index_path(e.path, i);
+    MetricSpec m =
+        els[i].IsMap() ? read_metric_map(r, els[i], path) : read_metric_name(r, els[i], path);
+    for (const auto& prev : out)
+      if (prev.name == m.name)
+        r.fail(els[i], path, "metric '" + m.name + "' is listed twice", "distinct metric names");
+    out.push_back(std::move(m));
+  }
+  if (out.empty()) r.fail(e.value, e.path, "lists no metric", "at least one metric");
+  return out;
+}
+
+void read_table(Reader& r, const Entry& e, Grid& g) {
+  for (const auto& t : r.entries(e.value, e.path, {"rows", "baseline"})) {
+    if (t.key == "rows") {
+      const auto els =
+          t.value.IsScalar() ? std::vector<YAML::Node>{t.value} : r.elements(t.value, t.path);
+      for (const auto& k : els) {
+        const std::string key = r.text(k, t.path);
+        if (!contains(g.keys, key)) r.fail_unknown(k, t.path, "is not a varied key:", key, g.keys);
+        g.table_rows.push_back(key);
+      }
+    } else {
+      for (const auto& b : r.named_entries(t.value, t.path)) {
+        if (!contains(g.keys, b.key))
+          r.fail_unknown(b.key_node, b.path, "is not a varied key:", b.key, g.keys);
+        g.baseline.emplace_back(b.key, flow_text(b.value));
+      }
+    }
+  }
+}
+
+// FNV-1a 64: small, stable across platforms and library versions (unlike std::hash).
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError("cannot open '" + path + "': " + std::strerror(errno));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+}  // namespace
+
+bool is_grid_file(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && root["base"];
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+Grid load_grid(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string text = read_text_file(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(fmt::format("{}:{}:{}: invalid YAML: {}; expected well-formed YAML", path,
+                                    std::max(0, e.mark.line) + 1, std::max(0, e.mark.column) + 1,
+                                    e.msg));
+  }
+  Grid g;
+  g.source_file = path;
+  std::map<std::string, SourceLocation> locations;
+  Reader r(path, {}, locations);
+  if (!root.IsMap())
+    r.fail(root, "", "the grid is " + scenario_detail::describe(root),
+           "a mapping with base:, grid: and metrics:");
+  const auto es = r.entries(root, "", kGridKeys);
+  if (const Entry* e = find_entry(es, "name")) g.name = r.text(e->value, e->path);
+  if (const Entry* e = find_entry(es, "description")) g.description = r.text(e->value, e->path);
+  const Entry* base = find_entry(es, "base");
+  if (!base) r.fail(root, "", "missing required key 'base'", "base: the scenario file to vary");
+  const std::filesystem::path base_rel = r.text(base->value, base->path);
+  g.base_file = (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
+  if (!std::filesystem::exists(g.base_file))
+    r.fail(base->value, base->path, "no such file '" + g.base_file + "'",
+           "a scenario path relative to the grid file's folder");
+  if (g.name.empty()) g.name = std::filesystem::path(path).stem().string();
+
+  std::vector<std::string> fixed;
+  if (const Entry* e = find_entry(es, "set")) fixed = read_overrides(r, *e);
+  fixed.insert(fixed.end(), overrides.begin(), overrides.end());
+
+  std::vector<Axis> axes;
+  if (const Entry* e = find_entry(es, "grid"))
+    for (const auto& a : r.named_entries(e->value, e->path)) axes.push_back(read_grid_axis(r, a));
+  if (const Entry* e = find_entry(es, "zip")) {
+    const auto groups = r.elements(e->value, e->path);
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      axes.push_back(read_zip_group(r, groups[i], scenario_detail::index_path(e->path, i)));
+  }
+  for (const auto& a : axes)
+    for (const auto& k : a.keys) {
+      if (contains(g.keys, k))
+        throw ScenarioError(path + ": '" + k +
+                            "' is varied twice (in grid: and a zip group, or two groups); "
+                            "expected each key once");
+      g.keys.push_back(k);
+    }
+  for (const auto& f : fixed) {
+    const std::string key = f.substr(0, f.find('='));
+    if (contains(g.keys, key))
+      throw ScenarioError(path + ": --set " + key +
+                          ": the grid varies this key; expected a key the grid does not vary");
+  }
+
+  const Entry* seeds = find_entry(es, "seeds");
+  if (!seeds) r.fail(root, "", "missing required key 'seeds'", "seeds: 5 or seeds: [0, 1, 2]");
+  g.seeds = read_seeds(r, *seeds);
+  const Entry* metrics = find_entry(es, "metrics");
+  if (!metrics)
+    r.fail(root, "", "missing required key 'metrics'", "metrics: [eval.mean_return, ...]");
+  g.metrics = read_metrics(r, *metrics);
+  if (const Entry* e = find_entry(es, "table")) read_table(r, *e, g);
+
+  // The cartesian product, the first axis slowest (like nested loops in written order).
+  std::size_t total = 1;
+  for (const auto& a : axes) total *= a.values.size();
+  std::string hashed = "rlx-grid-v1\n";
+  for (std::size_t i = 0; i < total; ++i) {
+    GridSetting s;
+    s.overrides = fixed;
+    std::size_t rest = i;
+    std::vector<std::size_t> step(axes.size());
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      step[a] = rest % axes[a].values.size();
+      rest /= axes[a].values.size();
+    }
+    std::string label;
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      for (std::size_t k = 0; k < axes[a].keys.size(); ++k) {
+        const std::string& v = axes[a].values[step[a]][k];
+        s.values.push_back(v);
+        s.overrides.push_back(axes[a].keys[k] + "=" + v);
+        label += (label.empty() ? "" : ", ") + axes[a].keys[k] + " = " + v;
+      }
+    try {
+      s.scenario = load_scenario(g.base_file, s.overrides);
+    } catch (const ScenarioError& e) {
+      std::string where = path;
+      for (std::size_t a = 0; a < axes.size() && where == path; ++a)
+        if (!axes[a].nodes.empty()) where = r.locate(axes[a].nodes[step[a]], "");
+      throw ScenarioError(where + ": setting " + (label.empty() ? "(base)" : label) + ": " +
+                          e.what());
+    }
+    s.scenario.train.seeds = {0};  // a trial trains one seed; the grid lists them
+    hashed += scenario_to_yaml(s.scenario) + "\n";
+    g.settings.push_back(std::move(s));
+  }
+  // Every setting must have a baseline to compare with: the setting with the baseline's
+  // values on its keys and the same values elsewhere.
+  if (!g.baseline.empty()) {
+    for (const auto& s : g.settings) {
+      bool found = false;
+      for (const auto& t : g.settings) {
+        bool match = true;
+        for (std::size_t k = 0; k < g.keys.size() && match; ++k) {
+          std::string want = s.values[k];
+          for (const auto& [bk, bv] : g.baseline)
+            if (bk == g.keys[k]) want = bv;
+          match = t.values[k] == want;
+        }
+        found = found || match;
+      }
+      if (!found) {
+        std::string listed;
+        for (const auto& [bk, bv] : g.baseline)
+          listed += (listed.empty() ? "" : ", ") + bk + " = " + bv;
+        const Entry* table = find_entry(es, "table");
+        r.fail(table->value, table->path, "baseline " + listed + " is not a setting of the grid",
+               "values listed under grid: or zip: for those keys");
+      }
+    }
+  }
+  // An evaluation's overrides apply to the trained scenario: check them once, here.
+  for (const auto& m : g.metrics) {
+    if (m.overrides.empty()) continue;
+    try {
+      load_scenario_text(scenario_to_yaml(g.settings.front().scenario), g.base_file, m.overrides);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(r.locate(metrics->value, metrics->path) + ": metrics: " + m.name +
+                          ": evaluate.set: " + e.what());
+    }
+  }
+  for (auto seed : g.seeds) hashed += fmt::format("seed {}\n", seed);
+  for (const auto& m : g.metrics) {
+    hashed += fmt::format("metric {} {} {} {} {}", m.name, static_cast<int>(m.source), m.field,
+                          m.episodes, m.eval_seed);
+    for (const auto& o : m.overrides) hashed += " " + o;
+    hashed += "\n";
+  }
+  g.hash = fnv1a_hex(hashed);
+  return g;
+}
+
+}  // namespace rlx
