@@ -186,7 +186,8 @@ std::string md_vs(const MetricCell& c) {
 
 std::string md_row(const std::vector<std::string>& cells) {
   std::string out = "|";
-  for (const auto& c : cells) out += " " + md_cell(c) + " |";
+  // Appended piece by piece: `" " + string` trips GCC 12's false -Wrestrict (GCC bug 105329).
+  for (const auto& c : cells) out.append(" ").append(md_cell(c)).append(" |");
   return out + "\n";
 }
 

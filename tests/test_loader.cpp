@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "scenarios/grid.hpp"
 #include "scenarios/scenario.hpp"
 
 using namespace rlx;
@@ -522,6 +523,10 @@ TEST_CASE("every shipped scenario loads and round-trips", "[unit][loader]") {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;
     INFO(entry.path().string());
+    if (is_grid_file(entry.path().string())) {  // grids: tests/test_sweep.cpp
+      CHECK_NOTHROW(load_grid(entry.path().string()));
+      continue;
+    }
     Scenario s;
     REQUIRE_NOTHROW(s = load_scenario(entry.path().string()));
     CHECK_FALSE(s.name.empty());

@@ -9,6 +9,7 @@
 
 #include "results/simulate.hpp"
 #include "scenarios/build_env.hpp"
+#include "scenarios/grid.hpp"
 
 using namespace rlx;
 
@@ -46,8 +47,8 @@ TEST_CASE("every shipped scenario builds its env", "[unit][scenarios]") {
     if (entry.path().extension() != ".yaml") continue;
     const std::string path = entry.path().string();
     INFO(path);
+    if (is_grid_file(path)) continue;  // a sweep grid (tests/test_sweep.cpp)
     const Scenario s = load_scenario(path);
-    if (s.plant.type.empty()) continue;  // not a scenario (e.g. a grid file)
     auto env = make_env(s);
     Rng rng(0);
     std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));

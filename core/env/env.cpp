@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/config_error.hpp"
 
@@ -244,6 +246,10 @@ StepResult Env::step_input(const double* u, Rng& rng, double* obs) {
 
   StepResult r;
   r.reward = reward_ ? reward_->evaluate() : 0.0;
+  // A NaN reward would poison the learner silently; the trial is recorded as failed instead.
+  if (!std::isfinite(r.reward))
+    throw std::runtime_error("the reward is not finite (" + std::to_string(r.reward) +
+                             ") at t=" + std::to_string(t_));
   for (const auto& term : terminations_)
     if (term.eval() != 0.0) {
       r.terminated = true;

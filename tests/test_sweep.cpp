@@ -1,0 +1,273 @@
+// rlx sweep and rlx merge: grid files, determinism across --jobs and shards, resume after a
+// real kill, refusal of an edited grid, failed trials, and CI's golden table.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "results/diff.hpp"
+#include "scenarios/grid.hpp"
+
+using namespace rlx;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBase = std::string(RLX_SOURCE_DIR) + "/scenarios/cartpole/gym_q_learning.yaml";
+const std::string kGolden = std::string(RLX_SOURCE_DIR) + "/scenarios/ci/golden_grid.yaml";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh directory under the system temp dir, removed first if a previous run left it.
+std::string fresh_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("rlx_test_sweep_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string write_grid(const std::string& dir, const std::string& body) {
+  const std::string path = dir + "/grid.yaml";
+  std::ofstream(path) << "name: test-grid\nbase: " << kBase << "\n" << body;
+  return path;
+}
+
+int run_rlx(const std::string& args, std::string& output) {
+  const std::string cmd = std::string(RLX_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buf[4096];
+  output.clear();
+  while (fgets(buf, sizeof buf, pipe)) output += buf;
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string load_error(const std::string& path) {
+  try {
+    load_grid(path);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+int count_results(const std::string& dir) {
+  int n = 0;
+  if (!fs::exists(dir + "/trials")) return 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir + "/trials"))
+    n += e.path().filename() == "result.json";
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a grid is the cartesian product of its keys times zip groups", "[unit][sweep]") {
+  const std::string dir = fresh_dir("product");
+  const Grid g = load_grid(write_grid(dir,
+                                      "set: {train.steps: 1000}\n"
+                                      "grid:\n"
+                                      "  learner.learning_rate: [0.5, 0.1, 0.05]\n"
+                                      "  learner.gamma: [0.99, 0.9]\n"
+                                      "zip:\n"
+                                      "  - learner.exploration_decay: [0.97, 0.9]\n"
+                                      "    learner.exploration_final_eps: [0, 0.05]\n"
+                                      "seeds: [3, 7]\n"
+                                      "metrics: [eval.mean_return, train.wall_s]\n"));
+  REQUIRE(g.keys == std::vector<std::string>{"learner.learning_rate", "learner.gamma",
+                                             "learner.exploration_decay",
+                                             "learner.exploration_final_eps"});
+  REQUIRE(g.settings.size() == 12);
+  CHECK(g.seeds == std::vector<std::uint64_t>{3, 7});
+  CHECK(g.trial_count() == 24);
+  // The first key varies slowest; the zip keys move together.
+  CHECK(g.settings[0].values == std::vector<std::string>{"0.5", "0.99", "0.97", "0"});
+  CHECK(g.settings[1].values == std::vector<std::string>{"0.5", "0.99", "0.9", "0.05"});
+  CHECK(g.settings[2].values == std::vector<std::string>{"0.5", "0.9", "0.97", "0"});
+  CHECK(g.settings[11].values == std::vector<std::string>{"0.05", "0.9", "0.9", "0.05"});
+  CHECK(g.settings[11].scenario.learner.values.size() > 0);
+  CHECK(g.settings[5].scenario.train.steps == 1000);
+  CHECK_FALSE(g.metrics[0].is_time());
+  CHECK(g.metrics[1].is_time());
+  CHECK(g.hash.size() == 16);
+  // seeds: N means 0..N-1.
+  const Grid h = load_grid(write_grid(dir, "seeds: 3\nmetrics: eval.mean_return\n"));
+  CHECK(h.settings.size() == 1);
+  CHECK(h.seeds == std::vector<std::uint64_t>{0, 1, 2});
+}
+
+TEST_CASE("grid errors name the file, line, key and the nearest valid choice", "[unit][sweep]") {
+  const std::string dir = fresh_dir("errors");
+  auto error_of = [&](const std::string& body) { return load_error(write_grid(dir, body)); };
+  std::string e = error_of("seeds: 2\nmetrics: [eval.mean_retrun]\n");
+  CHECK_THAT(e, Catch::Contains("grid.yaml:4:") && Catch::Contains("eval.mean_return"));
+  e = error_of("grid: {learner.learning_rate: [0.5]}\nseeds: 2\nmetric: [eval.mean_return]\n");
+  CHECK_THAT(e, Catch::Contains("unknown key 'metric'") && Catch::Contains("metrics"));
+  e = error_of(
+      "zip:\n  - {learner.gamma: [0.9, 0.99], learner.learning_rate: [0.5]}\nseeds: 1\n"
+      "metrics: eval.mean_return\n");
+  CHECK_THAT(e, Catch::Contains("has 1 values but 'learner.gamma' has 2"));
+  // A varied key the scenario does not know is reported at the grid's line, with the
+  // scenario loader's suggestion.
+  e = error_of("grid:\n  learner.learnin_rate: [0.5, 0.1]\nseeds: 1\nmetrics: eval.mean_return\n");
+  CHECK_THAT(e, Catch::Contains("grid.yaml:4:") && Catch::Contains("learning_rate"));
+  e = error_of(
+      "grid: {learner.gamma: [0.9]}\nseeds: 1\nmetrics: eval.mean_return\n"
+      "table: {baseline: {learner.gamma: 0.5}}\n");
+  CHECK_THAT(e, Catch::Contains("baseline learner.gamma = 0.5 is not a setting"));
+  e = error_of("grid: {learner.gamma: [0.9]}\nseeds: [1, 1]\nmetrics: eval.mean_return\n");
+  CHECK_THAT(e, Catch::Contains("seed 1 is listed twice"));
+  e = error_of("seeds: 1\nmetrics:\n  - {name: m, value: mean_retrn}\n");
+  CHECK_THAT(e, Catch::Contains("mean_return"));
+  e = error_of(
+      "seeds: 1\nmetrics:\n  - {name: m, value: mean_return, evaluate: {set: "
+      "{env.init.thetta: 0}}}\n");
+  CHECK_THAT(e, Catch::Contains("evaluate.set") && Catch::Contains("theta"));
+  const std::string missing = dir + "/missing_base.yaml";
+  std::ofstream(missing) << "base: nowhere.yaml\nseeds: 1\nmetrics: eval.mean_return\n";
+  CHECK_THAT(load_error(missing), Catch::Contains("no such file"));
+}
+
+TEST_CASE("bad grids exit 2 and write nothing", "[unit][sweep][cli]") {
+  const std::string dir = fresh_dir("bad_cli");
+  const std::string grid = write_grid(dir,
+                                      "grid: {learner.bins: [[1, 1, 6, 12], [0, 1, 6, 12]]}\n"
+                                      "seeds: 1\nmetrics: eval.mean_return\n");
+  std::string out;
+  CHECK(run_rlx("sweep " + grid + " --out " + dir + "/out", out) == 2);
+  CHECK_FALSE(fs::exists(dir + "/out"));
+  CHECK(run_rlx("validate " + grid, out) == 2);
+  CHECK(run_rlx("sweep " + kGolden + " --shard 3/2 --out " + dir + "/out", out) == 2);
+  CHECK_THAT(out, Catch::Contains("1 <= K <= N"));
+  CHECK(run_rlx("validate " + kGolden, out) == 0);
+  CHECK_THAT(out, Catch::Contains("6 trials"));
+}
+
+TEST_CASE("results.csv is byte-identical for --jobs 1 and --jobs 2", "[unit][sweep][cli]") {
+  const std::string dir = fresh_dir("jobs");
+  std::string out;
+  REQUIRE(run_rlx("sweep " + kGolden + " --jobs 1 --out " + dir + "/j1", out) == 0);
+  REQUIRE(run_rlx("sweep " + kGolden + " --jobs 2 --out " + dir + "/j2", out) == 0);
+  const std::string a = read_file(dir + "/j1/results.csv");
+  CHECK(a.size() > 100);
+  CHECK(a == read_file(dir + "/j2/results.csv"));
+  CHECK(read_file(dir + "/j1/table.csv") == read_file(dir + "/j2/table.csv"));
+  CHECK(read_file(dir + "/j1/table.md") == read_file(dir + "/j2/table.md"));
+  // One row per trial, each trial in its own directory as rlx train writes it.
+  CHECK(parse_csv(a, "results.csv").rows.size() == 6);
+  CHECK(fs::exists(dir + "/j1/trials/s001_learning_rate=0.1/seed2/checkpoint.safetensors"));
+  CHECK(fs::exists(dir + "/j1/trials/s001_learning_rate=0.1/seed2/episodes.csv"));
+  // A second run into the same directory without --resume is refused.
+  CHECK(run_rlx("sweep " + kGolden + " --out " + dir + "/j1", out) == 2);
+  CHECK_THAT(out, Catch::Contains("--resume"));
+}
+
+TEST_CASE("merged shards equal a single-machine run byte for byte", "[unit][sweep][cli]") {
+  const std::string dir = fresh_dir("shards");
+  std::string out;
+  REQUIRE(run_rlx("sweep " + kGolden + " --out " + dir + "/all", out) == 0);
+  REQUIRE(run_rlx("sweep " + kGolden + " --shard 1/2 --out " + dir + "/s1", out) == 0);
+  // Slurm's job-array variables select the shard when --shard is absent.
+  const std::string env = "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=0 ";
+  const std::string cmd =
+      env + RLX_BINARY + " sweep " + kGolden + " --out " + dir + "/s2 >/dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK(parse_csv(read_file(dir + "/s1/results.csv"), "s1").rows.size() == 3);
+  CHECK(parse_csv(read_file(dir + "/s2/results.csv"), "s2").rows.size() == 3);
+  REQUIRE(run_rlx("merge " + dir + "/s2 " + dir + "/s1 --out " + dir + "/merged", out) == 0);
+  for (const char* f : {"results.csv", "table.csv", "table.md", "sweep.json"})
+    CHECK(read_file(dir + "/merged/" + f) == read_file(dir + "/all/" + f));
+  // An incomplete or overlapping set of shards is refused.
+  CHECK(run_rlx("merge " + dir + "/s1 --out " + dir + "/m2", out) == 2);
+  CHECK_THAT(out, Catch::Contains("in none of the inputs"));
+  CHECK(run_rlx("merge " + dir + "/s1 " + dir + "/all --out " + dir + "/m2", out) == 2);
+  CHECK_FALSE(fs::exists(dir + "/m2"));
+}
+
+TEST_CASE("--resume after a real kill runs only what is missing, with the same results",
+          "[unit][sweep][cli]") {
+  const std::string dir = fresh_dir("kill");
+  // Longer trials than the golden grid's so that the kill lands mid-sweep.
+  const std::string set = " --set train.steps=150000 --jobs 1";
+  std::string out;
+  REQUIRE(run_rlx("sweep " + kGolden + set + " --out " + dir + "/ref", out) == 0);
+
+  const std::string killed = dir + "/killed";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string bin = RLX_BINARY;
+    if (FILE* null = std::freopen("/dev/null", "w", stderr)) (void)null;
+    execl(bin.c_str(), bin.c_str(), "sweep", kGolden.c_str(), "--set", "train.steps=150000",
+          "--jobs", "1", "--out", killed.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (count_results(killed) < 2 &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  const int finished = count_results(killed);
+  INFO("trials finished before the kill: " << finished);
+  REQUIRE(finished >= 2);
+  REQUIRE(finished < 6);
+  CHECK_FALSE(fs::exists(killed + "/results.csv"));
+
+  REQUIRE(run_rlx("sweep " + kGolden + set + " --out " + killed + " --resume", out) == 0);
+  CHECK_THAT(out, Catch::Contains(std::to_string(finished) + " already done"));
+  CHECK(read_file(killed + "/results.csv") == read_file(dir + "/ref/results.csv"));
+  CHECK(read_file(killed + "/table.csv") == read_file(dir + "/ref/table.csv"));
+
+  // An edited grid (here: another --set value) is refused for resume.
+  CHECK(run_rlx("sweep " + kGolden + " --set train.steps=1000 --out " + killed + " --resume",
+                out) == 2);
+  CHECK_THAT(out, Catch::Contains("the grid changed since this sweep started"));
+}
+
+TEST_CASE("a diverging trial is recorded as failed and the sweep goes on", "[unit][sweep][cli]") {
+  const std::string dir = fresh_dir("failed");
+  const std::string grid = write_grid(dir,
+                                      "set: {train.steps: 2000}\n"
+                                      "grid:\n"
+                                      "  reward.formula: ['1', 'log(abs(x) - abs(x))']\n"
+                                      "seeds: 2\n"
+                                      "metrics: [eval.mean_return]\n");
+  std::string out;
+  CHECK(run_rlx("sweep " + grid + " --out " + dir + "/out", out) == 1);
+  const CsvTable t = read_csv_file(dir + "/out/results.csv");
+  REQUIRE(t.rows.size() == 4);
+  CHECK(t.rows[0].back() == "ok");
+  CHECK(t.rows[1].back() == "ok");
+  CHECK_THAT(t.rows[2].back(), Catch::StartsWith("failed: the reward is not finite"));
+  CHECK(t.rows[2][3].empty());
+  const CsvTable table = read_csv_file(dir + "/out/table.csv");
+  REQUIRE(table.rows.size() == 2);
+  CHECK(table.rows[1][2] == "2");  // failed
+}
+
+TEST_CASE("the golden grid's table matches results/golden", "[unit][sweep][golden]") {
+  const std::string dir = fresh_dir("golden");
+  std::string out;
+  REQUIRE(run_rlx("sweep " + kGolden + " --out " + dir + "/out", out) == 0);
+  // rlx diff is what CI uses; tolerances absorb last-bit differences between CPUs.
+  const std::string golden = std::string(RLX_SOURCE_DIR) + "/results/golden/golden_grid_table.csv";
+  const int rc = run_rlx(
+      "diff " + golden + " " + dir + "/out/table.csv --rtol 1e-9 --key " + "learner.learning_rate",
+      out);
+  INFO(out);
+  CHECK(rc == 0);
+}
