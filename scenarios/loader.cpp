@@ -540,9 +540,11 @@ void read_learner(Reader& r, const Entry& section, LearnerConfig& lc) {
 }
 
 void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
-  for (const auto& e : r.entries(section.value, section.path,
-                                 {"steps", "seeds", "n_envs", "eval", "checkpoint_every"})) {
+  for (const auto& e :
+       r.entries(section.value, section.path,
+                 {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every"})) {
     if (e.key == "steps") tc.steps = static_cast<long>(r.number_in(e.value, e.path, 1, 1e12));
+    if (e.key == "episodes") tc.episodes = static_cast<long>(r.number_in(e.value, e.path, 0, 1e12));
     if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
     if (e.key == "checkpoint_every")
       tc.checkpoint_every = static_cast<long>(r.number_in(e.value, e.path, 0, 1e12));

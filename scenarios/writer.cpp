@@ -191,6 +191,9 @@ void learner(YAML::Emitter& out, const LearnerConfig& l) {
 void train(YAML::Emitter& out, const TrainConfig& t) {
   out << YAML::BeginMap;
   out << YAML::Key << "steps" << YAML::Value << t.steps;
+  // Only when set, so that resolved configs (and checkpoints) of step-budgeted runs keep
+  // their text.
+  if (t.episodes > 0) out << YAML::Key << "episodes" << YAML::Value << t.episodes;
   out << YAML::Key << "seeds" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (auto seed : t.seeds) out << seed;
   out << YAML::EndSeq;

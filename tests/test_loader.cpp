@@ -129,6 +129,7 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.learner.type == b.learner.type);
   CHECK(a.learner.values == b.learner.values);
   CHECK(a.train.steps == b.train.steps);
+  CHECK(a.train.episodes == b.train.episodes);
   CHECK(a.train.seeds == b.train.seeds);
   CHECK(a.train.n_envs == b.train.n_envs);
   CHECK(a.train.eval.every == b.train.eval.every);

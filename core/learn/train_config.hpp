@@ -11,7 +11,10 @@ struct EvalConfig {
 };
 
 struct TrainConfig {
-  long steps = 100000;                     // env steps per trial (all envs together)
+  long steps = 100000;  // env steps per trial (all envs together)
+  // Training episodes per trial (0 = no limit): with it, `steps` is only a cap. Papers that
+  // count episodes (003: 250 episodes of at most 750 steps) budget this way.
+  long episodes = 0;
   std::vector<std::uint64_t> seeds = {0};  // one trial per seed
   int n_envs = 1;                          // envs stepped in lockstep (on-policy learners)
   EvalConfig eval;

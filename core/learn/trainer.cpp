@@ -144,7 +144,7 @@ void Trainer::run_for(long max_steps) {
   // n does not divide them.
   const long stop = std::min(step_ + std::max(1L, max_steps), next_boundary());
   TransitionBatch batch{&obs_, &actions_, &rewards_, &next_obs_, &terminated_, &truncated_};
-  while (step_ < stop) {
+  while (step_ < stop && !finished()) {
     const double t0 = now_seconds();
     learner_.act(obs_, learner_rng_, actions_);
     check_finite_actions(actions_);

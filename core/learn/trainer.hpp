@@ -69,7 +69,10 @@ class Trainer {
   // IntegrationError (solver failure) or std::runtime_error (non-finite learner output).
   void run_for(long max_steps);
 
-  bool finished() const { return step_ >= cfg_.steps; }
+  bool finished() const {
+    return step_ >= cfg_.steps ||
+           (cfg_.episodes > 0 && static_cast<long>(episodes_.size()) >= cfg_.episodes);
+  }
   bool at_checkpoint() const;  // the last run_for() stopped at a checkpoint point
   long step() const { return step_; }
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
