@@ -238,6 +238,37 @@ TEST_CASE("--resume after a real kill runs only what is missing, with the same r
   CHECK_THAT(out, Catch::Contains("the grid changed since this sweep started"));
 }
 
+TEST_CASE("Ctrl-C checkpoints the running trials and exits 130; --resume completes the sweep",
+          "[unit][sweep][cli]") {
+  const std::string dir = fresh_dir("sigint");
+  std::string out;
+  REQUIRE(run_rlx("sweep " + kGolden + " --set train.steps=150000 --out " + dir + "/ref", out) ==
+          0);
+  const std::string stopped = dir + "/stopped";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string bin = RLX_BINARY;
+    if (FILE* null = std::freopen("/dev/null", "w", stderr)) (void)null;
+    execl(bin.c_str(), bin.c_str(), "sweep", kGolden.c_str(), "--set", "train.steps=150000",
+          "--jobs", "2", "--out", stopped.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (count_results(stopped) < 1 &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_FALSE(fs::exists(stopped + "/results.csv"));
+  REQUIRE(run_rlx("sweep " + kGolden + " --set train.steps=150000 --out " + stopped + " --resume",
+                  out) == 0);
+  CHECK(read_file(stopped + "/results.csv") == read_file(dir + "/ref/results.csv"));
+}
+
 TEST_CASE("a diverging trial is recorded as failed and the sweep goes on", "[unit][sweep][cli]") {
   const std::string dir = fresh_dir("failed");
   const std::string grid = write_grid(dir,
