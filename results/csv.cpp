@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace rlx {
@@ -43,6 +45,69 @@ void CsvWriter::end_row() {
   text_ += '\n';
   cell_ = 0;
   ++rows_;
+}
+
+CsvTable parse_csv(const std::string& text, const std::string& what) {
+  CsvTable t;
+  std::vector<std::string> row;
+  std::string cell;
+  bool quoted = false, any = false;
+  int line = 1;
+  auto end_row = [&]() {
+    row.push_back(cell);
+    cell.clear();
+    if (t.header.empty()) {
+      t.header = row;
+    } else if (row.size() != t.header.size()) {
+      throw std::runtime_error(what + ":" + std::to_string(line) + ": " +
+                               std::to_string(row.size()) + " cells, the header has " +
+                               std::to_string(t.header.size()));
+    } else {
+      t.rows.push_back(row);
+    }
+    row.clear();
+    any = false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+      continue;
+    }
+    if (c == '"') {
+      quoted = true;
+      any = true;
+    } else if (c == ',') {
+      row.push_back(cell);
+      cell.clear();
+      any = true;
+    } else if (c == '\n') {
+      end_row();
+      ++line;
+    } else if (c != '\r') {
+      cell += c;
+      any = true;
+    }
+  }
+  if (quoted) throw std::runtime_error(what + ": unterminated quoted cell");
+  if (any || !cell.empty()) end_row();
+  if (t.header.empty()) throw std::runtime_error(what + ": empty file, expected a CSV header");
+  return t;
+}
+
+CsvTable read_csv_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_csv(ss.str(), path);
 }
 
 }  // namespace rlx

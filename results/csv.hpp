@@ -1,6 +1,6 @@
 #pragma once
-// CSV text with deterministic number formatting: the shortest decimal that reads back to
-// the same double (fmt's "{}"), so identical runs give identical bytes.
+// CSV: writing with deterministic number formatting (the shortest decimal that reads back
+// to the same double, fmt's "{}"), so identical runs give identical bytes; and reading back.
 #include <string>
 #include <vector>
 
@@ -23,5 +23,15 @@ class CsvWriter {
 };
 
 std::string csv_escape(const std::string& v);
+
+// A CSV read back: the header and the rows as text cells (RFC 4180 quoting).
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+// Throws std::runtime_error naming the file and line for an unreadable or ragged CSV.
+CsvTable parse_csv(const std::string& text, const std::string& what);
+CsvTable read_csv_file(const std::string& path);
 
 }  // namespace rlx

@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 namespace rlx {
@@ -40,69 +38,6 @@ bool is_time_column(const std::string& name) {
   const auto has = [&](const char* s) { return name.find(s) != std::string::npos; };
   return has("wall") || has("time") ||
          (name.size() >= 5 && name.compare(name.size() - 5, 5, "per_s") == 0);
-}
-
-CsvTable parse_csv(const std::string& text, const std::string& what) {
-  CsvTable t;
-  std::vector<std::string> row;
-  std::string cell;
-  bool quoted = false, any = false;
-  int line = 1;
-  auto end_row = [&]() {
-    row.push_back(cell);
-    cell.clear();
-    if (t.header.empty()) {
-      t.header = row;
-    } else if (row.size() != t.header.size()) {
-      throw std::runtime_error(what + ":" + std::to_string(line) + ": " +
-                               std::to_string(row.size()) + " cells, the header has " +
-                               std::to_string(t.header.size()));
-    } else {
-      t.rows.push_back(row);
-    }
-    row.clear();
-    any = false;
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-      continue;
-    }
-    if (c == '"') {
-      quoted = true;
-      any = true;
-    } else if (c == ',') {
-      row.push_back(cell);
-      cell.clear();
-      any = true;
-    } else if (c == '\n') {
-      end_row();
-      ++line;
-    } else if (c != '\r') {
-      cell += c;
-      any = true;
-    }
-  }
-  if (quoted) throw std::runtime_error(what + ": unterminated quoted cell");
-  if (any || !cell.empty()) end_row();
-  if (t.header.empty()) throw std::runtime_error(what + ": empty file, expected a CSV header");
-  return t;
-}
-
-CsvTable read_csv_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_csv(ss.str(), path);
 }
 
 std::vector<CellDifference> diff_tables(const CsvTable& a, const CsvTable& b,

@@ -7,16 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "results/csv.hpp"
+
 namespace rlx {
-
-struct CsvTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-
-// Throws std::runtime_error naming the file and line for an unreadable or ragged CSV.
-CsvTable read_csv_file(const std::string& path);
-CsvTable parse_csv(const std::string& text, const std::string& what);
 
 struct DiffOptions {
   double rtol = 1e-9;

@@ -6,7 +6,6 @@
 
 #include "core/io/atomic_file.hpp"
 #include "results/csv.hpp"
-#include "results/diff.hpp"
 #include "results/sweep_table.hpp"
 
 namespace rlx {

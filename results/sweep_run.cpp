@@ -87,7 +87,7 @@ void check_settings_build(const Grid& g) {
   }
 }
 
-void prepare_directory(const Grid& g, const SweepManifest& m, const SweepOptions& opt) {
+void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
   const std::string manifest_path = opt.out_dir + "/sweep.json";
   if (fs::exists(manifest_path)) {
     if (!opt.resume)
@@ -116,7 +116,6 @@ void prepare_directory(const Grid& g, const SweepManifest& m, const SweepOptions
     throw ScenarioError(opt.out_dir +
                         ": exists and is not empty (and holds no sweep.json); expected a new or "
                         "empty --out directory");
-  (void)g;
   fs::create_directories(opt.out_dir);
   write_file_atomic(manifest_path, manifest_json(m));
 }
@@ -129,7 +128,7 @@ SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
                                     opt.shard_count));
   const SweepManifest m = make_manifest(g, opt.shard_index, opt.shard_count);
   check_settings_build(g);
-  prepare_directory(g, m, opt);
+  prepare_directory(m, opt);
 
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < m.trial_count(); ++i)

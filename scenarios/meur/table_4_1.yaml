@@ -8,6 +8,11 @@
 name: table-4-1
 description: 002 Table 4.1, NN structures of the longitudinal DQN, cumulative reward from (0.2, 0, 5, 0)
 base: longitudinal_dqn.yaml
+set:
+  # The thesis's 100 "training steps" are episodes (one fit per episode): budget 100
+  # episodes, with the base's 20,000 steps (100 x 200) only as a cap. A step budget would
+  # give an agent that falls early many more (short) episodes and fits than one that balances.
+  train.episodes: 100
 grid:
   learner.hidden: [[50, 50], [100, 100], [200, 200], [100, 100, 100], [200, 200, 200]]
 seeds: 3
