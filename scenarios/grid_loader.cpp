@@ -18,7 +18,9 @@
 namespace rlx {
 namespace {
 
+using scenario_detail::contains;
 using scenario_detail::Entry;
+using scenario_detail::find_entry;
 using scenario_detail::join_names;
 using scenario_detail::Reader;
 
@@ -32,16 +34,6 @@ const std::vector<std::string> kTrainFields = {"steps", "episodes", "successful_
 const std::vector<std::string> kEvaluateFields = {"mean_return",      "std_return",
                                                   "success_rate",     "mean_length",
                                                   "mean_final_error", "mean_steps_to_goal"};
-
-bool contains(const std::vector<std::string>& v, const std::string& s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
-}
-
-const Entry* find_entry(const std::vector<Entry>& es, const std::string& key) {
-  for (const auto& e : es)
-    if (e.key == key) return &e;
-  return nullptr;
-}
 
 // A YAML value as one line of flow text, the form used in results.csv and in overrides.
 std::string flow_text(const YAML::Node& n) {

@@ -22,20 +22,12 @@ namespace rlx {
 namespace {
 
 using scenario_detail::child_path;
+using scenario_detail::contains;
 using scenario_detail::Entry;
+using scenario_detail::find_entry;
 using scenario_detail::index_path;
 using scenario_detail::join_names;
 using scenario_detail::Reader;
-
-bool contains(const std::vector<std::string>& v, const std::string& s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
-}
-
-const Entry* find_entry(const std::vector<Entry>& es, const std::string& key) {
-  for (const auto& e : es)
-    if (e.key == key) return &e;
-  return nullptr;
-}
 
 std::vector<std::string> names_of(const std::vector<Quantity>& qs) {
   std::vector<std::string> out;

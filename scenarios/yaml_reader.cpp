@@ -58,6 +58,16 @@ std::string join_names(const std::vector<std::string>& names) {
   return out;
 }
 
+const Entry* find_entry(const std::vector<Entry>& es, const std::string& key) {
+  for (const auto& e : es)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "empty";
   if (n.IsMap()) return "a mapping";

@@ -80,6 +80,10 @@ class Reader {
   std::map<std::string, SourceLocation>& locations_;
 };
 
+// The entry for `key` among a mapping's entries, or nullptr.
+const Entry* find_entry(const std::vector<Entry>& es, const std::string& key);
+bool contains(const std::vector<std::string>& names, const std::string& name);
+
 // The kind of a node in words ("a mapping", "a list", "the text 'abc'"), for messages.
 std::string describe(const YAML::Node& n);
 

@@ -10,8 +10,10 @@
 #include "results/simulate.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"
+#include "tests/cli_helpers.hpp"
 
 using namespace rlx;
+using rlx::test::run_rlx;
 
 namespace {
 
@@ -24,18 +26,6 @@ int state_index(const Env& env, const std::string& name) {
   for (std::size_t i = 0; i < st.size(); ++i)
     if (st[i].name == name) return static_cast<int>(i);
   return -1;
-}
-
-// Runs `rlx` with arguments; returns the exit code, stdout+stderr in `output`.
-int run_rlx(const std::string& args, std::string& output) {
-  const std::string cmd = std::string(RLX_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buf[4096];
-  output.clear();
-  while (fgets(buf, sizeof buf, pipe)) output += buf;
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace

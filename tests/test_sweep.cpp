@@ -2,7 +2,6 @@
 // real kill, refusal of an edited grid, failed trials, and CI's golden table.
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -13,21 +12,17 @@
 
 #include "results/diff.hpp"
 #include "scenarios/grid.hpp"
+#include "tests/cli_helpers.hpp"
 
 using namespace rlx;
+using rlx::test::read_file;
+using rlx::test::run_rlx;
 namespace fs = std::filesystem;
 
 namespace {
 
 const std::string kBase = std::string(RLX_SOURCE_DIR) + "/scenarios/cartpole/gym_q_learning.yaml";
 const std::string kGolden = std::string(RLX_SOURCE_DIR) + "/scenarios/ci/golden_grid.yaml";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A fresh directory under the system temp dir, removed first if a previous run left it.
 std::string fresh_dir(const std::string& name) {
@@ -41,17 +36,6 @@ std::string write_grid(const std::string& dir, const std::string& body) {
   const std::string path = dir + "/grid.yaml";
   std::ofstream(path) << "name: test-grid\nbase: " << kBase << "\n" << body;
   return path;
-}
-
-int run_rlx(const std::string& args, std::string& output) {
-  const std::string cmd = std::string(RLX_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buf[4096];
-  output.clear();
-  while (fgets(buf, sizeof buf, pipe)) output += buf;
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string load_error(const std::string& path) {
@@ -69,6 +53,18 @@ int count_results(const std::string& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir + "/trials"))
     n += e.path().filename() == "result.json";
   return n;
+}
+
+// Starts `rlx sweep` of the golden grid with longer trials into `out`, waits until `trials`
+// of them have a result, then sends `signal`; returns the wait status.
+int interrupt_sweep(const std::string& out, const std::string& jobs, int trials, int signal) {
+  const pid_t pid = rlx::test::spawn_rlx(
+      {"sweep", kGolden, "--set", "train.steps=150000", "--jobs", jobs, "--out", out});
+  const auto t0 = std::chrono::steady_clock::now();
+  while (count_results(out) < trials &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  return rlx::test::signal_and_wait(pid, signal);
 }
 
 }  // namespace
@@ -204,22 +200,7 @@ TEST_CASE("--resume after a real kill runs only what is missing, with the same r
   REQUIRE(run_rlx("sweep " + kGolden + set + " --out " + dir + "/ref", out) == 0);
 
   const std::string killed = dir + "/killed";
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string bin = RLX_BINARY;
-    if (FILE* null = std::freopen("/dev/null", "w", stderr)) (void)null;
-    execl(bin.c_str(), bin.c_str(), "sweep", kGolden.c_str(), "--set", "train.steps=150000",
-          "--jobs", "1", "--out", killed.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  while (count_results(killed) < 2 &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const int status = interrupt_sweep(killed, "1", 2, SIGKILL);
   REQUIRE(WIFSIGNALED(status));
   const int finished = count_results(killed);
   INFO("trials finished before the kill: " << finished);
@@ -245,22 +226,7 @@ TEST_CASE("Ctrl-C checkpoints the running trials and exits 130; --resume complet
   REQUIRE(run_rlx("sweep " + kGolden + " --set train.steps=150000 --out " + dir + "/ref", out) ==
           0);
   const std::string stopped = dir + "/stopped";
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string bin = RLX_BINARY;
-    if (FILE* null = std::freopen("/dev/null", "w", stderr)) (void)null;
-    execl(bin.c_str(), bin.c_str(), "sweep", kGolden.c_str(), "--set", "train.steps=150000",
-          "--jobs", "2", "--out", stopped.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  while (count_results(stopped) < 1 &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const int status = interrupt_sweep(stopped, "2", 1, SIGINT);
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 130);
   CHECK_FALSE(fs::exists(stopped + "/results.csv"));

@@ -1,0 +1,55 @@
+#include "tests/cli_helpers.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace rlx::test {
+
+int run_rlx(const std::string& args, std::string& output) {
+  const std::string cmd = std::string(RLX_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) throw std::runtime_error("popen failed: " + cmd);
+  char buf[4096];
+  output.clear();
+  while (fgets(buf, sizeof buf, pipe)) output += buf;
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+pid_t spawn_rlx(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_text = {RLX_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    if (FILE* null = std::freopen("/dev/null", "w", stderr)) (void)null;
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int signal_and_wait(pid_t pid, int signal) {
+  ::kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+}  // namespace rlx::test
