@@ -304,6 +304,13 @@ Grid load_grid(const std::string& path, const std::vector<std::string>& override
   if (!metrics)
     r.fail(root, "", "missing required key 'metrics'", "metrics: [eval.mean_return, ...]");
   g.metrics = read_metrics(r, *metrics);
+  // results.csv and timing.csv hold these columns beside the metrics.
+  for (const auto& m : g.metrics)
+    if (contains({"trial", "seed", "status", "wall_s", "trials", "failed"}, m.name) ||
+        contains(g.keys, m.name))
+      r.fail(metrics->value, metrics->path,
+             "metric name '" + m.name + "' is also a column of results.csv",
+             "a name other than trial, seed, status, wall_s, trials, failed and the varied keys");
   if (const Entry* e = find_entry(es, "table")) read_table(r, *e, g);
 
   // The cartesian product, the first axis slowest (like nested loops in written order).

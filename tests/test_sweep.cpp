@@ -130,6 +130,10 @@ TEST_CASE("grid errors name the file, line, key and the nearest valid choice", "
       "seeds: 1\nmetrics:\n  - {name: m, value: mean_return, evaluate: {set: "
       "{env.init.thetta: 0}}}\n");
   CHECK_THAT(e, Catch::Contains("evaluate.set") && Catch::Contains("theta"));
+  e = error_of(
+      "grid: {learner.gamma: [0.9]}\nseeds: 1\nmetrics:\n  - {name: seed, value: "
+      "mean_return}\n");
+  CHECK_THAT(e, Catch::Contains("also a column of results.csv"));
   const std::string missing = dir + "/missing_base.yaml";
   std::ofstream(missing) << "base: nowhere.yaml\nseeds: 1\nmetrics: eval.mean_return\n";
   CHECK_THAT(load_error(missing), Catch::Contains("no such file"));
@@ -254,6 +258,22 @@ TEST_CASE("a diverging trial is recorded as failed and the sweep goes on", "[uni
   const CsvTable table = read_csv_file(dir + "/out/table.csv");
   REQUIRE(table.rows.size() == 2);
   CHECK(table.rows[1][2] == "2");  // failed
+}
+
+TEST_CASE("train.episodes budgets episodes; steps stay a cap", "[unit][sweep]") {
+  const std::string dir = fresh_dir("episodes");
+  std::string out;
+  REQUIRE(
+      run_rlx("train " + kBase + " --set train.episodes=7 --set train.steps=100000 --out " + dir,
+              out) == 0);
+  const CsvTable eps = read_csv_file(dir + "/seed0/episodes.csv");
+  CHECK(eps.rows.size() == 7);
+  // Q-learning from scratch falls within 500 steps, so the episode budget ended the run.
+  CHECK(std::stol(eps.rows.back()[1]) < 7 * 500);
+  REQUIRE(run_rlx("train " + kBase + " --set train.episodes=50 --set train.steps=300 --out " + dir +
+                      "/cap",
+                  out) == 0);
+  CHECK(std::stol(read_csv_file(dir + "/cap/seed0/episodes.csv").rows.back()[1]) <= 300);
 }
 
 TEST_CASE("the golden grid's table matches results/golden", "[unit][sweep][golden]") {

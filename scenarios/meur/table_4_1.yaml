@@ -8,11 +8,10 @@
 name: table-4-1
 description: 002 Table 4.1, NN structures of the longitudinal DQN, cumulative reward from (0.2, 0, 5, 0)
 base: longitudinal_dqn.yaml
-set:
-  # The thesis's 100 "training steps" are episodes (one fit per episode): budget 100
-  # episodes, with the base's 20,000 steps (100 x 200) only as a cap. A step budget would
-  # give an agent that falls early many more (short) episodes and fits than one that balances.
-  train.episodes: 100
+# Budget: the base's 20,000 env steps (100 full 20 s episodes). The thesis's 100 "training
+# steps" are episodes, but with `--set train.episodes=100` our agents fall within a few
+# steps in most episodes and 100 episodes are 377 to 1,056 steps: none learns to balance
+# (docs/reproductions.md). A falling agent therefore gets more, shorter episodes (and fits).
 grid:
   learner.hidden: [[50, 50], [100, 100], [200, 200], [100, 100, 100], [200, 200, 200]]
 seeds: 3
