@@ -16,7 +16,7 @@ set:
   train.steps: 187500  # 250 x 750: the cap when no episode reaches the goal
 grid:
   reward.term: [continuum_r1, continuum_r2, continuum_r3, continuum_r4]
-seeds: 3
+seeds: 10
 metrics:
   - name: effectiveness_score
     evaluate: {episodes: 10, seed: 0}
