@@ -6,7 +6,6 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -19,91 +18,35 @@
 #include "learners/registry.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/learner_harness.hpp"
 
 namespace {
 
 using rlx::Rng;
+using rlx::test::EnvLoop;
 
-const std::string kLateral = std::string(RLX_SOURCE_DIR) + "/scenarios/meur/lateral_dqn.yaml";
+const std::string kLateral = rlx::test::scenario_path("meur/lateral_dqn.yaml");
 
+// The learner of `sc` on `env` (dims and dt from the env; no action set, no step budget).
 std::unique_ptr<rlx::Learner> make_learner(const rlx::Scenario& sc, const rlx::Env& env, Rng& rng) {
   rlx::LearnerContext ctx;
   ctx.obs_dim = env.obs_dim();
   ctx.act_dim = env.act_dim();
   ctx.n_envs = 1;
   ctx.dt = static_cast<float>(env.dt());
-  rlx::validate_learner_config(sc.learner);
-  return rlx::find_learner(sc.learner.type).make(sc.learner, ctx, rng);
+  return rlx::test::build_learner(sc.learner, ctx, rng);
 }
-
-// A test-local episode loop (the trainer's order: act, step, observe, update, reset).
-struct Loop {
-  std::unique_ptr<rlx::Env> env;
-  Rng env_rng;
-  Eigen::MatrixXf obs, next_obs, actions;
-  Eigen::VectorXf rewards = Eigen::VectorXf::Zero(1);
-  std::vector<std::uint8_t> term{0}, trunc{0};
-  std::vector<double> o;
-  long steps = 0, episodes = 0;
-
-  Loop(const rlx::Scenario& sc, std::uint64_t seed) : env(rlx::make_env(sc)), env_rng(seed) {
-    o.resize(static_cast<std::size_t>(env->obs_dim()));
-    obs.resize(env->obs_dim(), 1);
-    next_obs.resize(env->obs_dim(), 1);
-    actions.resize(1, 1);
-    reset();
-  }
-  void reset() {
-    env->reset(env_rng, o.data());
-    for (std::size_t i = 0; i < o.size(); ++i)
-      obs(static_cast<Eigen::Index>(i), 0) = static_cast<float>(o[i]);
-  }
-  void step(rlx::Learner& l, Rng& rng) {
-    l.act(obs, rng, actions);
-    const double a = actions(0, 0);
-    const rlx::StepResult r = env->step(&a, env_rng, o.data());
-    for (std::size_t i = 0; i < o.size(); ++i)
-      next_obs(static_cast<Eigen::Index>(i), 0) = static_cast<float>(o[i]);
-    rewards(0) = static_cast<float>(r.reward);
-    term[0] = r.terminated;
-    trunc[0] = r.truncated && !r.terminated;
-    rlx::TransitionBatch b{&obs, &actions, &rewards, &next_obs, &term, &trunc};
-    l.observe(b);
-    rlx::LearnerMetrics m;
-    l.update(rng, m);
-    ++steps;
-    if (r.done()) {
-      ++episodes;
-      reset();
-    } else {
-      obs = next_obs;
-    }
-  }
-  void run_episodes(rlx::Learner& l, Rng& rng, long n) {
-    const long target = episodes + n;
-    while (episodes < target) step(l, rng);
-  }
-};
 
 // The thesis's test (002 section 4.2): greedy from (0.2, 0, 0, 0) for 20 s; returns the
 // largest |roll| over the last half (steps 101..200), or +inf when the episode ended early.
 double late_max_roll(rlx::Learner& l, const std::string& path, std::vector<std::string> sets = {}) {
   sets.push_back("env.init.theta_r=0.2");
-  const rlx::Scenario sc = rlx::load_scenario(path, sets);
-  auto env = rlx::make_env(sc);
-  Rng rng(0);
-  std::vector<double> o(static_cast<std::size_t>(env->obs_dim()));
-  env->reset(rng, o.data());
-  REQUIRE(o[0] == Approx(0.2));
-  Eigen::MatrixXf obs(env->obs_dim(), 1), act(1, 1);
+  EnvLoop eval(rlx::load_scenario(path, sets), 0);
+  REQUIRE(eval.raw_obs[0] == Approx(0.2));
   double late = 0;
   for (int k = 1; k <= 200; ++k) {
-    for (std::size_t i = 0; i < o.size(); ++i)
-      obs(static_cast<Eigen::Index>(i), 0) = static_cast<float>(o[i]);
-    l.act_greedy(obs, act);
-    const double a = act(0, 0);
-    const rlx::StepResult r = env->step(&a, rng, o.data());
-    if (k > 100) late = std::max(late, std::abs(o[0]));
+    const rlx::StepResult r = eval.greedy_step(l);
+    if (k > 100) late = std::max(late, std::abs(eval.raw_obs[0]));
     if (r.terminated) return INFINITY;
   }
   return late;
@@ -222,7 +165,7 @@ TEST_CASE("dqn_continuous epsilon decays exponentially per finished episode",
   auto learner = make_learner(sc, *env, rng);
   auto& l = dynamic_cast<rlx::DqnContinuous&>(*learner);
   CHECK(l.epsilon() == 1.0);
-  Loop loop(sc, 5);
+  EnvLoop loop(sc, 5);
   for (int k = 1; k <= 5; ++k) {
     loop.run_episodes(l, rng, 1);
     CHECK(l.epsilon() == Approx(std::pow(0.98, k)));  // lateral_dqn.yaml: Table 4.12's 0.98
@@ -254,7 +197,7 @@ TEST_CASE("dqn_continuous is deterministic and resumes from a checkpoint bit for
   auto run = [&](std::uint64_t seed, int episodes, rlx::TensorStore* save_at) {
     Rng rng(seed);
     auto l = make_learner(sc, *env, rng);
-    Loop loop(sc, seed + 100);
+    EnvLoop loop(sc, seed + 100);
     loop.run_episodes(*l, rng, episodes);
     if (save_at) l->save(*save_at);
     return std::make_pair(std::move(l), loop.steps);
@@ -272,21 +215,18 @@ TEST_CASE("dqn_continuous is deterministic and resumes from a checkpoint bit for
   // Resume: train 20 episodes, save learner + loop RNG states, continue both.
   Rng rng(21);
   auto l1 = make_learner(sc, *env, rng);
-  Loop loop1(sc, 121);
+  EnvLoop loop1(sc, 121);
   loop1.run_episodes(*l1, rng, 20);
   // Stop mid-episode too: a few more steps.
-  for (int k = 0; k < 3; ++k) loop1.step(*l1, rng);
+  loop1.train(*l1, rng, 3);
   rlx::TensorStore store;
   l1->save(store);
   Rng rng_fresh(999);
   auto l2 = make_learner(sc, *env, rng_fresh);  // different initial weights
   l2->load(store);
   Rng rng2 = rng;
-  Loop loop2(sc, 0);
-  loop2.env->load_state(loop1.env->save_state());
-  loop2.env_rng = loop1.env_rng;
-  loop2.obs = loop1.obs;
-  loop2.episodes = loop1.episodes;
+  EnvLoop loop2(sc, 0);
+  loop2.copy_state_from(loop1);
   loop1.run_episodes(*l1, rng, 10);
   loop2.run_episodes(*l2, rng2, 10);
   const auto& q1 = dynamic_cast<rlx::DqnContinuous&>(*l1);
@@ -297,10 +237,7 @@ TEST_CASE("dqn_continuous is deterministic and resumes from a checkpoint bit for
   rlx::TensorStore s1, s2;
   l1->save(s1);
   l2->save(s2);
-  for (const auto& [name, t] : s1.tensors()) {
-    INFO(name);
-    CHECK(t.bytes == s2.at(name).bytes);
-  }
+  rlx::test::check_same_bytes(s1, s2);
 
   // A missing or mis-sized tensor is named.
   rlx::TensorStore broken = store;
@@ -321,7 +258,7 @@ TEST_CASE("dqn_continuous learns to hold the MEUR roll axis upright (short)",
   auto env = rlx::make_env(sc);
   Rng rng(0);
   auto l = make_learner(sc, *env, rng);
-  Loop loop(sc, 100);
+  EnvLoop loop(sc, 100);
   loop.run_episodes(*l, rng, 100);
   const double late = late_max_roll(*l, kLateral);
   std::printf("dqn_continuous short run: %ld steps in 100 episodes, late max |roll| %.4f rad\n",
@@ -339,11 +276,8 @@ TEST_CASE("dqn_continuous acceptance: MEUR roll from 0.2 rad within 100 training
   for (const std::uint64_t seed : {0u, 1u, 2u}) {
     Rng rng(seed);
     auto l = make_learner(sc, *env, rng);
-    Loop loop(sc, 100 + seed);
-    const auto t0 = std::chrono::steady_clock::now();
-    loop.run_episodes(*l, rng, 100);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EnvLoop loop(sc, 100 + seed);
+    const double wall = rlx::test::seconds_of([&] { loop.run_episodes(*l, rng, 100); });
     const double late = late_max_roll(*l, kLateral);
     std::printf(
         "dqn_continuous seed %lu: 100 episodes = %ld env steps, %.1f s (%.0f steps/s, %.3f s "

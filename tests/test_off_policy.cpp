@@ -5,7 +5,6 @@
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -18,79 +17,16 @@
 #include "learners/off_policy_common.hpp"
 #include "learners/registry.hpp"
 #include "learners/sac.hpp"
-#include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/learner_harness.hpp"
 
 using namespace rlx;
+using rlx::test::EnvLoop;
+using rlx::test::Values;
 
 namespace {
 
-// ---- A test-local env loop (the runner is not used here) -----------------------------------
-struct PendulumLoop {
-  Scenario scenario = load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/pendulum/gym.yaml");
-  std::unique_ptr<Env> env = make_env(scenario);
-  Rng env_rng;
-  std::vector<double> obs_d = std::vector<double>(3), act_d = std::vector<double>(1);
-  Eigen::MatrixXf obs = Eigen::MatrixXf::Zero(3, 1), next_obs = Eigen::MatrixXf::Zero(3, 1);
-  Eigen::MatrixXf actions = Eigen::MatrixXf::Zero(1, 1);
-  Eigen::VectorXf reward = Eigen::VectorXf::Zero(1);
-  std::vector<std::uint8_t> terminated = {0}, truncated = {0};
-  double episode_return = 0.0;
-  std::vector<double> train_returns;
-
-  explicit PendulumLoop(std::uint64_t env_seed) : env_rng(env_seed) { reset(); }
-
-  void reset() {
-    env->reset(env_rng, obs_d.data());
-    for (int i = 0; i < 3; ++i) obs(i, 0) = static_cast<float>(obs_d[i]);
-  }
-
-  // One training step: act -> step -> observe -> update. Returns the action taken.
-  float train_step(Learner& learner, Rng& rng) {
-    learner.act(obs, rng, actions);
-    act_d[0] = actions(0, 0);
-    const StepResult r = env->step(act_d.data(), env_rng, obs_d.data());
-    for (int i = 0; i < 3; ++i) next_obs(i, 0) = static_cast<float>(obs_d[i]);
-    reward(0) = static_cast<float>(r.reward);
-    terminated[0] = r.terminated;
-    truncated[0] = r.truncated;
-    learner.observe({&obs, &actions, &reward, &next_obs, &terminated, &truncated});
-    LearnerMetrics m;
-    learner.update(rng, m);
-    episode_return += r.reward;
-    const float a = actions(0, 0);
-    if (r.done()) {
-      train_returns.push_back(episode_return);
-      episode_return = 0.0;
-      reset();
-    } else {
-      obs = next_obs;
-    }
-    return a;
-  }
-
-  void train(Learner& learner, Rng& rng, long steps) {
-    for (long t = 0; t < steps; ++t) train_step(learner, rng);
-  }
-};
-
-// Mean greedy return over `episodes` fresh episodes (its own env and seed).
-double evaluate(Learner& learner, int episodes, std::uint64_t seed) {
-  PendulumLoop eval(seed);
-  double total = 0.0;
-  for (int e = 0; e < episodes; ++e) {
-    eval.reset();
-    for (;;) {
-      learner.act_greedy(eval.obs, eval.actions);
-      eval.act_d[0] = eval.actions(0, 0);
-      const StepResult r = eval.env->step(eval.act_d.data(), eval.env_rng, eval.obs_d.data());
-      total += r.reward;
-      for (int i = 0; i < 3; ++i) eval.obs(i, 0) = static_cast<float>(eval.obs_d[i]);
-      if (r.done()) break;
-    }
-  }
-  return total / episodes;
-}
+const Scenario& pendulum() { return test::shipped_scenario("pendulum/gym.yaml"); }
 
 LearnerContext pendulum_ctx(long total_steps = 20000) {
   LearnerContext ctx;
@@ -102,21 +38,17 @@ LearnerContext pendulum_ctx(long total_steps = 20000) {
   return ctx;
 }
 
-std::unique_ptr<Learner> make(const std::string& type,
-                              std::vector<std::pair<std::string, std::string>> values,
-                              std::uint64_t seed, const LearnerContext& ctx = pendulum_ctx()) {
-  LearnerConfig cfg{type, std::move(values)};
-  validate_learner_config(cfg);
-  Rng rng(seed);
-  return find_learner(type).make(cfg, ctx, rng);
+std::unique_ptr<Learner> make(const std::string& type, Values values, std::uint64_t seed,
+                              const LearnerContext& ctx = pendulum_ctx()) {
+  return test::build_learner(type, std::move(values), ctx, seed);
 }
 
 // Small, fast settings for the unit tests (small buffer so it wraps, tiny nets).
-std::vector<std::pair<std::string, std::string>> tiny(const std::string& type) {
-  std::vector<std::pair<std::string, std::string>> v = {{"hidden", "[16, 16]"},
-                                                        {"batch_size", "32"},
-                                                        {"buffer_size", "250"},
-                                                        {"learning_starts", "50"}};
+Values tiny(const std::string& type) {
+  Values v = {{"hidden", "[16, 16]"},
+              {"batch_size", "32"},
+              {"buffer_size", "250"},
+              {"learning_starts", "50"}};
   if (type != "sac") v.push_back({"noise_type", type == "ddpg" ? "ornstein_uhlenbeck" : "normal"});
   return v;
 }
@@ -125,25 +57,6 @@ Eigen::MatrixXf random_matrix(Eigen::Index rows, Eigen::Index cols, Rng& rng) {
   Eigen::MatrixXf m(rows, cols);
   for (Eigen::Index k = 0; k < m.size(); ++k) m(k) = static_cast<float>(rng.uniform(-1, 1));
   return m;
-}
-
-bool same_store(const TensorStore& a, const TensorStore& b, std::string& diff) {
-  if (a.tensors().size() != b.tensors().size()) {
-    diff = "tensor count";
-    return false;
-  }
-  for (const auto& [name, t] : a.tensors()) {
-    if (!b.has(name)) {
-      diff = name + " missing";
-      return false;
-    }
-    const Tensor& u = b.at(name);
-    if (t.dtype != u.dtype || t.shape != u.shape || t.bytes != u.bytes) {
-      diff = name;
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace
@@ -348,17 +261,21 @@ TEST_CASE("Off-policy actions: uniform warm-up, then bounded policy actions", "[
   for (const std::string type : {"sac", "td3", "ddpg"}) {
     CAPTURE(type);
     auto learner = make(type, tiny(type), 1);
-    PendulumLoop loop(5);
+    EnvLoop loop(pendulum(), 5);
     Rng rng(6);
     double s = 0, s2 = 0;
     for (int t = 0; t < 50; ++t) {  // learning_starts = 50: all uniform (plus noise)
-      const float a = loop.train_step(*learner, rng);
+      loop.step(*learner, rng);
+      const float a = loop.actions(0, 0);
       REQUIRE(std::abs(a) <= 1.0f);
       s += a;
       s2 += a * a;
     }
     CHECK(s2 / 50 > 0.15);  // U(-1, 1) has E[a^2] = 1/3; a policy at init would be near 0
-    for (int t = 0; t < 150; ++t) REQUIRE(std::abs(loop.train_step(*learner, rng)) <= 1.0f);
+    for (int t = 0; t < 150; ++t) {
+      loop.step(*learner, rng);
+      REQUIRE(std::abs(loop.actions(0, 0)) <= 1.0f);
+    }
     Eigen::MatrixXf obs = random_matrix(3, 7, rng), act;
     learner->act_greedy(obs, act);
     CHECK(act.rows() == 1);
@@ -373,14 +290,12 @@ TEST_CASE("Off-policy learners are deterministic for a seed", "[unit][offp]") {
     TensorStore s[2];
     for (int run = 0; run < 2; ++run) {
       auto learner = make(type, tiny(type), 11);
-      PendulumLoop loop(12);
+      EnvLoop loop(pendulum(), 12);
       Rng rng(13);
       loop.train(*learner, rng, 400);
       learner->save(s[run]);
     }
-    std::string diff;
-    CHECK(same_store(s[0], s[1], diff));
-    INFO(diff);
+    CHECK(test::store_difference(s[0], s[1]) == "");
     // A different learner seed gives different weights.
     auto other = make(type, tiny(type), 99);
     TensorStore s3;
@@ -393,33 +308,12 @@ TEST_CASE("Off-policy checkpoint round trip continues bit for bit", "[unit][offp
   for (const std::string type : {"sac", "td3", "ddpg"}) {
     CAPTURE(type);
     auto a = make(type, tiny(type), 21);
-    PendulumLoop loop(22);
-    Rng rng_a(23);
-    // 330 steps: past learning_starts and past the 250-slot buffer wrap; mid-episode.
-    loop.train(*a, rng_a, 330);
-    TensorStore store;
-    a->save(store);
     auto b = make(type, tiny(type), 777);  // other init: load must overwrite everything
-    b->load(store);
-    Rng rng_b = rng_a;
-    // Continue both in lockstep on the same env: every action must agree exactly.
-    Eigen::MatrixXf act_b;
-    for (int t = 0; t < 200; ++t) {
-      b->act(loop.obs, rng_b, act_b);
-      const Eigen::MatrixXf obs_before = loop.obs;
-      loop.train_step(*a, rng_a);  // acts, steps, observes and updates a
-      REQUIRE(act_b(0, 0) == loop.actions(0, 0));
-      Eigen::MatrixXf next = loop.next_obs;
-      b->observe({&obs_before, &act_b, &loop.reward, &next, &loop.terminated, &loop.truncated});
-      LearnerMetrics m;
-      b->update(rng_b, m);
-    }
-    TensorStore sa, sb;
-    a->save(sa);
-    b->save(sb);
-    std::string diff;
-    CHECK(same_store(sa, sb, diff));
-    INFO(diff);
+    EnvLoop loop(pendulum(), 22);
+    Rng rng_a(23);
+    // 330 steps: past learning_starts and past the 250-slot buffer wrap; mid-episode. Then
+    // both continue 200 steps in lockstep on the same env: every action must agree exactly.
+    const TensorStore store = test::check_lockstep_resume(loop, *a, rng_a, *b, 330, 200);
 
     // A tensor missing or of the wrong size is named.
     TensorStore broken = store;
@@ -470,38 +364,31 @@ TEST_CASE("SAC actor-output gradient matches finite differences", "[unit][sac]")
 namespace {
 
 // SB3 RL-Zoo-like Pendulum-v1 settings (64-64 networks).
-std::vector<std::pair<std::string, std::string>> zoo_sac() {
-  return {{"learning_rate", "1e-3"}, {"hidden", "[64, 64]"}};
-}
-std::vector<std::pair<std::string, std::string>> zoo_td3() {
+Values zoo_sac() { return {{"learning_rate", "1e-3"}, {"hidden", "[64, 64]"}}; }
+Values zoo_td3() {
   return {{"hidden", "[64, 64]"}, {"noise_type", "normal"}, {"noise_sigma", "0.1"}};
 }
 
-struct RunResult {
-  double final_return = 0.0;
-  double best_return = -1e9;
-  long first_step_reaching = -1;  // first eval step with mean return >= threshold
-  double seconds = 0.0;           // training time only
-};
+using RunResult = test::LearningRun;
 
-RunResult run_pendulum(const std::string& type,
-                       const std::vector<std::pair<std::string, std::string>>& values,
-                       std::uint64_t seed, long steps, long eval_every, int eval_episodes,
-                       double threshold) {
-  auto learner = make(type, values, seed, pendulum_ctx(steps));
-  PendulumLoop loop(Rng::derive_seed(seed, 1));
-  Rng rng(Rng::derive_seed(seed, 2));
-  RunResult r;
-  for (long t = 0; t < steps; t += eval_every) {
-    const auto t0 = std::chrono::steady_clock::now();
-    loop.train(*learner, rng, std::min(eval_every, steps - t));
-    r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double ret = evaluate(*learner, eval_episodes, Rng::derive_seed(seed, 1000 + t));
-    r.final_return = ret;
-    r.best_return = std::max(r.best_return, ret);
-    if (ret >= threshold && r.first_step_reaching < 0) r.first_step_reaching = t + eval_every;
-  }
-  return r;
+RunResult run_pendulum(const std::string& type, const Values& values, std::uint64_t seed,
+                       long steps, long eval_every, int eval_episodes, double threshold) {
+  return test::train_with_evaluations(pendulum(), type, values, pendulum_ctx(steps), seed,
+                                      {steps, eval_every, eval_episodes, threshold});
+}
+
+// The timing configuration: batch 100 instead of SB3's 256.
+Values with_batch_100(Values v) {
+  v.push_back({"batch_size", "100"});
+  return v;
+}
+
+// The default-suite learning check (seed 0, 5 greedy episodes every 2000 steps): the best
+// evaluation within `steps` steps beats -400.
+void check_swings_up(const std::string& type, const Values& values, long steps) {
+  const RunResult r = run_pendulum(type, values, 0, steps, 2000, 5, -400);
+  CAPTURE(r.final_return, r.seconds);
+  CHECK(r.best_return > -400);
 }
 
 }  // namespace
@@ -511,32 +398,22 @@ RunResult run_pendulum(const std::string& type,
 // to -800, a swing-up about -150. Measured (this machine, seed 0): SAC best -132 by 6000 steps,
 // TD3 -170 by 10000, DDPG -130 by 8000; seeds 1-3 gave bests -121 to -193.
 TEST_CASE("SAC learns to swing up Gymnasium Pendulum", "[learning][sac]") {
-  auto v = zoo_sac();
-  v.push_back({"batch_size", "100"});
-  const RunResult r = run_pendulum("sac", v, 0, 6000, 2000, 5, -400);
-  CAPTURE(r.final_return, r.seconds);
-  CHECK(r.best_return > -400);
+  check_swings_up("sac", with_batch_100(zoo_sac()), 6000);
 }
 
 TEST_CASE("TD3 learns to swing up Gymnasium Pendulum", "[learning][td3]") {
-  auto v = zoo_td3();
-  v.push_back({"batch_size", "100"});
-  const RunResult r = run_pendulum("td3", v, 0, 10000, 2000, 5, -400);
-  CAPTURE(r.final_return, r.seconds);
-  CHECK(r.best_return > -400);
+  check_swings_up("td3", with_batch_100(zoo_td3()), 10000);
 }
 
 TEST_CASE("DDPG with 003-style networks and OU noise learns Gymnasium Pendulum",
           "[learning][ddpg]") {
-  const RunResult r = run_pendulum("ddpg",
-                                   {{"actor_hidden", "[64, 64, 64]"},
-                                    {"critic_hidden", "[32, 32, 32]"},
-                                    {"noise_type", "ornstein_uhlenbeck"},
-                                    {"noise_sigma", "0.2"},
-                                    {"batch_size", "100"}},
-                                   0, 8000, 2000, 5, -400);
-  CAPTURE(r.final_return, r.seconds);
-  CHECK(r.best_return > -400);
+  check_swings_up("ddpg",
+                  {{"actor_hidden", "[64, 64, 64]"},
+                   {"critic_hidden", "[32, 32, 32]"},
+                   {"noise_type", "ornstein_uhlenbeck"},
+                   {"noise_sigma", "0.2"},
+                   {"batch_size", "100"}},
+                  8000);
 }
 
 // Acceptance: mean greedy return >= -200 over 10 episodes within 20,000 steps, seeds 0-2.
@@ -559,12 +436,8 @@ TEST_CASE("SAC and TD3 acceptance on Gymnasium Pendulum", "[slow][sac][td3]") {
 // Figures only (no timed assertion): the DESIGN reference is SAC 10k steps, batch 100, 64-64,
 // one gradient step per env step ~2.9 s; TD3 20k steps ~3.7 s.
 TEST_CASE("Off-policy training speed on Gymnasium Pendulum", "[slow][timing]") {
-  auto sac_values = zoo_sac();
-  sac_values.push_back({"batch_size", "100"});
-  const RunResult s = run_pendulum("sac", sac_values, 0, 10000, 2000, 5, -200);
-  auto td3_values = zoo_td3();
-  td3_values.push_back({"batch_size", "100"});
-  const RunResult t = run_pendulum("td3", td3_values, 0, 20000, 2000, 5, -200);
+  const RunResult s = run_pendulum("sac", with_batch_100(zoo_sac()), 0, 10000, 2000, 5, -200);
+  const RunResult t = run_pendulum("td3", with_batch_100(zoo_td3()), 0, 20000, 2000, 5, -200);
   std::printf(
       "timing: sac 10k steps batch 100 64-64: %.2f s (%.0f steps/s, best %.1f); td3 20k "
       "steps batch 100 64-64: %.2f s (%.0f steps/s, best %.1f)\n",

@@ -7,7 +7,6 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -23,152 +22,43 @@
 #include "learners/ppo.hpp"
 #include "learners/registry.hpp"
 #include "learners/rmsprop.hpp"
-#include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/learner_harness.hpp"
 
 namespace {
 
-struct VecLoop {
-  const rlx::Scenario& sc;
-  int n_envs;
-  std::vector<std::unique_ptr<rlx::Env>> envs;
-  std::vector<rlx::Rng> env_rngs;
-  Eigen::MatrixXf obs, next_obs, actions;
-  Eigen::VectorXf rewards;
-  std::vector<std::uint8_t> term, trunc;
-  std::vector<double> o, a;
-  std::vector<double> ep_ret;
-  std::vector<double> finished;  // returns of finished training episodes
-  long steps = 0;                // env steps, all envs together
-
-  VecLoop(const rlx::Scenario& s, int n, std::uint64_t seed) : sc(s), n_envs(n) {
-    for (int e = 0; e < n; ++e) {
-      envs.push_back(rlx::make_env(s));
-      env_rngs.emplace_back(rlx::Rng::derive_seed(seed, 100 + e));
-    }
-    const int od = envs[0]->obs_dim(), ad = envs[0]->act_dim();
-    obs.resize(od, n);
-    next_obs.resize(od, n);
-    actions.resize(ad, n);
-    rewards.resize(n);
-    term.assign(n, 0);
-    trunc.assign(n, 0);
-    o.resize(od);
-    a.resize(ad);
-    ep_ret.assign(n, 0.0);
-    for (int e = 0; e < n; ++e) {
-      envs[e]->reset(env_rngs[e], o.data());
-      for (int i = 0; i < od; ++i) obs(i, e) = static_cast<float>(o[i]);
-    }
-  }
-  rlx::LearnerContext context(long total) const {
-    rlx::LearnerContext c;
-    c.obs_dim = envs[0]->obs_dim();
-    c.act_dim = envs[0]->act_dim();
-    c.n_envs = n_envs;
-    c.total_steps = total;
-    c.dt = static_cast<float>(envs[0]->dt());
-    return c;
-  }
-  // One lockstep step: act, step every env, observe, update. Returns true if it updated.
-  bool step(rlx::Learner& l, rlx::Rng& rng, rlx::LearnerMetrics& m) {
-    l.act(obs, rng, actions);
-    const int od = static_cast<int>(o.size()), ad = static_cast<int>(a.size());
-    std::vector<int> done_envs;
-    for (int e = 0; e < n_envs; ++e) {
-      for (int j = 0; j < ad; ++j) a[j] = actions(j, e);
-      const rlx::StepResult r = envs[e]->step(a.data(), env_rngs[e], o.data());
-      for (int i = 0; i < od; ++i) next_obs(i, e) = static_cast<float>(o[i]);
-      rewards(e) = static_cast<float>(r.reward);
-      term[e] = r.terminated;
-      trunc[e] = r.truncated && !r.terminated;
-      ep_ret[e] += r.reward;
-      if (r.done()) done_envs.push_back(e);
-    }
-    rlx::TransitionBatch b{&obs, &actions, &rewards, &next_obs, &term, &trunc};
-    l.observe(b);
-    obs = next_obs;
-    for (int e : done_envs) {
-      finished.push_back(ep_ret[e]);
-      ep_ret[e] = 0.0;
-      envs[e]->reset(env_rngs[e], o.data());
-      for (int i = 0; i < od; ++i) obs(i, e) = static_cast<float>(o[i]);
-    }
-    steps += n_envs;
-    return l.update(rng, m);
-  }
-};
-
-// Mean greedy return over `episodes` episodes on a fresh env with its own seed.
-inline double evaluate(rlx::Learner& l, const rlx::Scenario& sc, int episodes, std::uint64_t seed) {
-  auto env = rlx::make_env(sc);
-  rlx::Rng rng(seed);
-  std::vector<double> o(env->obs_dim()), a(env->act_dim());
-  Eigen::MatrixXf obs(env->obs_dim(), 1), act(env->act_dim(), 1);
-  double total = 0;
-  for (int ep = 0; ep < episodes; ++ep) {
-    env->reset(rng, o.data());
-    for (;;) {
-      for (std::size_t i = 0; i < o.size(); ++i) obs(i, 0) = static_cast<float>(o[i]);
-      l.act_greedy(obs, act);
-      for (std::size_t j = 0; j < a.size(); ++j) a[j] = act(j, 0);
-      const rlx::StepResult r = env->step(a.data(), rng, o.data());
-      total += r.reward;
-      if (r.done()) break;
-    }
-  }
-  return total / episodes;
-}
-
-inline std::unique_ptr<rlx::Learner> make(const std::string& type,
-                                          std::vector<std::pair<std::string, std::string>> values,
-                                          const rlx::LearnerContext& ctx, rlx::Rng& rng) {
-  rlx::LearnerConfig cfg{type, std::move(values)};
-  rlx::validate_learner_config(cfg);
-  return rlx::find_learner(type).make(cfg, ctx, rng);
-}
-
 using rlx::Rng;
-using Values = std::vector<std::pair<std::string, std::string>>;
+using rlx::test::EnvLoop;
+using rlx::test::Values;
 
-const rlx::Scenario& pendulum() {
-  static const rlx::Scenario s =
-      rlx::load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/pendulum/gym.yaml");
-  return s;
+std::unique_ptr<rlx::Learner> make(const std::string& type, Values values,
+                                   const rlx::LearnerContext& ctx, Rng& rng) {
+  return rlx::test::build_learner(type, std::move(values), ctx, rng);
 }
-const rlx::Scenario& balance() {
-  static const rlx::Scenario s =
-      rlx::load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/cartpole/balance.yaml");
-  return s;
+
+double evaluate(rlx::Learner& l, const rlx::Scenario& sc, int episodes, std::uint64_t seed) {
+  return rlx::test::mean_greedy_return(l, sc, episodes, seed);
 }
+
+const rlx::Scenario& pendulum() { return rlx::test::shipped_scenario("pendulum/gym.yaml"); }
+const rlx::Scenario& balance() { return rlx::test::shipped_scenario("cartpole/balance.yaml"); }
 
 // RL Zoo Pendulum-v1 PPO settings (use_sde false).
 const Values kZooPendulumPpo = {{"n_steps", "1024"},       {"gamma", "0.9"},
                                 {"learning_rate", "1e-3"}, {"gae_lambda", "0.95"},
                                 {"n_epochs", "10"},        {"clip_range", "0.2"}};
 
-bool same_store(const rlx::TensorStore& a, const rlx::TensorStore& b) {
-  if (a.tensors().size() != b.tensors().size()) return false;
-  for (const auto& [name, t] : a.tensors()) {
-    if (!b.has(name)) return false;
-    const auto& u = b.at(name);
-    if (t.shape != u.shape || t.bytes != u.bytes) return false;
-  }
-  return true;
-}
-
 struct Trained {
-  std::unique_ptr<VecLoop> loop;
+  std::unique_ptr<EnvLoop> loop;
   std::unique_ptr<rlx::Learner> learner;
   Rng rng;
 };
 
 Trained train(const rlx::Scenario& sc, const std::string& type, const Values& v, int n_envs,
               long steps, std::uint64_t seed) {
-  Trained t{std::make_unique<VecLoop>(sc, n_envs, seed), nullptr, Rng(seed)};
+  Trained t{std::make_unique<EnvLoop>(sc, n_envs, seed), nullptr, Rng(seed)};
   t.learner = make(type, v, t.loop->context(steps), t.rng);
-  rlx::LearnerMetrics m;
-  while (t.loop->steps < steps) t.loop->step(*t.learner, t.rng, m);
+  while (t.loop->steps < steps) t.loop->step(*t.learner, t.rng);
   return t;
 }
 
@@ -434,11 +324,11 @@ TEST_CASE("On-policy learners are deterministic for a seed", "[unit]") {
     rlx::TensorStore sa, sb;
     a.learner->save(sa);
     b.learner->save(sb);
-    CHECK(same_store(sa, sb));
+    CHECK(rlx::test::store_difference(sa, sb) == "");
     auto d = train(pendulum(), c.type, c.values, c.n_envs, 700, 12);
     rlx::TensorStore sd;
     d.learner->save(sd);
-    CHECK_FALSE(same_store(sa, sd));
+    CHECK(rlx::test::store_difference(sa, sd) != "");
   }
 }
 
@@ -453,29 +343,13 @@ TEST_CASE("On-policy checkpoints resume bit for bit", "[unit]") {
     auto fresh = make(c.type, c.values, a.loop->context(500), other);
     fresh->load(st);
     Rng rng_copy = a.rng;
-    VecLoop& loop = *a.loop;
     // Both learners see the same transitions: the env loop is stepped by `a`, the fresh
     // learner is fed the same obs through its own act() with an identical rng copy.
-    rlx::LearnerMetrics ma, mb;
-    for (int s = 0; s < 300; ++s) {
-      Eigen::MatrixXf obs = loop.obs, act_b;
-      Rng before = a.rng;
-      fresh->act(obs, rng_copy, act_b);
-      loop.step(*a.learner, a.rng, ma);
-      // Re-feed the same transition to the fresh learner.
-      const int n = loop.n_envs;
-      Eigen::MatrixXf next = loop.next_obs;
-      Eigen::VectorXf r = loop.rewards;
-      rlx::TransitionBatch b{&obs, &act_b, &r, &next, &loop.term, &loop.trunc};
-      fresh->observe(b);
-      fresh->update(rng_copy, mb);
-      (void)before;
-      (void)n;
-    }
+    rlx::test::train_in_lockstep(*a.loop, *a.learner, a.rng, *fresh, rng_copy, 300, false);
     rlx::TensorStore sa, sb;
     a.learner->save(sa);
     fresh->save(sb);
-    CHECK(same_store(sa, sb));
+    CHECK(rlx::test::store_difference(sa, sb) == "");
   }
 }
 
@@ -489,17 +363,14 @@ namespace {
 std::vector<double> learning_curve(const rlx::Scenario& sc, const std::string& type,
                                    const Values& v, int n_envs, long steps, long every,
                                    std::uint64_t seed, int final_episodes = 0) {
-  VecLoop loop(sc, n_envs, seed);
+  EnvLoop loop(sc, n_envs, seed);
   Rng rng(seed);
   auto l = make(type, v, loop.context(steps), rng);
-  rlx::LearnerMetrics m;
   std::vector<double> evals;
   double train_s = 0;
   long next = every;
   while (loop.steps < steps) {
-    const auto t0 = std::chrono::steady_clock::now();
-    loop.step(*l, rng, m);
-    train_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    train_s += rlx::test::seconds_of([&] { loop.step(*l, rng); });
     if (loop.steps >= next) {
       next += every;
       evals.push_back(evaluate(*l, sc, 10, 1000 + seed));

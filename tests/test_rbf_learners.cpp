@@ -5,7 +5,6 @@
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -19,125 +18,49 @@
 #include "learners/registry.hpp"
 #include "learners/td_rbf.hpp"
 #include "results/train_run.hpp"
-#include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/learner_harness.hpp"
 
 using namespace rlx;
-using Values = std::vector<std::pair<std::string, std::string>>;
+using rlx::test::EnvLoop;
+using rlx::test::Values;
 constexpr double kPi = std::numbers::pi;
 
 namespace {
 
-const std::string kSwingup =
-    std::string(RLX_SOURCE_DIR) + "/scenarios/pendulum/swingup_td_rbf.yaml";
-const std::string kBalance = std::string(RLX_SOURCE_DIR) + "/scenarios/pendulum/balance_lspi.yaml";
+const std::string kSwingup = test::scenario_path("pendulum/swingup_td_rbf.yaml");
+const std::string kBalance = test::scenario_path("pendulum/balance_lspi.yaml");
 
-// ---- A test-local env loop for any scenario with one env (the runner is not used) ----------
-struct Loop {
-  Scenario scenario;
-  std::unique_ptr<Env> env;
-  Rng env_rng;
-  bool discrete;
-  std::vector<double> obs_d, act_d;
-  Eigen::MatrixXf obs, next_obs, actions;
-  Eigen::VectorXf reward = Eigen::VectorXf::Zero(1);
-  std::vector<std::uint8_t> terminated = {0}, truncated = {0};
-  double episode_return = 0.0;
-  long episodes = 0;
-
+// A loop of one env on `path` (with --set style overrides), its rng seeded `env_seed`.
+struct Loop : EnvLoop {
   Loop(const std::string& path, std::uint64_t env_seed, const std::vector<std::string>& set = {})
-      : scenario(load_scenario(path, set)), env(make_env(scenario)), env_rng(env_seed) {
-    discrete = env->n_discrete_actions() > 0;
-    obs_d.resize(static_cast<std::size_t>(env->obs_dim()));
-    act_d.resize(static_cast<std::size_t>(env->act_dim()));
-    obs = next_obs = Eigen::MatrixXf::Zero(env->obs_dim(), 1);
-    reset();
-  }
-
-  void reset() {
-    env->reset(env_rng, obs_d.data());
-    for (int i = 0; i < env->obs_dim(); ++i) obs(i, 0) = static_cast<float>(obs_d[i]);
-  }
-
-  StepResult step_env(const Eigen::MatrixXf& a) {
-    if (discrete) return env->step_discrete(static_cast<int>(a(0, 0)), env_rng, obs_d.data());
-    for (int i = 0; i < env->act_dim(); ++i) act_d[i] = a(i, 0);
-    return env->step(act_d.data(), env_rng, obs_d.data());
-  }
-
-  // One training step: act -> step -> observe -> update.
-  void train_step(Learner& learner, Rng& rng) {
-    learner.act(obs, rng, actions);
-    const StepResult r = step_env(actions);
-    for (int i = 0; i < env->obs_dim(); ++i) next_obs(i, 0) = static_cast<float>(obs_d[i]);
-    reward(0) = static_cast<float>(r.reward);
-    terminated[0] = r.terminated;
-    truncated[0] = r.truncated;
-    learner.observe({&obs, &actions, &reward, &next_obs, &terminated, &truncated});
-    LearnerMetrics m;
-    learner.update(rng, m);
-    episode_return += r.reward;
-    if (r.done()) {
-      ++episodes;
-      episode_return = 0.0;
-      reset();
-    } else {
-      obs = next_obs;
-    }
-  }
-
-  void train(Learner& learner, Rng& rng, long steps) {
-    for (long t = 0; t < steps; ++t) train_step(learner, rng);
-  }
-
-  // One greedy episode from a fresh reset; returns the success flag (env.success_if) and
-  // the worst |wrap(theta)| over the last `tail_s` seconds.
-  bool greedy_episode(Learner& learner, double tail_s, double& worst, long& length) {
-    reset();
-    worst = 0.0;
-    length = 0;
-    const double t_end = env->config().max_steps * env->dt();
-    for (;;) {
-      learner.act_greedy(obs, actions);
-      const StepResult r = step_env(actions);
-      ++length;
-      for (int i = 0; i < env->obs_dim(); ++i) obs(i, 0) = static_cast<float>(obs_d[i]);
-      const double th = std::remainder(env->state()[0], 2.0 * kPi);
-      if (env->time() > t_end - tail_s + 1e-9) worst = std::max(worst, std::abs(th));
-      if (r.done()) return env->success();
-    }
-  }
+      : EnvLoop(load_scenario(path, set), env_seed) {}
 };
+
+// One greedy episode from a fresh reset; returns the success flag (env.success_if), the
+// worst |wrap(theta)| over the last `tail_s` seconds and the episode's length.
+bool greedy_episode(EnvLoop& loop, Learner& learner, double tail_s, double& worst, long& length) {
+  Env& env = loop.env();
+  loop.reset();
+  worst = 0.0;
+  length = 0;
+  const double t_end = env.config().max_steps * env.dt();
+  for (;;) {
+    const StepResult r = loop.greedy_step(learner);
+    ++length;
+    const double th = std::remainder(env.state()[0], 2.0 * kPi);
+    if (env.time() > t_end - tail_s + 1e-9) worst = std::max(worst, std::abs(th));
+    if (r.done()) return env.success();
+  }
+}
 
 std::unique_ptr<Learner> make_from(const Loop& loop, std::uint64_t seed) {
   Rng rng(seed);
-  return make_learner(loop.scenario, *loop.env, 1, rng);
+  return make_learner(loop.scenario, *loop.envs[0], 1, rng);
 }
 
 std::unique_ptr<Learner> make(const std::string& type, Values values, const LearnerContext& ctx) {
-  LearnerConfig cfg{type, std::move(values)};
-  validate_learner_config(cfg);
-  Rng rng(1);
-  return find_learner(type).make(cfg, ctx, rng);
-}
-
-bool same_store(const TensorStore& a, const TensorStore& b, std::string& diff) {
-  if (a.tensors().size() != b.tensors().size()) {
-    diff = "tensor count";
-    return false;
-  }
-  for (const auto& [name, t] : a.tensors()) {
-    if (!b.has(name)) {
-      diff = name + " missing";
-      return false;
-    }
-    const Tensor& u = b.at(name);
-    if (t.dtype != u.dtype || t.shape != u.shape || t.bytes != u.bytes) {
-      diff = name;
-      return false;
-    }
-  }
-  return true;
+  return test::build_learner(type, std::move(values), ctx, 1);
 }
 
 RbfFeatures grid(std::vector<int> counts, std::vector<double> lo, std::vector<double> hi,
@@ -424,9 +347,7 @@ TEST_CASE("td_rbf and lspi are deterministic for a seed", "[unit][td_rbf][lspi]"
       loop.train(*l, rng, 1700);
       l->save(o);
     }
-    std::string diff;
-    CHECK(same_store(out[0], out[1], diff));
-    INFO(diff);
+    CHECK(test::store_difference(out[0], out[1]) == "");
   }
 }
 
@@ -440,30 +361,10 @@ TEST_CASE("td_rbf and lspi checkpoints continue bit for bit", "[unit][td_rbf][ls
       set = {"learner.samples_per_iteration=300", "learner.buffer_size=700", "learner.epsilon=0.5"};
     Loop loop(path, 22, set);
     auto a = make_from(loop, 21);
-    Rng rng_a(23);
-    loop.train(*a, rng_a, 1130);  // mid-episode for both scenarios
-    TensorStore store;
-    a->save(store);
     auto b = make_from(loop, 777);
-    b->load(store);
-    Rng rng_b = rng_a;
-    Eigen::MatrixXf act_b;
-    for (int t = 0; t < 1500; ++t) {
-      b->act(loop.obs, rng_b, act_b);
-      const Eigen::MatrixXf obs_before = loop.obs;
-      loop.train_step(*a, rng_a);
-      REQUIRE(act_b(0, 0) == loop.actions(0, 0));
-      Eigen::MatrixXf next = loop.next_obs;
-      b->observe({&obs_before, &act_b, &loop.reward, &next, &loop.terminated, &loop.truncated});
-      LearnerMetrics m;
-      b->update(rng_b, m);
-    }
-    TensorStore sa, sb;
-    a->save(sa);
-    b->save(sb);
-    std::string diff;
-    CHECK(same_store(sa, sb, diff));
-    INFO(diff);
+    Rng rng_a(23);
+    // 1130 steps: mid-episode for both scenarios; then 1500 in lockstep.
+    const TensorStore store = test::check_lockstep_resume(loop, *a, rng_a, *b, 1130, 1500);
     // A tensor missing or of the wrong size is named.
     const std::string key = path == kSwingup ? "actor.weight" : "q.weight";
     TensorStore broken = store;
@@ -487,20 +388,27 @@ struct SwingupResult {
   double seconds = 0.0;
 };
 
-SwingupResult train_swingup(std::uint64_t seed, long episodes) {
-  Loop loop(kSwingup, Rng::derive_seed(seed, 1));
+// The scenario's learner of `seed` (its weights from Rng(seed)) after `steps` training steps
+// on `path`, env rng Rng::derive_seed(seed, 1), training rng Rng::derive_seed(seed, 2);
+// `seconds` gets the training time.
+std::unique_ptr<Learner> train_seed(const std::string& path, std::uint64_t seed, long steps,
+                                    double& seconds) {
+  Loop loop(path, Rng::derive_seed(seed, 1));
   auto l = make_from(loop, seed);
   Rng rng(Rng::derive_seed(seed, 2));
-  const auto t0 = std::chrono::steady_clock::now();
-  loop.train(*l, rng, episodes * 1000);
+  seconds = test::seconds_of([&] { loop.train(*l, rng, steps); });
+  return l;
+}
+
+SwingupResult train_swingup(std::uint64_t seed, long episodes) {
   SwingupResult r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto l = train_seed(kSwingup, seed, episodes * 1000, r.seconds);
   Loop bottom(kSwingup, 0, {"env.init.theta=pi"});
   long len;
-  r.from_bottom = bottom.greedy_episode(*l, 10.0, r.worst_bottom, len);
+  r.from_bottom = greedy_episode(bottom, *l, 10.0, r.worst_bottom, len);
   Loop eval(kSwingup, Rng::derive_seed(seed, 3));
   double worst;
-  for (int e = 0; e < 10; ++e) r.random_successes += eval.greedy_episode(*l, 10.0, worst, len);
+  for (int e = 0; e < 10; ++e) r.random_successes += greedy_episode(eval, *l, 10.0, worst, len);
   return r;
 }
 
@@ -511,13 +419,8 @@ struct BalanceResult {
 };
 
 BalanceResult train_balance(std::uint64_t seed, long steps) {
-  Loop loop(kBalance, Rng::derive_seed(seed, 1));
-  auto l = make_from(loop, seed);
-  Rng rng(Rng::derive_seed(seed, 2));
-  const auto t0 = std::chrono::steady_clock::now();
-  loop.train(*l, rng, steps);
   BalanceResult r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto l = train_seed(kBalance, seed, steps, r.seconds);
   TensorStore s;
   l->save(s);
   r.solves = s.get_int("counters.n_solves");
@@ -525,7 +428,7 @@ BalanceResult train_balance(std::uint64_t seed, long steps) {
   double worst;
   long len;
   for (int e = 0; e < 10; ++e) {
-    eval.greedy_episode(*l, 0.0, worst, len);
+    greedy_episode(eval, *l, 0.0, worst, len);
     r.full_episodes += len == 3000;
   }
   return r;

@@ -15,104 +15,23 @@
 #include "core/env/env.hpp"
 #include "learners/registry.hpp"
 #include "learners/reinforce.hpp"
-#include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/learner_harness.hpp"
 
 namespace {
 
 using rlx::Rng;
-using Values = std::vector<std::pair<std::string, std::string>>;
+using rlx::test::EnvLoop;
+using rlx::test::Values;
 
-const rlx::Scenario& pendulum() {
-  static const rlx::Scenario s =
-      rlx::load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/pendulum/gym.yaml");
-  return s;
-}
+const rlx::Scenario& pendulum() { return rlx::test::shipped_scenario("pendulum/gym.yaml"); }
 
 std::unique_ptr<rlx::Learner> make(Values values, const rlx::LearnerContext& ctx, Rng& rng) {
-  rlx::LearnerConfig cfg{"reinforce", std::move(values)};
-  rlx::validate_learner_config(cfg);
-  return rlx::find_learner("reinforce").make(cfg, ctx, rng);
+  return rlx::test::build_learner("reinforce", std::move(values), ctx, rng);
 }
 
-// n_envs envs in lockstep, the trainer's order: act, step all, observe, update, reset.
-struct VecLoop {
-  int n;
-  std::vector<std::unique_ptr<rlx::Env>> envs;
-  std::vector<Rng> rngs;
-  Eigen::MatrixXf obs, next_obs, actions;
-  Eigen::VectorXf rewards;
-  std::vector<std::uint8_t> term, trunc;
-  std::vector<double> o, a;
-  VecLoop(const rlx::Scenario& sc, int n_envs, std::uint64_t seed) : n(n_envs) {
-    for (int e = 0; e < n; ++e) {
-      envs.push_back(rlx::make_env(sc));
-      rngs.emplace_back(Rng::derive_seed(seed, 100 + static_cast<std::uint64_t>(e)));
-    }
-    const int od = envs[0]->obs_dim(), ad = envs[0]->act_dim();
-    obs.resize(od, n);
-    next_obs.resize(od, n);
-    actions.resize(ad, n);
-    rewards.resize(n);
-    term.assign(static_cast<std::size_t>(n), 0);
-    trunc.assign(static_cast<std::size_t>(n), 0);
-    o.resize(static_cast<std::size_t>(od));
-    a.resize(static_cast<std::size_t>(ad));
-    for (int e = 0; e < n; ++e) reset(e);
-  }
-  rlx::LearnerContext context() const {
-    rlx::LearnerContext c;
-    c.obs_dim = envs[0]->obs_dim();
-    c.act_dim = envs[0]->act_dim();
-    c.n_envs = n;
-    return c;
-  }
-  void reset(int e) {
-    envs[static_cast<std::size_t>(e)]->reset(rngs[static_cast<std::size_t>(e)], o.data());
-    for (std::size_t i = 0; i < o.size(); ++i)
-      obs(static_cast<Eigen::Index>(i), e) = static_cast<float>(o[i]);
-  }
-  void step(rlx::Learner& l, Rng& rng) {
-    l.act(obs, rng, actions);
-    std::vector<int> done;
-    for (int e = 0; e < n; ++e) {
-      const auto se = static_cast<std::size_t>(e);
-      for (std::size_t j = 0; j < a.size(); ++j) a[j] = actions(static_cast<Eigen::Index>(j), e);
-      const rlx::StepResult r = envs[se]->step(a.data(), rngs[se], o.data());
-      for (std::size_t i = 0; i < o.size(); ++i)
-        next_obs(static_cast<Eigen::Index>(i), e) = static_cast<float>(o[i]);
-      rewards(e) = static_cast<float>(r.reward);
-      term[se] = r.terminated;
-      trunc[se] = r.truncated && !r.terminated;
-      if (r.done()) done.push_back(e);
-    }
-    rlx::TransitionBatch b{&obs, &actions, &rewards, &next_obs, &term, &trunc};
-    l.observe(b);
-    rlx::LearnerMetrics m;
-    l.update(rng, m);
-    obs = next_obs;
-    for (int e : done) reset(e);
-  }
-};
-
 double greedy_return(rlx::Learner& l, int episodes, std::uint64_t seed) {
-  auto env = rlx::make_env(pendulum());
-  Rng rng(seed);
-  std::vector<double> o(3), a(1);
-  Eigen::MatrixXf obs(3, 1), act(1, 1);
-  double total = 0;
-  for (int ep = 0; ep < episodes; ++ep) {
-    env->reset(rng, o.data());
-    for (;;) {
-      for (int i = 0; i < 3; ++i) obs(i, 0) = static_cast<float>(o[static_cast<std::size_t>(i)]);
-      l.act_greedy(obs, act);
-      a[0] = act(0, 0);
-      const rlx::StepResult r = env->step(a.data(), rng, o.data());
-      total += r.reward;
-      if (r.done()) break;
-    }
-  }
-  return total / episodes;
+  return rlx::test::mean_greedy_return(l, pendulum(), episodes, seed);
 }
 
 }  // namespace
@@ -217,7 +136,7 @@ TEST_CASE("REINFORCE refuses unknown baselines and squashings", "[unit][reinforc
 TEST_CASE("REINFORCE is deterministic and resumes mid-episode bit for bit", "[unit][reinforce]") {
   const Values values{{"episodes_per_update", "2"}, {"hidden", "[16, 16]"}};
   auto train = [&](std::uint64_t seed, int steps) {
-    VecLoop loop(pendulum(), 2, seed);
+    EnvLoop loop(pendulum(), 2, seed);
     Rng rng(seed);
     auto l = make(values, loop.context(), rng);
     for (int k = 0; k < steps; ++k) loop.step(*l, rng);
@@ -232,22 +151,17 @@ TEST_CASE("REINFORCE is deterministic and resumes mid-episode bit for bit", "[un
   CHECK(pa.critic().params() == pb.critic().params());
 
   // Stop at step 1100 (mid-episode, with an unfinished batch), save, load into a fresh learner.
-  VecLoop loop1(pendulum(), 2, 5);
+  EnvLoop loop1(pendulum(), 2, 5);
   Rng rng1(5);
   auto l1 = make(values, loop1.context(), rng1);
   for (int k = 0; k < 1100; ++k) loop1.step(*l1, rng1);
   rlx::TensorStore store;
   l1->save(store);
-  VecLoop loop2(pendulum(), 2, 77);
+  EnvLoop loop2(pendulum(), 2, 77);
   Rng other(77);
   auto l2 = make(values, loop2.context(), other);
   l2->load(store);
-  for (int e = 0; e < 2; ++e) {
-    loop2.envs[static_cast<std::size_t>(e)]->load_state(
-        loop1.envs[static_cast<std::size_t>(e)]->save_state());
-    loop2.rngs[static_cast<std::size_t>(e)] = loop1.rngs[static_cast<std::size_t>(e)];
-  }
-  loop2.obs = loop1.obs;
+  loop2.copy_state_from(loop1);
   Rng rng2 = rng1;
   for (int k = 0; k < 700; ++k) {
     loop1.step(*l1, rng1);
@@ -257,10 +171,7 @@ TEST_CASE("REINFORCE is deterministic and resumes mid-episode bit for bit", "[un
   l1->save(s1);
   l2->save(s2);
   CHECK(dynamic_cast<rlx::Reinforce&>(*l1).n_updates() == 9);  // 1800 steps x 2 envs / 400
-  for (const auto& [name, t] : s1.tensors()) {
-    INFO(name);
-    CHECK(t.bytes == s2.at(name).bytes);
-  }
+  rlx::test::check_same_bytes(s1, s2);
   rlx::TensorStore broken = store;
   broken.tensors().erase("critic.1.weight");
   CHECK_THROWS_WITH(l2->load(broken), Catch::Contains("critic.1.weight"));
@@ -272,7 +183,7 @@ TEST_CASE("REINFORCE improves the greedy return on Gymnasium Pendulum", "[learni
   // Measured greedy return over 20 fixed episodes: -1221 before, -145 after (seeds 1 and 2 of
   // this loop: -1233 -> -148, -1219 -> -147). Required: a gain of at least 600 and better
   // than -400 (a random-torque or untrained policy scores about -1200).
-  VecLoop loop(pendulum(), 4, 0);
+  EnvLoop loop(pendulum(), 4, 0);
   Rng rng(0);
   auto l = make({{"gamma", "0.95"},
                  {"learning_rate", "3e-3"},

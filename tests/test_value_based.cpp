@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,77 +22,16 @@
 #include "learners/specs.hpp"
 #include "learners/tabular.hpp"
 #include "results/train_run.hpp"
-#include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/learner_harness.hpp"
 
 using namespace rlx;
-using Values = std::vector<std::pair<std::string, std::string>>;
+using rlx::test::EnvLoop;
+using rlx::test::Values;
 
 namespace {
 
-// ---- A test-local env loop on scenarios/cartpole/gym.yaml (the runner is not used here) ----
-struct CartPoleLoop {
-  Scenario scenario = load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/cartpole/gym.yaml");
-  std::unique_ptr<Env> env = make_env(scenario);
-  Rng env_rng;
-  std::vector<double> obs_d = std::vector<double>(4);
-  Eigen::MatrixXf obs = Eigen::MatrixXf::Zero(4, 1), next_obs = Eigen::MatrixXf::Zero(4, 1);
-  Eigen::MatrixXf actions = Eigen::MatrixXf::Zero(1, 1);
-  Eigen::VectorXf reward = Eigen::VectorXf::Zero(1);
-  std::vector<std::uint8_t> terminated = {0}, truncated = {0};
-  double episode_return = 0.0;
-  std::vector<double> train_returns;
-
-  explicit CartPoleLoop(std::uint64_t env_seed) : env_rng(env_seed) { reset(); }
-
-  void reset() {
-    env->reset(env_rng, obs_d.data());
-    for (int i = 0; i < 4; ++i) obs(i, 0) = static_cast<float>(obs_d[i]);
-  }
-
-  // One training step: act -> step -> observe -> update.
-  void train_step(Learner& learner, Rng& rng) {
-    learner.act(obs, rng, actions);
-    const StepResult r = env->step_discrete(static_cast<int>(actions(0, 0)), env_rng, obs_d.data());
-    for (int i = 0; i < 4; ++i) next_obs(i, 0) = static_cast<float>(obs_d[i]);
-    reward(0) = static_cast<float>(r.reward);
-    terminated[0] = r.terminated;
-    truncated[0] = r.truncated;
-    learner.observe({&obs, &actions, &reward, &next_obs, &terminated, &truncated});
-    LearnerMetrics m;
-    learner.update(rng, m);
-    episode_return += r.reward;
-    if (r.done()) {
-      train_returns.push_back(episode_return);
-      episode_return = 0.0;
-      reset();
-    } else {
-      obs = next_obs;
-    }
-  }
-
-  void train(Learner& learner, Rng& rng, long steps) {
-    for (long t = 0; t < steps; ++t) train_step(learner, rng);
-  }
-};
-
-// Mean greedy return over `episodes` fresh episodes (its own env and seed).
-double evaluate(Learner& learner, int episodes, std::uint64_t seed) {
-  CartPoleLoop eval(seed);
-  double total = 0.0;
-  for (int e = 0; e < episodes; ++e) {
-    eval.reset();
-    for (;;) {
-      learner.act_greedy(eval.obs, eval.actions);
-      const StepResult r = eval.env->step_discrete(static_cast<int>(eval.actions(0, 0)),
-                                                   eval.env_rng, eval.obs_d.data());
-      total += r.reward;
-      for (int i = 0; i < 4; ++i) eval.obs(i, 0) = static_cast<float>(eval.obs_d[i]);
-      if (r.done()) break;
-    }
-  }
-  return total / episodes;
-}
+const Scenario& cartpole() { return test::shipped_scenario("cartpole/gym.yaml"); }
 
 LearnerContext cartpole_ctx(long total_steps = 100000) {
   LearnerContext ctx;
@@ -108,10 +46,7 @@ LearnerContext cartpole_ctx(long total_steps = 100000) {
 
 std::unique_ptr<Learner> make(const std::string& type, Values values, std::uint64_t seed,
                               const LearnerContext& ctx = cartpole_ctx()) {
-  LearnerConfig cfg{type, std::move(values)};
-  validate_learner_config(cfg);
-  Rng rng(seed);
-  return find_learner(type).make(cfg, ctx, rng);
+  return test::build_learner(type, std::move(values), ctx, seed);
 }
 
 // scenarios/cartpole/gym_q_learning.yaml's table: only the pole's angle and rate are cut
@@ -155,25 +90,6 @@ Values tiny(const std::string& type) {
   return cartpole_table(type);
 }
 
-bool same_store(const TensorStore& a, const TensorStore& b, std::string& diff) {
-  if (a.tensors().size() != b.tensors().size()) {
-    diff = "tensor count";
-    return false;
-  }
-  for (const auto& [name, t] : a.tensors()) {
-    if (!b.has(name)) {
-      diff = name + " missing";
-      return false;
-    }
-    const Tensor& u = b.at(name);
-    if (t.dtype != u.dtype || t.shape != u.shape || t.bytes != u.bytes) {
-      diff = name;
-      return false;
-    }
-  }
-  return true;
-}
-
 tabular::QTable table_of(const Learner& l, long rows, long cols) {
   TensorStore s;
   l.save(s);
@@ -182,29 +98,12 @@ tabular::QTable table_of(const Learner& l, long rows, long cols) {
   return q;
 }
 
-struct RunResult {
-  double final_return = 0.0;
-  double best_return = 0.0;
-  long first_step_reaching = -1;  // first evaluation step whose mean return >= threshold
-  double seconds = 0.0;           // training time only
-};
+using RunResult = test::LearningRun;
 
 RunResult run_cartpole(const std::string& type, const Values& values, std::uint64_t seed,
                        long steps, long eval_every, int eval_episodes, double threshold) {
-  auto learner = make(type, values, seed, cartpole_ctx(steps));
-  CartPoleLoop loop(Rng::derive_seed(seed, 1));
-  Rng rng(Rng::derive_seed(seed, 2));
-  RunResult r;
-  for (long t = 0; t < steps; t += eval_every) {
-    const auto t0 = std::chrono::steady_clock::now();
-    loop.train(*learner, rng, std::min(eval_every, steps - t));
-    r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double ret = evaluate(*learner, eval_episodes, Rng::derive_seed(seed, 1000 + t));
-    r.final_return = ret;
-    r.best_return = std::max(r.best_return, ret);
-    if (ret >= threshold && r.first_step_reaching < 0) r.first_step_reaching = t + eval_every;
-  }
-  return r;
+  return test::train_with_evaluations(cartpole(), type, values, cartpole_ctx(steps), seed,
+                                      {steps, eval_every, eval_episodes, threshold});
 }
 
 }  // namespace
@@ -412,11 +311,11 @@ TEST_CASE("Value-based specs carry SB3 names and defaults", "[unit][dqn]") {
 TEST_CASE("DQN acts uniformly during warm-up, then epsilon-greedily with valid indices",
           "[unit][dqn]") {
   auto l = make("dqn", tiny_dqn(), 3);
-  CartPoleLoop loop(4);
+  EnvLoop loop(cartpole(), 4);
   Rng rng(5);
   int counts[2] = {0, 0};
   for (int t = 0; t < 50; ++t) {
-    loop.train_step(*l, rng);
+    loop.step(*l, rng);
     const float a = loop.actions(0, 0);
     REQUIRE((a == 0.0f || a == 1.0f));
     ++counts[static_cast<int>(a)];
@@ -436,7 +335,7 @@ TEST_CASE("DQN hard target updates copy the online net every target_update_inter
   Values v = tiny_dqn();
   v.push_back({"double_q", "true"});
   auto l = make("dqn", v, 8);
-  CartPoleLoop loop(9);
+  EnvLoop loop(cartpole(), 9);
   Rng rng(10);
   // 37 is the interval: after 74 steps the target was copied at step 74, and the online net
   // has not trained since (train_freq 4: the last update was at step 72).
@@ -459,14 +358,12 @@ TEST_CASE("Value-based learners are deterministic for a seed", "[unit][dqn][tabu
     TensorStore out[2];
     for (auto& o : out) {
       auto l = make(type, tiny(type), 11);
-      CartPoleLoop loop(12);
+      EnvLoop loop(cartpole(), 12);
       Rng rng(13);
       loop.train(*l, rng, 400);
       l->save(o);
     }
-    std::string diff;
-    CHECK(same_store(out[0], out[1], diff));
-    INFO(diff);
+    CHECK(test::store_difference(out[0], out[1]) == "");
   }
 }
 
@@ -474,32 +371,12 @@ TEST_CASE("Value-based checkpoint round trip continues bit for bit", "[unit][dqn
   for (const std::string type : {"dqn", "q_learning", "sarsa"}) {
     CAPTURE(type);
     auto a = make(type, tiny(type), 21);
-    CartPoleLoop loop(22);
-    Rng rng_a(23);
-    // 330 steps: past learning_starts and past the 300-slot buffer wrap; mid-episode.
-    loop.train(*a, rng_a, 330);
-    TensorStore store;
-    a->save(store);
     auto b = make(type, tiny(type), 777);  // other init: load must overwrite everything
-    b->load(store);
-    Rng rng_b = rng_a;
-    Eigen::MatrixXf act_b;
-    for (int t = 0; t < 300; ++t) {
-      b->act(loop.obs, rng_b, act_b);
-      const Eigen::MatrixXf obs_before = loop.obs;
-      loop.train_step(*a, rng_a);
-      REQUIRE(act_b(0, 0) == loop.actions(0, 0));
-      Eigen::MatrixXf next = loop.next_obs;
-      b->observe({&obs_before, &act_b, &loop.reward, &next, &loop.terminated, &loop.truncated});
-      LearnerMetrics m;
-      b->update(rng_b, m);
-    }
-    TensorStore sa, sb;
-    a->save(sa);
-    b->save(sb);
-    std::string diff;
-    CHECK(same_store(sa, sb, diff));
-    INFO(diff);
+    EnvLoop loop(cartpole(), 22);
+    Rng rng_a(23);
+    // 330 steps: past learning_starts and past the 300-slot buffer wrap; mid-episode. Then
+    // both continue 300 steps in lockstep on the same env: every action must agree exactly.
+    const TensorStore store = test::check_lockstep_resume(loop, *a, rng_a, *b, 330, 300);
 
     // A tensor missing or of the wrong size is named.
     const std::string key = type == "dqn" ? "q_net_opt.v" : "q_table";
@@ -551,8 +428,7 @@ TEST_CASE("DQN learns to balance Gymnasium CartPole", "[learning][dqn]") {
 namespace {
 std::vector<EvalRecord> train_evals(const std::string& scenario, std::uint64_t seed,
                                     double& wall_s) {
-  const Scenario sc =
-      load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/cartpole/" + scenario);
+  const Scenario sc = load_scenario(test::scenario_path("cartpole/" + scenario));
   TrainOptions opt;
   opt.out_dir = (std::filesystem::temp_directory_path() /
                  ("rlx_test_value_based_" + std::to_string(::getpid())))
@@ -573,10 +449,24 @@ std::vector<EvalRecord> train_evals(const std::string& scenario, std::uint64_t s
   std::filesystem::remove_all(opt.out_dir);
   return evs;
 }
-long first_reaching(const std::vector<EvalRecord>& evs, double threshold) {
-  for (const auto& e : evs)
-    if (e.mean_return >= threshold) return e.steps;
-  return -1;
+// One acceptance trial: its evaluations (REQUIRE: at least one), the first evaluation step
+// whose mean return reached `threshold` (-1: none) and the trial's wall time.
+struct Acceptance {
+  std::vector<EvalRecord> evals;
+  long first = -1;
+  double wall_s = 0.0;
+  double final_return() const { return evals.back().mean_return; }
+};
+Acceptance acceptance_trial(const std::string& scenario, std::uint64_t seed, double threshold) {
+  Acceptance a;
+  a.evals = train_evals(scenario, seed, a.wall_s);
+  REQUIRE_FALSE(a.evals.empty());
+  for (const auto& e : a.evals)
+    if (e.mean_return >= threshold) {
+      a.first = e.steps;
+      break;
+    }
+  return a;
 }
 }  // namespace
 
@@ -584,16 +474,13 @@ long first_reaching(const std::vector<EvalRecord>& evs, double threshold) {
 // 0, 1, 2 (scenarios/cartpole/gym_dqn.yaml: RL Zoo's settings and 50,000-step budget).
 TEST_CASE("DQN acceptance on Gymnasium CartPole", "[slow][dqn]") {
   for (std::uint64_t seed : {0, 1, 2}) {
-    double wall = 0.0;
-    const auto evs = train_evals("gym_dqn.yaml", seed, wall);
-    REQUIRE_FALSE(evs.empty());
-    const long first = first_reaching(evs, 475);
+    const Acceptance a = acceptance_trial("gym_dqn.yaml", seed, 475);
     std::printf("dqn seed %lu: first >= 475 at %ld steps, final %.1f; %.1f s (%.0f steps/s)\n",
-                static_cast<unsigned long>(seed), first, evs.back().mean_return, wall,
-                static_cast<double>(evs.back().steps) / wall);
-    CAPTURE(seed, first, evs.back().mean_return);
-    CHECK(first > 0);
-    CHECK(first <= 100000);
+                static_cast<unsigned long>(seed), a.first, a.final_return(), a.wall_s,
+                static_cast<double>(a.evals.back().steps) / a.wall_s);
+    CAPTURE(seed, a.first, a.final_return());
+    CHECK(a.first > 0);
+    CHECK(a.first <= 100000);
   }
 }
 
@@ -602,14 +489,11 @@ TEST_CASE("DQN acceptance on Gymnasium CartPole", "[slow][dqn]") {
 // scenarios/cartpole/gym_q_learning.yaml, and still at the end of the budget.
 TEST_CASE("Q-learning acceptance on Gymnasium CartPole", "[slow][q_learning]") {
   for (std::uint64_t seed : {0, 1, 2}) {
-    double wall = 0.0;
-    const auto evs = train_evals("gym_q_learning.yaml", seed, wall);
-    REQUIRE_FALSE(evs.empty());
-    const long first = first_reaching(evs, 195);
+    const Acceptance a = acceptance_trial("gym_q_learning.yaml", seed, 195);
     std::printf("q_learning seed %lu: first >= 195 at %ld steps, final %.1f; %.2f s\n",
-                static_cast<unsigned long>(seed), first, evs.back().mean_return, wall);
-    CAPTURE(seed, first, evs.back().mean_return);
-    CHECK(first > 0);
-    CHECK(evs.back().mean_return >= 195);
+                static_cast<unsigned long>(seed), a.first, a.final_return(), a.wall_s);
+    CAPTURE(seed, a.first, a.final_return());
+    CHECK(a.first > 0);
+    CHECK(a.final_return() >= 195);
   }
 }
