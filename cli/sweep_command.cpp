@@ -72,6 +72,9 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
   } catch (const CheckpointError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const std::runtime_error& e) {  // the sweep's own I/O (disk full, permissions)
+    std::cerr << "rlx sweep: " << e.what() << "\n";
+    return 1;
   }
 }
 
@@ -84,6 +87,9 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out) {
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "rlx merge: " << e.what() << "\n";
+    return 1;
   }
 }
 

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "results/sweep_run.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"
@@ -14,11 +15,7 @@ int run_validate(const std::vector<std::string>& files, const std::vector<std::s
     try {
       if (is_grid_file(f)) {
         const Grid g = load_grid(f, overrides);
-        for (const auto& setting : g.settings) {
-          auto env = make_env(setting.scenario);
-          Rng rng(0);
-          make_learner(setting.scenario, *env, setting.scenario.train.n_envs, rng);
-        }
+        check_grid_builds(g);
         std::cout << f << ": ok (grid over " << g.base_file << ", " << g.settings.size()
                   << " settings x " << g.seeds.size() << " seeds = " << g.trial_count()
                   << " trials, " << g.metrics.size() << " metrics)\n";

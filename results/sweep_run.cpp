@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <mutex>
 #include <ostream>
@@ -77,16 +78,6 @@ class Progress {
   std::string last_;
 };
 
-// Every setting's env and learner are built once before anything is written, so a
-// hyperparameter that the loader cannot check (the learner reads it) fails as bad input.
-void check_settings_build(const Grid& g) {
-  for (const auto& s : g.settings) {
-    auto env = make_env(s.scenario);
-    Rng rng(0);
-    make_learner(s.scenario, *env, s.scenario.train.n_envs, rng);
-  }
-}
-
 void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
   const std::string manifest_path = opt.out_dir + "/sweep.json";
   if (fs::exists(manifest_path)) {
@@ -122,12 +113,20 @@ void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
 
 }  // namespace
 
+void check_grid_builds(const Grid& g) {
+  for (const auto& s : g.settings) {
+    auto env = make_env(s.scenario);
+    Rng rng(0);
+    make_learner(s.scenario, *env, s.scenario.train.n_envs, rng);
+  }
+}
+
 SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
   if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
     throw ScenarioError(fmt::format("--shard {}/{}: expected K/N with 1 <= K <= N", opt.shard_index,
                                     opt.shard_count));
   const SweepManifest m = make_manifest(g, opt.shard_index, opt.shard_count);
-  check_settings_build(g);
+  check_grid_builds(g);
   prepare_directory(m, opt);
 
   std::vector<std::size_t> mine;
@@ -166,9 +165,14 @@ SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
   Progress progress(opt, sum.trials, sum.skipped, sum.failed);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> interrupted{false};
-  auto worker = [&]() {
+  // A trial's own failures are results; what escapes run_sweep_trial is an I/O error of the
+  // sweep itself (disk full): the first one stops the pool and is rethrown after the join.
+  std::atomic<bool> aborted{false};
+  std::mutex error_mu;
+  std::exception_ptr error;
+  auto work_loop = [&]() {
     for (;;) {
-      if (opt.stop_requested && *opt.stop_requested) return;
+      if ((opt.stop_requested && *opt.stop_requested) || aborted) return;
       const std::size_t q = next.fetch_add(1);
       if (q >= todo.size()) return;
       const std::size_t k = todo[q];
@@ -185,10 +189,20 @@ SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
       results[k] = std::move(r);
     }
   };
+  auto worker = [&]() {
+    try {
+      work_loop();
+    } catch (...) {
+      aborted = true;
+      std::lock_guard lock(error_mu);
+      if (!error) error = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   progress.close();
+  if (error) std::rethrow_exception(error);
 
   std::vector<TrialResult> done;
   for (const auto& r : results) {

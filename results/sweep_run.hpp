@@ -31,6 +31,10 @@ struct SweepSummary {
   std::string out_dir;
 };
 
+// Builds every setting's env and learner once (`rlx validate`, and run_sweep before anything
+// is written): a hyperparameter only the learner checks fails as bad input (ScenarioError).
+void check_grid_builds(const Grid& g);
+
 // Throws ScenarioError for bad input (a hyperparameter no learner accepts, a directory that
 // holds another sweep, a grid that changed since the sweep started): nothing is written then.
 SweepSummary run_sweep(const Grid& g, const SweepOptions& opt);
