@@ -337,9 +337,15 @@ Grid load_grid(const std::string& path, const std::vector<std::string>& override
     try {
       s.scenario = load_scenario(g.base_file, s.overrides);
     } catch (const ScenarioError& e) {
+      // Point at the grid value the scenario loader blamed ("--set KEY: ..."), else at the
+      // first varied value of the setting.
+      const std::string what = e.what();
       std::string where = path;
-      for (std::size_t a = 0; a < axes.size() && where == path; ++a)
-        if (!axes[a].nodes.empty()) where = r.locate(axes[a].nodes[step[a]], "");
+      for (std::size_t a = 0; a < axes.size(); ++a)
+        for (const auto& k : axes[a].keys)
+          if (where == path && what.find("--set " + k) != std::string::npos)
+            where = r.locate(axes[a].nodes[step[a]], "");
+      if (where == path && !axes.empty()) where = r.locate(axes[0].nodes[step[0]], "");
       throw ScenarioError(where + ": setting " + (label.empty() ? "(base)" : label) + ": " +
                           e.what());
     }
