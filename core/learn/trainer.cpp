@@ -260,8 +260,8 @@ void Trainer::load(const TensorStore& in) {
   std::vector<std::int64_t> len(ep_length_.size());
   in.get_i64("trainer.ep_length", len.data(), len.size());
   for (std::size_t i = 0; i < len.size(); ++i) ep_length_[i] = static_cast<long>(len[i]);
-  // Rows of (episode, steps, return, length, success); checkpoints before rlx 0.1 had no
-  // success column.
+  // Rows of (episode, steps, return, length, success); checkpoints written before the
+  // success column existed have 4 columns and read back as unsuccessful episodes.
   const auto& et = in.at("trainer.episodes");
   const std::size_t cols = et.shape.size() > 1 ? static_cast<std::size_t>(et.shape[1]) : 4;
   if (cols != 4 && cols != 5)
