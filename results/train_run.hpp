@@ -1,6 +1,6 @@
 #pragma once
 // `rlx train`: one trial per seed of `train.seeds`, each in DIR/seed<k>/ with
-//   episodes.csv  episode, steps, return, length                (deterministic)
+//   episodes.csv  episode, steps, return, length, success       (deterministic)
 //   evals.csv     steps, mean_return, std_return, success_rate, mean_length (deterministic)
 //   timing.csv    episode, steps, wall_s                        (wall clock: not deterministic)
 //   summary.json  final and best evaluation, steps/s, status
