@@ -14,7 +14,7 @@ base: longitudinal_dqn.yaml
 # (docs/reproductions.md). A falling agent therefore gets more, shorter episodes (and fits).
 grid:
   learner.hidden: [[50, 50], [100, 100], [200, 200], [100, 100, 100], [200, 200, 200]]
-seeds: 3
+seeds: 10
 metrics:
   - name: cumulative_reward
     evaluate:
