@@ -222,14 +222,6 @@ std::string fnv1a_hex(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError("cannot open '" + path + "': " + std::strerror(errno));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
 }  // namespace
 
 bool is_grid_file(const std::string& path) {
@@ -242,15 +234,7 @@ bool is_grid_file(const std::string& path) {
 }
 
 Grid load_grid(const std::string& path, const std::vector<std::string>& overrides) {
-  const std::string text = read_text_file(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(fmt::format("{}:{}:{}: invalid YAML: {}; expected well-formed YAML", path,
-                                    std::max(0, e.mark.line) + 1, std::max(0, e.mark.column) + 1,
-                                    e.msg));
-  }
+  const YAML::Node root = scenario_detail::parse_yaml(scenario_detail::read_text_file(path), path);
   Grid g;
   g.source_file = path;
   std::map<std::string, SourceLocation> locations;

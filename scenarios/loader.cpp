@@ -622,14 +622,7 @@ std::string Scenario::where(const std::string& key) const {
 
 Scenario load_scenario_text(const std::string& text, const std::string& name,
                             const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(fmt::format("{}:{}:{}: invalid YAML: {}; expected well-formed YAML", name,
-                                    std::max(0, e.mark.line) + 1, std::max(0, e.mark.column) + 1,
-                                    e.msg));
-  }
+  YAML::Node root = scenario_detail::parse_yaml(text, name);
   if (!overrides.empty() && (!root.IsDefined() || root.IsNull()))
     root.reset(YAML::Node(YAML::NodeType::Map));
   const auto paths = scenario_detail::apply_overrides(root, overrides);
@@ -637,11 +630,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& name,
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError("cannot open '" + path + "': " + std::strerror(errno));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return load_scenario_text(buf.str(), path, overrides);
+  return load_scenario_text(scenario_detail::read_text_file(path), path, overrides);
 }
 
 }  // namespace rlx

@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/expr/expression.hpp"
@@ -56,6 +60,24 @@ std::string join_names(const std::vector<std::string>& names) {
   for (std::size_t i = 0; i < n; ++i) out += (i ? ", " : "") + names[i];
   if (names.size() > n) out += fmt::format(", ... ({} in all)", names.size());
   return out;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError("cannot open '" + path + "': " + std::strerror(errno));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(fmt::format("{}:{}:{}: invalid YAML: {}; expected well-formed YAML", name,
+                                    std::max(0, e.mark.line) + 1, std::max(0, e.mark.column) + 1,
+                                    e.msg));
+  }
 }
 
 const Entry* find_entry(const std::vector<Entry>& es, const std::string& key) {

@@ -80,6 +80,11 @@ class Reader {
   std::map<std::string, SourceLocation>& locations_;
 };
 
+// A file's text; ScenarioError "cannot open 'PATH': reason" when it cannot be read.
+std::string read_text_file(const std::string& path);
+// YAML text -> tree; ScenarioError "NAME:LINE:COL: invalid YAML: ..." on a syntax error.
+YAML::Node parse_yaml(const std::string& text, const std::string& name);
+
 // The entry for `key` among a mapping's entries, or nullptr.
 const Entry* find_entry(const std::vector<Entry>& es, const std::string& key);
 bool contains(const std::vector<std::string>& names, const std::string& name);
