@@ -10,12 +10,6 @@
 namespace rlx {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
-
 std::string range_text(const HyperParam& p) { return fmt::format("[{}, {}]", p.lo, p.hi); }
 
 }  // namespace
@@ -115,37 +109,7 @@ void validate_learner_config(const LearnerConfig& cfg) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError("learner.type", e.what());
   }
-  std::vector<std::string> names;
-  for (const auto& p : spec->params) names.push_back(p.name);
-  HyperParams hp(cfg, *spec);
-  for (const auto& [k, v] : cfg.values) {
-    const HyperParam* p = nullptr;
-    for (const auto& q : spec->params)
-      if (q.name == k) p = &q;
-    if (!p) {
-      const std::string near = nearest_name(k, names);
-      throw ConfigError("learner." + k,
-                        fmt::format("'{}' is not a hyperparameter of {}{}; valid: {}", k, cfg.type,
-                                    near.empty() ? "" : " (did you mean '" + near + "'?)",
-                                    fmt::join(names, ", ")));
-    }
-    switch (p->kind) {
-      case HyperParam::Kind::number:
-        hp.number(k);
-        break;
-      case HyperParam::Kind::integer:
-        hp.integer(k);
-        break;
-      case HyperParam::Kind::boolean:
-        hp.boolean(k);
-        break;
-      case HyperParam::Kind::text:
-        break;  // each learner checks its allowed words
-      case HyperParam::Kind::int_list:
-        hp.int_list(k);
-        break;
-    }
-  }
+  check_option_values(spec->params, cfg.values, "learner", "learner " + cfg.type);
 }
 
 }  // namespace rlx

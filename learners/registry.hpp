@@ -6,19 +6,16 @@
 #include <utility>
 #include <vector>
 
+#include "core/config/registry.hpp"
+#include "core/config/schema.hpp"
 #include "core/config_error.hpp"
 #include "core/learn/learner.hpp"
 
 namespace rlx {
 
-struct HyperParam {
-  enum class Kind { number, integer, boolean, text, int_list };
-  std::string name;
-  Kind kind = Kind::number;
-  std::string default_value;  // as text: "3e-4", "256", "true", "relu", "[64, 64]"
-  std::string doc;
-  double lo = -1e300, hi = 1e300;  // admissible range of number / integer (and list items)
-};
+// TRANSITION (issue 9): the old name of a schema option; goes once every learner's spec is
+// its Schema's describe().
+using HyperParam = OptionInfo;
 
 // The `learner:` section as written: type plus name -> value text (lists as "[64, 64]").
 struct LearnerConfig {

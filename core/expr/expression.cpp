@@ -84,34 +84,6 @@ std::vector<std::string> identifiers_in(const std::string& text) {
   return out;
 }
 
-std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates) {
-  auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t sub = prev[j - 1] + (std::tolower(a[i - 1]) != std::tolower(b[j - 1]));
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-      }
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
-  };
-  std::string best;
-  std::size_t best_d = std::string::npos;
-  for (const auto& c : candidates) {
-    const std::size_t d = distance(name, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
-  // Accept up to a third of the longer name's length (at least 2 edits).
-  const std::size_t limit = std::max<std::size_t>(2, std::max(name.size(), best.size()) / 3);
-  return best_d <= limit ? best : "";
-}
-
 Expression::Expression(const std::string& text, VarTable& vars)
     : text_(text), parser_(make_parser(text, vars)) {}
 Expression::~Expression() = default;

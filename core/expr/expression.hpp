@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/expr/var_table.hpp"
+#include "core/config/names.hpp"  // nearest_name, for the callers of this header
 
 namespace mu {
 class Parser;
@@ -63,7 +64,5 @@ class ExpressionList {
 // Names that appear in `text` as identifiers (used to report unknown variables early).
 std::vector<std::string> identifiers_in(const std::string& text);
 
-// Levenshtein-nearest candidate, or "" when none is reasonably close.
-std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates);
 
 }  // namespace rlx

@@ -7,11 +7,13 @@
 // discrete action set, row 0 holds the action index.
 #include <Eigen/Dense>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/io/tensor_store.hpp"
+#include "core/learn/state_visitor.hpp"
 #include "core/random/rng.hpp"
 
 namespace rlx {
@@ -62,10 +64,19 @@ class Learner {
   // Runs whatever updates are due after the last observe(); returns true and fills
   // `metrics` when it updated. The runner calls it after every observe().
   virtual bool update(Rng& rng, LearnerMetrics& metrics) = 0;
-  // Everything needed to continue training bit for bit: weights, optimiser state, replay or
-  // rollout buffers, counters, noise processes.
-  virtual void save(TensorStore& out) const = 0;
-  virtual void load(const TensorStore& in) = 0;
+  // Everything needed to continue training bit for bit (weights, optimiser state, replay or
+  // rollout buffers, counters, noise processes), named once: the visitor saves or loads it.
+  // TRANSITION (issue 9): save/load become non-virtual and visit_state pure once every
+  // learner implements visit_state.
+  virtual void visit_state(StateVisitor&) { throw std::logic_error(name() + ": no visit_state"); }
+  virtual void save(TensorStore& out) const {
+    SaveVisitor s(out);
+    const_cast<Learner*>(this)->visit_state(s);  // a SaveVisitor only reads
+  }
+  virtual void load(const TensorStore& in) {
+    LoadVisitor l(in);
+    visit_state(l);
+  }
   // The registry name ("sac", "ppo", ...). By convention the policy's weights are saved as
   // `actor.<layer>.weight` / `.bias` in PyTorch's [out, in] layout; the rest of the store is
   // training state.

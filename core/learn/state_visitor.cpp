@@ -1,0 +1,56 @@
+#include "core/learn/state_visitor.hpp"
+
+#include <Eigen/Core>
+
+namespace rlx {
+namespace {
+
+std::size_t element_count(const std::vector<std::int64_t>& shape) {
+  std::size_t n = 1;
+  for (auto d : shape) n *= static_cast<std::size_t>(d);
+  return n;
+}
+
+template <class Scalar>
+void visit_matrix(StateVisitor& v, const std::string& name,
+                  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& m) {
+  using RowMajor = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor r = m;  // the checkpoint holds [rows, cols] in C order
+  const std::vector<std::int64_t> shape = {m.rows(), m.cols()};
+  if constexpr (std::is_same_v<Scalar, float>)
+    v.f32(name, r.data(), shape);
+  else
+    v.f64(name, r.data(), shape);
+  if (v.loading()) m = r;
+}
+
+}  // namespace
+
+void StateVisitor::matrix(const std::string& name, Eigen::MatrixXf& m) { visit_matrix(*this, name, m); }
+void StateVisitor::matrix(const std::string& name, Eigen::MatrixXd& m) { visit_matrix(*this, name, m); }
+
+void SaveVisitor::f32(const std::string& name, float* data, std::vector<std::int64_t> shape) {
+  store_.put_f32(name, data, std::move(shape));
+}
+void SaveVisitor::f64(const std::string& name, double* data, std::vector<std::int64_t> shape) {
+  store_.put_f64(name, data, std::move(shape));
+}
+void SaveVisitor::i64(const std::string& name, std::int64_t* data, std::vector<std::int64_t> shape) {
+  store_.put_i64(name, data, std::move(shape));
+}
+void SaveVisitor::vector(const std::string& name, std::vector<float>& v) { store_.put_vector(name, v); }
+void SaveVisitor::vector(const std::string& name, std::vector<double>& v) { store_.put_vector(name, v); }
+
+void LoadVisitor::f32(const std::string& name, float* data, std::vector<std::int64_t> shape) {
+  store_.get_f32(name, data, element_count(shape));
+}
+void LoadVisitor::f64(const std::string& name, double* data, std::vector<std::int64_t> shape) {
+  store_.get_f64(name, data, element_count(shape));
+}
+void LoadVisitor::i64(const std::string& name, std::int64_t* data, std::vector<std::int64_t> shape) {
+  store_.get_i64(name, data, element_count(shape));
+}
+void LoadVisitor::vector(const std::string& name, std::vector<float>& v) { v = store_.get_vector_f32(name); }
+void LoadVisitor::vector(const std::string& name, std::vector<double>& v) { v = store_.get_vector_f64(name); }
+
+}  // namespace rlx
