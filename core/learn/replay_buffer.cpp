@@ -41,14 +41,32 @@ void ReplayBuffer::sample(int batch, Rng& rng, ReplaySample& out) const {
   out.actions.resize(act_dim_, batch);
   out.rewards.resize(1, batch);
   out.terminated.resize(1, batch);
-  for (int b = 0; b < batch; ++b) {
-    const auto i = static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(n)));
-    out.obs.col(b) = obs_.col(i);
-    out.next_obs.col(b) = next_obs_.col(i);
-    out.actions.col(b) = actions_.col(i);
-    out.rewards(0, b) = rewards_(i);
-    out.terminated(0, b) = terminated_(i);
+  for (int b = 0; b < batch; ++b)
+    copy_to(static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(n))), b, out);
+}
+
+void ReplayBuffer::gather(const std::vector<long>& indices, ReplaySample& out) const {
+  const auto batch = static_cast<Eigen::Index>(indices.size());
+  out.obs.resize(obs_dim_, batch);
+  out.next_obs.resize(obs_dim_, batch);
+  out.actions.resize(act_dim_, batch);
+  out.rewards.resize(1, batch);
+  out.terminated.resize(1, batch);
+  for (Eigen::Index b = 0; b < batch; ++b) {
+    const long i = indices[static_cast<std::size_t>(b)];
+    if (i < 0 || i >= size())
+      throw std::out_of_range("ReplayBuffer::gather: slot " + std::to_string(i) + " of " +
+                              std::to_string(size()));
+    copy_to(i, b, out);
   }
+}
+
+void ReplayBuffer::copy_to(Eigen::Index i, Eigen::Index b, ReplaySample& out) const {
+  out.obs.col(b) = obs_.col(i);
+  out.next_obs.col(b) = next_obs_.col(i);
+  out.actions.col(b) = actions_.col(i);
+  out.rewards(0, b) = rewards_(i);
+  out.terminated(0, b) = terminated_(i);
 }
 
 void ReplayBuffer::save(TensorStore& store, const std::string& prefix) const {

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/io/tensor_store.hpp"
 #include "core/random/rng.hpp"
@@ -47,6 +48,9 @@ class ReplayBuffer {
 
   // `batch` transitions uniformly with replacement. Throws std::logic_error when empty.
   void sample(int batch, Rng& rng, ReplaySample& out) const;
+  // The transitions at storage slots `indices` (each in [0, size())), for learners that pick
+  // their own indices (SB3 splits sample() from _get_samples()). Allocation-free once shaped.
+  void gather(const std::vector<long>& indices, ReplaySample& out) const;
 
   // Writes the filled part and the positions as `<prefix>obs`, `<prefix>actions`, ... in
   // row-major (transition x feature) layout; load() checks capacity and dimensions and throws
@@ -55,6 +59,7 @@ class ReplayBuffer {
   void load(const TensorStore& store, const std::string& prefix);
 
  private:
+  void copy_to(Eigen::Index slot, Eigen::Index column, ReplaySample& out) const;
   long capacity_ = 0;
   int obs_dim_ = 0, act_dim_ = 0;
   long pos_ = 0;

@@ -1,6 +1,10 @@
 #include "core/learn/state_visitor.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <Eigen/Core>
+#include <stdexcept>
 
 namespace rlx {
 namespace {
@@ -24,6 +28,17 @@ void visit_matrix(StateVisitor& v, const std::string& name,
   if (v.loading()) m = r;
 }
 
+// The stored tensor must have the visited shape, not only its element count.
+void check_shape(const TensorStore& store, const std::string& name,
+                 const std::vector<std::int64_t>& shape) {
+  const auto& stored = store.at(name).shape;
+  if (stored != shape)
+    throw std::runtime_error(fmt::format(
+        "checkpoint tensor '{}' has shape [{}], expected [{}] (a checkpoint of a different "
+        "scenario or network?)",
+        name, fmt::join(stored, ", "), fmt::join(shape, ", ")));
+}
+
 }  // namespace
 
 void StateVisitor::matrix(const std::string& name, Eigen::MatrixXf& m) { visit_matrix(*this, name, m); }
@@ -42,12 +57,15 @@ void SaveVisitor::vector(const std::string& name, std::vector<float>& v) { store
 void SaveVisitor::vector(const std::string& name, std::vector<double>& v) { store_.put_vector(name, v); }
 
 void LoadVisitor::f32(const std::string& name, float* data, std::vector<std::int64_t> shape) {
+  check_shape(store_, name, shape);
   store_.get_f32(name, data, element_count(shape));
 }
 void LoadVisitor::f64(const std::string& name, double* data, std::vector<std::int64_t> shape) {
+  check_shape(store_, name, shape);
   store_.get_f64(name, data, element_count(shape));
 }
 void LoadVisitor::i64(const std::string& name, std::int64_t* data, std::vector<std::int64_t> shape) {
+  check_shape(store_, name, shape);
   store_.get_i64(name, data, element_count(shape));
 }
 void LoadVisitor::vector(const std::string& name, std::vector<float>& v) { v = store_.get_vector_f32(name); }

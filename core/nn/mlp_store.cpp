@@ -34,4 +34,24 @@ void load_mlp(const TensorStore& store, const std::string& name, nn::Mlp<float>&
   }
 }
 
+// The visitors cannot see a TensorStore, so both directions go through the same layout:
+// weights as [out, in] row-major, which is Eigen's column-major (in x out) transpose.
+void visit_mlp(StateVisitor& v, const std::string& name, nn::Mlp<float>& net) {
+  for (int l = 0; l < net.num_layers(); ++l) {
+    auto w = net.weight(l);
+    Eigen::MatrixXf wt = w.transpose();
+    v.f32(fmt::format("{}.{}.weight", name, l), wt.data(), {w.rows(), w.cols()});
+    if (v.loading()) w = wt.transpose();
+    v.f32(fmt::format("{}.{}.bias", name, l), net.bias(l).data(), {w.rows()});
+  }
+}
+
+void visit_adam(StateVisitor& v, const std::string& name, nn::Adam<float>& opt) {
+  nn::AdamState<float> s = opt.state();
+  v.f32(name + ".m", s.m.data(), {s.m.size()});
+  v.f32(name + ".v", s.v.data(), {s.v.size()});
+  v.value(name + ".step", s.step);
+  if (v.loading()) opt.set_state(std::move(s));
+}
+
 }  // namespace rlx

@@ -13,3 +13,15 @@ void save_mlp(TensorStore& store, const std::string& name, const nn::Mlp<float>&
 void load_mlp(const TensorStore& store, const std::string& name, nn::Mlp<float>& net);
 
 }  // namespace rlx
+
+#include "core/learn/state_visitor.hpp"
+#include "core/nn/optim.hpp"
+
+namespace rlx {
+
+// The network's layers under the names save_mlp uses, saved or loaded (shape-checked).
+void visit_mlp(StateVisitor& v, const std::string& name, nn::Mlp<float>& net);
+// Adam's moments and step count as `<name>.m`, `<name>.v`, `<name>.step`.
+void visit_adam(StateVisitor& v, const std::string& name, nn::Adam<float>& opt);
+
+}  // namespace rlx
