@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -531,15 +532,24 @@ void read_learner(Reader& r, const Entry& section, LearnerConfig& lc) {
   }
 }
 
+// A step or episode count: a whole number in [lo, 1e12]; 1.5 is refused, never truncated.
+long read_count(Reader& r, const Entry& e, double lo) {
+  const double v = r.number_in(e.value, e.path, lo, 1e12);
+  if (v != std::floor(v))
+    r.fail(e.value, e.path, fmt::format("{} is not a whole number", v),
+           fmt::format("a whole number in [{}, 1e12]", lo));
+  return static_cast<long>(v);
+}
+
 void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
   for (const auto& e :
        r.entries(section.value, section.path,
                  {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every"})) {
-    if (e.key == "steps") tc.steps = static_cast<long>(r.number_in(e.value, e.path, 1, 1e12));
-    if (e.key == "episodes") tc.episodes = static_cast<long>(r.number_in(e.value, e.path, 0, 1e12));
+    if (e.key == "steps") tc.steps = read_count(r, e, 1);
+    if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
     if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
     if (e.key == "checkpoint_every")
-      tc.checkpoint_every = static_cast<long>(r.number_in(e.value, e.path, 0, 1e12));
+      tc.checkpoint_every = read_count(r, e, 0);
     if (e.key == "seeds") {
       tc.seeds.clear();
       if (e.value.IsSequence()) {
@@ -557,8 +567,7 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
     }
     if (e.key == "eval")
       for (const auto& ee : r.entries(e.value, e.path, {"every", "episodes"})) {
-        if (ee.key == "every")
-          tc.eval.every = static_cast<long>(r.number_in(ee.value, ee.path, 0, 1e12));
+        if (ee.key == "every") tc.eval.every = read_count(r, ee, 0);
         if (ee.key == "episodes") tc.eval.episodes = r.integer(ee.value, ee.path, 1);
       }
   }
