@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <limits>
 
 #include "cli/commands.hpp"
 #include "core/expr/expression.hpp"
@@ -44,18 +45,46 @@ void print_plant(const PlantInfo& p, bool full) {
   if (!p.assumptions.empty()) std::cout << "  assumptions: " << p.assumptions << "\n";
 }
 
+// A reward parameter's kind with its range or choices: "number > 0", "integer [0, 1]",
+// "choice linear|quadratic", "formula".
+std::string reward_param_kind(const OptionInfo& p) {
+  const bool lo = std::isfinite(p.lo), hi = std::isfinite(p.hi);
+  switch (p.kind) {
+    case OptionKind::expression:
+      return "formula";
+    case OptionKind::choice:
+      return "choice " + fmt::format("{}", fmt::join(p.choices, "|"));
+    case OptionKind::number:
+    case OptionKind::integer: {
+      const std::string k = p.kind == OptionKind::number ? "number" : "integer";
+      if (lo && hi) return k + " " + range(p.lo, p.hi);
+      if (lo && p.lo > 0 && p.lo == std::numeric_limits<double>::denorm_min()) return k + " > 0";
+      if (lo) return fmt::format("{} >= {}", k, p.lo);
+      if (hi) return fmt::format("{} <= {}", k, p.hi);
+      return k;
+    }
+    case OptionKind::boolean:
+      return "boolean";
+    case OptionKind::text:
+      return "text";
+    case OptionKind::int_list:
+      return "list " + range(p.lo, p.hi);
+  }
+  return "?";
+}
+
 void print_reward(const RewardSpec& r, bool full) {
   std::cout << fmt::format("{:<20} {}\n", r.name, r.summary);
   if (!full) return;
   std::cout << "  formula: " << r.formula << "\n";
   if (!r.seed.empty()) std::cout << "  seed: " << r.seed << "\n";
   if (r.combinator) std::cout << "  takes: terms: [...], weights: [...]\n";
-  for (const auto& p : r.params)
-    std::cout << fmt::format("    {:<12} {:<10} default {:<12} {}\n", p.name,
-                             p.kind == RewardParam::Kind::number       ? "number"
-                             : p.kind == RewardParam::Kind::expression ? "formula"
-                                                                       : "text",
-                             p.default_value.empty() ? "(required)" : p.default_value, p.doc);
+  for (const auto& p : r.params) {
+    const std::string def = p.required ? "(required)" : p.default_value;
+    const std::string unit = p.unit.empty() ? "" : " [" + p.unit + "]";
+    std::cout << fmt::format("    {:<14} {:<24} default {:<12} {}{}\n", p.name,
+                             reward_param_kind(p), def, p.doc, unit);
+  }
 }
 
 template <class Entries, class NameOf>

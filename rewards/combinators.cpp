@@ -53,9 +53,23 @@ class ProductTerm final : public RewardTerm {
   double scale_;
 };
 
+// Their parameters; children (`terms:`) and `weights:` are read by the loader into
+// RewardConfig::terms / weights, not through the schema.
+struct SumParams {};
+struct ProductParams {
+  double scale = 1.0;
+};
+
+Schema<SumParams> sum_schema() { return Schema<SumParams>(reward_owner("sum")); }
+Schema<ProductParams> product_schema() {
+  Schema<ProductParams> s(reward_owner("product"));
+  s.number("scale", &ProductParams::scale, "", "constant factor of the product");
+  return s;
+}
+
 std::unique_ptr<RewardTerm> make_sum(const RewardConfig& cfg, const RewardSpec& spec,
                                      VarTable& vars, const std::string& key) {
-  const Params p(cfg, spec, key);
+  sum_schema().read(cfg.values, key);  // sum takes no parameters: rejects any written
   std::vector<double> weights = cfg.weights;
   if (weights.empty()) weights.assign(cfg.terms.size(), 1.0);
   if (weights.size() != cfg.terms.size())
@@ -70,35 +84,37 @@ std::unique_ptr<RewardTerm> make_sum(const RewardConfig& cfg, const RewardSpec& 
 
 std::unique_ptr<RewardTerm> make_product(const RewardConfig& cfg, const RewardSpec& spec,
                                          VarTable& vars, const std::string& key) {
-  const Params p(cfg, spec, key);
+  const ProductParams p = product_schema().read(cfg.values, key);
   if (!cfg.weights.empty())
     throw ConfigError(key + ".weights",
                       "reward 'product' takes no weights (a weight would only scale the whole "
                       "product); use its 'scale' parameter, or a sum");
-  const double scale = p.number("scale");
-  return std::make_unique<ProductTerm>(build_children(cfg, spec, vars, key), scale);
+  return std::make_unique<ProductTerm>(build_children(cfg, spec, vars, key), p.scale);
 }
 
 }  // namespace
 
 RewardSpec sum_spec() {
-  return {"sum",
-          "weighted sum of the child terms (`terms:`, optional `weights:`, one per term)",
-          "r = sum_i w_i r_i (w_i = 1 when no weights are given)",
-          "001 eq. (4.7) (crane: rc + rd + ro + rt + rl); any linear combination",
-          {},
-          true,
-          &make_sum};
+  return {
+      .name = "sum",
+      .summary = "weighted sum of the child terms (`terms:`, optional `weights:`, one per term)",
+      .formula = "r = sum_i w_i r_i (w_i = 1 when no weights are given)",
+      .seed = "001 eq. (4.7) (crane: rc + rd + ro + rt + rl); any linear combination",
+      .params = sum_schema().describe(),
+      .combinator = true,
+      .make = &make_sum,
+      .resolve = &resolve_with<SumParams, sum_schema>};
 }
 
 RewardSpec product_spec() {
-  return {"product",
-          "product of the child terms (`terms:`), times a constant",
-          "r = scale * prod_i r_i",
-          "001 eq. (3.5) (r = r_x r_theta)",
-          {{"scale", RewardParam::Kind::number, "1", "constant factor of the product"}},
-          true,
-          &make_product};
+  return {.name = "product",
+          .summary = "product of the child terms (`terms:`), times a constant",
+          .formula = "r = scale * prod_i r_i",
+          .seed = "001 eq. (3.5) (r = r_x r_theta)",
+          .params = product_schema().describe(),
+          .combinator = true,
+          .make = &make_product,
+          .resolve = &resolve_with<ProductParams, product_schema>};
 }
 
 }  // namespace rlx::reward_detail

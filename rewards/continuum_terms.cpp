@@ -3,6 +3,7 @@
 // formula over the prev_ values (see rename_to_prev).
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "rewards/term_support.hpp"
 #include "rewards/terms.hpp"
@@ -10,16 +11,20 @@
 namespace rlx::reward_detail {
 namespace {
 
-using Kind = RewardParam::Kind;
+// 003 eq. (5): the tip-to-goal distance.
+const char* const kDistance = "sqrt((x - x_goal)^2 + (y - y_goal)^2)";
 
-RewardParam distance_param() {
-  return {"d", Kind::expression, "sqrt((x - x_goal)^2 + (y - y_goal)^2)",
-          "distance formula d [m] (003 eq. (5)); its previous-step value comes from the same "
-          "formula with each state or defined variable replaced by its prev_ value"};
+// Options every term shares (a P with a `d`, and for r2/r4 an `eps`).
+template <class P>
+void add_distance(Schema<P>& s) {
+  s.expression("d", &P::d,
+               "distance formula d [m] (003 eq. (5)); its previous-step value comes from the same "
+               "formula with each state or defined variable replaced by its prev_ value");
 }
-RewardParam eps_param() {
-  return {"eps", Kind::number, "1e-12",
-          "|d - d_prev| <= eps counts as 'unchanged' [m] (>= 0; exact equality in 003)"};
+template <class P>
+void add_eps(Schema<P>& s) {
+  s.number("eps", &P::eps, "m",
+           "|d - d_prev| <= eps counts as 'unchanged' (>= 0; exact equality in 003)", 0.0);
 }
 
 // (6): r1 = -d^2. (The extracted text lost the minus sign; 003's prose fixes it.)
@@ -88,90 +93,135 @@ class R4Term final : public RewardTerm {
   R4Settings s_;
 };
 
-std::unique_ptr<RewardTerm> make_r1(const RewardConfig& cfg, const RewardSpec& spec, VarTable& vars,
-                                    const std::string& key) {
-  const Params p(cfg, spec, key);
-  return std::make_unique<R1Term>(p.formula("d", vars));
+struct R1Params {
+  std::string d = kDistance;
+};
+struct R2Params {
+  std::string d = kDistance;
+  double eps = 1e-12;
+};
+struct R3Params {
+  std::string d = kDistance;
+  double weight = 0.7;  // 003 eq. (8)
+};
+struct R4Params {
+  std::string d = kDistance;
+  double eps = 1e-12;
+  double band_200 = 0.025;
+  double band_150 = 0.05;
+  double band_100 = 0.1;
+  int stall_in_bands = 1;
+};
+
+Schema<R1Params> r1_schema() {
+  Schema<R1Params> s(reward_owner("continuum_r1"));
+  add_distance(s);
+  return s;
+}
+Schema<R2Params> r2_schema() {
+  Schema<R2Params> s(reward_owner("continuum_r2"));
+  add_distance(s);
+  add_eps(s);
+  return s;
+}
+Schema<R3Params> r3_schema() {
+  Schema<R3Params> s(reward_owner("continuum_r3"));
+  add_distance(s);
+  s.number("weight", &R3Params::weight, "", "weight of the distance (003: 0.7)");
+  return s;
+}
+Schema<R4Params> r4_schema() {
+  using P = R4Params;
+  Schema<P> s(reward_owner("continuum_r4"));
+  add_distance(s);
+  add_eps(s);
+  s.number("band_200", &P::band_200, "m", "distance within which r4 = 200", 0.0);
+  s.number("band_150", &P::band_150, "m", "distance within which r4 = 150 (>= band_200)", 0.0);
+  s.number("band_100", &P::band_100, "m", "distance within which r4 = 100 (>= band_150)", 0.0);
+  s.integer("stall_in_bands", &P::stall_in_bands,
+            "1: the -100 for an unchanged d applies at every distance (checked first; 003 "
+            "states it without restriction); 0: only beyond band_100, where 100 (d_prev - d) "
+            "would be 0",
+            0, 1);
+  return s;
 }
 
-std::unique_ptr<RewardTerm> make_r2(const RewardConfig& cfg, const RewardSpec& spec, VarTable& vars,
+std::unique_ptr<RewardTerm> make_r1(const RewardConfig& cfg, const RewardSpec&, VarTable& vars,
                                     const std::string& key) {
-  const Params p(cfg, spec, key);
-  Formula d = p.formula("d", vars);
-  Formula d_prev = p.prev_formula("d", vars);
-  return std::make_unique<R2Term>(std::move(d), std::move(d_prev), p.non_negative("eps"));
+  const R1Params p = r1_schema().read(cfg.values, key);
+  return std::make_unique<R1Term>(compile_formula(p.d, vars, key, "d"));
 }
 
-std::unique_ptr<RewardTerm> make_r3(const RewardConfig& cfg, const RewardSpec& spec, VarTable& vars,
+std::unique_ptr<RewardTerm> make_r2(const RewardConfig& cfg, const RewardSpec&, VarTable& vars,
                                     const std::string& key) {
-  const Params p(cfg, spec, key);
-  Formula d = p.formula("d", vars);
-  return std::make_unique<R3Term>(std::move(d), p.number("weight"));
+  const R2Params p = r2_schema().read(cfg.values, key);
+  Formula d = compile_formula(p.d, vars, key, "d");
+  Formula d_prev = compile_prev_formula(p.d, vars, key, "d");
+  return std::make_unique<R2Term>(std::move(d), std::move(d_prev), p.eps);
 }
 
-std::unique_ptr<RewardTerm> make_r4(const RewardConfig& cfg, const RewardSpec& spec, VarTable& vars,
+std::unique_ptr<RewardTerm> make_r3(const RewardConfig& cfg, const RewardSpec&, VarTable& vars,
                                     const std::string& key) {
-  const Params p(cfg, spec, key);
-  Formula d = p.formula("d", vars);
-  Formula d_prev = p.prev_formula("d", vars);
-  R4Settings s{p.non_negative("band_200"), p.non_negative("band_150"), p.non_negative("band_100"),
-               p.non_negative("eps"), p.flag("stall_in_bands")};
-  if (s.band_150 < s.band_200)
-    throw p.error("band_150", "must be >= band_200 (" + p.text("band_200") + ")");
-  if (s.band_100 < s.band_150)
-    throw p.error("band_100", "must be >= band_150 (" + p.text("band_150") + ")");
-  return std::make_unique<R4Term>(std::move(d), std::move(d_prev), s);
+  const R3Params p = r3_schema().read(cfg.values, key);
+  return std::make_unique<R3Term>(compile_formula(p.d, vars, key, "d"), p.weight);
+}
+
+std::unique_ptr<RewardTerm> make_r4(const RewardConfig& cfg, const RewardSpec&, VarTable& vars,
+                                    const std::string& key) {
+  const R4Params p = r4_schema().read(cfg.values, key);
+  Formula d = compile_formula(p.d, vars, key, "d");
+  Formula d_prev = compile_prev_formula(p.d, vars, key, "d");
+  if (p.band_150 < p.band_200)
+    throw param_error(key, "band_150", "must be >= band_200 (" + format_number(p.band_200) + ")");
+  if (p.band_100 < p.band_150)
+    throw param_error(key, "band_100", "must be >= band_150 (" + format_number(p.band_150) + ")");
+  const R4Settings settings{p.band_200, p.band_150, p.band_100, p.eps, p.stall_in_bands == 1};
+  return std::make_unique<R4Term>(std::move(d), std::move(d_prev), settings);
 }
 
 }  // namespace
 
 RewardSpec continuum_r1_spec() {
-  return {"continuum_r1",
-          "negative squared distance to the goal",
-          "r1 = -d^2",
-          "003 eq. (6)",
-          {distance_param()},
-          false,
-          &make_r1};
+  return {.name = "continuum_r1",
+          .summary = "negative squared distance to the goal",
+          .formula = "r1 = -d^2",
+          .seed = "003 eq. (6)",
+          .params = r1_schema().describe(),
+          .make = &make_r1,
+          .resolve = &resolve_with<R1Params, r1_schema>};
 }
 
 RewardSpec continuum_r2_spec() {
-  return {"continuum_r2",
-          "sign of the distance change: +1 closer, -0.5 unchanged, -1 farther",
-          "r2 = +1 if d < d_prev; -0.5 if |d - d_prev| <= eps; -1 if d > d_prev",
-          "003 eq. (7)",
-          {distance_param(), eps_param()},
-          false,
-          &make_r2};
+  return {.name = "continuum_r2",
+          .summary = "sign of the distance change: +1 closer, -0.5 unchanged, -1 farther",
+          .formula = "r2 = +1 if d < d_prev; -0.5 if |d - d_prev| <= eps; -1 if d > d_prev",
+          .seed = "003 eq. (7)",
+          .params = r2_schema().describe(),
+          .make = &make_r2,
+          .resolve = &resolve_with<R2Params, r2_schema>};
 }
 
 RewardSpec continuum_r3_spec() {
-  return {"continuum_r3",
-          "negative weighted distance to the goal",
-          "r3 = -weight * d",
-          "003 eq. (8)",
-          {distance_param(), {"weight", Kind::number, "0.7", "weight of the distance (003: 0.7)"}},
-          false,
-          &make_r3};
+  return {.name = "continuum_r3",
+          .summary = "negative weighted distance to the goal",
+          .formula = "r3 = -weight * d",
+          .seed = "003 eq. (8)",
+          .params = r3_schema().describe(),
+          .make = &make_r3,
+          .resolve = &resolve_with<R3Params, r3_schema>};
 }
 
 RewardSpec continuum_r4_spec() {
-  return {"continuum_r4",
-          "banded bonus near the goal, progress reward elsewhere, penalty for standing still",
-          "r4 = -100 if |d - d_prev| <= eps; else 200 if d <= band_200, 150 if d <= band_150, "
-          "100 if d <= band_100, else 100 (d_prev - d)",
-          "003 eq. (9)",
-          {distance_param(),
-           eps_param(),
-           {"band_200", Kind::number, "0.025", "distance [m] within which r4 = 200"},
-           {"band_150", Kind::number, "0.05", "distance [m] within which r4 = 150"},
-           {"band_100", Kind::number, "0.1", "distance [m] within which r4 = 100"},
-           {"stall_in_bands", Kind::number, "1",
-            "1: the -100 for an unchanged d applies at every distance (checked first; 003 "
-            "states it without restriction); 0: only beyond band_100, where 100 (d_prev - d) "
-            "would be 0"}},
-          false,
-          &make_r4};
+  return {.name = "continuum_r4",
+          .summary =
+              "banded bonus near the goal, progress reward elsewhere, penalty for standing still",
+          .formula =
+              "r4 = -100 if |d - d_prev| <= eps; else 200 if d <= band_200, 150 if d <= "
+              "band_150, 100 if d <= band_100, else 100 (d_prev - d)",
+          .seed = "003 eq. (9)",
+          .params = r4_schema().describe(),
+          .make = &make_r4,
+          .resolve = &resolve_with<R4Params, r4_schema>};
 }
 
 }  // namespace rlx::reward_detail

@@ -1,5 +1,6 @@
 // A reward written as a formula in the scenario.
 #include <memory>
+#include <string>
 
 #include "rewards/term_support.hpp"
 #include "rewards/terms.hpp"
@@ -16,25 +17,36 @@ class ExprTerm final : public RewardTerm {
   Formula f_;
 };
 
-std::unique_ptr<RewardTerm> make_expr(const RewardConfig& cfg, const RewardSpec& spec,
-                                      VarTable& vars, const std::string& key) {
-  const Params p(cfg, spec, key);
-  return std::make_unique<ExprTerm>(p.formula("formula", vars));
+struct ExprParams {
+  std::string formula;
+};
+
+Schema<ExprParams> expr_schema() {
+  Schema<ExprParams> s(reward_owner("expr"));
+  s.expression("formula", &ExprParams::formula,
+               "formula over states, inputs, goals, parameters, defined variables, prev_<name> "
+               "(previous step's state or defined variable), t and step; muParser syntax plus "
+               "pi, wrap(a), clip(v, lo, hi), sq(v)",
+               true);
+  return s;
+}
+
+std::unique_ptr<RewardTerm> make_expr(const RewardConfig& cfg, const RewardSpec&, VarTable& vars,
+                                      const std::string& key) {
+  const ExprParams p = expr_schema().read(cfg.values, key);
+  return std::make_unique<ExprTerm>(compile_formula(p.formula, vars, key, "formula"));
 }
 
 }  // namespace
 
 RewardSpec expr_spec() {
-  return {"expr",
-          "any formula over the env's variables",
-          "r = formula",
-          "(none: user-defined)",
-          {{"formula", RewardParam::Kind::expression, "",
-            "formula over states, inputs, goals, parameters, defined variables, prev_<name> "
-            "(previous step's state or defined variable), t and step; muParser syntax plus "
-            "pi, wrap(a), clip(v, lo, hi), sq(v)"}},
-          false,
-          &make_expr};
+  return {.name = "expr",
+          .summary = "any formula over the env's variables",
+          .formula = "r = formula",
+          .seed = "(none: user-defined)",
+          .params = expr_schema().describe(),
+          .make = &make_expr,
+          .resolve = &resolve_with<ExprParams, expr_schema>};
 }
 
 }  // namespace rlx::reward_detail

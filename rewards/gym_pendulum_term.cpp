@@ -4,14 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "rewards/term_support.hpp"
 #include "rewards/terms.hpp"
 
 namespace rlx::reward_detail {
 namespace {
-
-using Kind = RewardParam::Kind;
 
 class GymPendulumTerm final : public RewardTerm {
  public:
@@ -34,31 +33,47 @@ class GymPendulumTerm final : public RewardTerm {
   double max_torque_;
 };
 
-std::unique_ptr<RewardTerm> make_gym_pendulum(const RewardConfig& cfg, const RewardSpec& spec,
+struct GymPendulumParams {
+  std::string theta = "theta";
+  std::string omega = "omega";
+  std::string u = "u";
+  double max_torque = 2.0;  // Pendulum-v1
+};
+
+Schema<GymPendulumParams> gym_pendulum_schema() {
+  using P = GymPendulumParams;
+  Schema<P> s(reward_owner("gym_pendulum"));
+  s.expression("theta", &P::theta,
+               "pendulum angle [rad], 0 = upright; evaluated on the prev_ values");
+  s.expression("omega", &P::omega, "angular velocity [rad/s]; evaluated on the prev_ values");
+  s.expression("u", &P::u, "applied torque [N m] (an input)");
+  s.number("max_torque", &P::max_torque, "N m", "torque clip of the cost (Pendulum-v1: 2)",
+           kPositive);
+  return s;
+}
+
+std::unique_ptr<RewardTerm> make_gym_pendulum(const RewardConfig& cfg, const RewardSpec&,
                                               VarTable& vars, const std::string& key) {
-  const Params p(cfg, spec, key);
-  Formula theta = p.prev_formula("theta", vars);
-  Formula omega = p.prev_formula("omega", vars);
-  Formula u = p.formula("u", vars);
+  const GymPendulumParams p = gym_pendulum_schema().read(cfg.values, key);
+  Formula theta = compile_prev_formula(p.theta, vars, key, "theta");
+  Formula omega = compile_prev_formula(p.omega, vars, key, "omega");
+  Formula u = compile_formula(p.u, vars, key, "u");
   return std::make_unique<GymPendulumTerm>(std::move(theta), std::move(omega), std::move(u),
-                                           p.positive("max_torque"));
+                                           p.max_torque);
 }
 
 }  // namespace
 
 RewardSpec gym_pendulum_spec() {
-  return {"gym_pendulum",
-          "Gymnasium Pendulum-v1 reward, on the state before the step",
+  return {
+      .name = "gym_pendulum",
+      .summary = "Gymnasium Pendulum-v1 reward, on the state before the step",
+      .formula =
           "r = -(wrap(prev_theta)^2 + 0.1 prev_omega^2 + 0.001 clip(u, -max_torque, max_torque)^2)",
-          "Gymnasium Pendulum-v1 (not in the seeds; the reference trainer's task, DESIGN.md)",
-          {{"theta", Kind::expression, "theta",
-            "pendulum angle [rad], 0 = upright; evaluated on the prev_ values"},
-           {"omega", Kind::expression, "omega",
-            "angular velocity [rad/s]; evaluated on the prev_ values"},
-           {"u", Kind::expression, "u", "applied torque [N m] (an input)"},
-           {"max_torque", Kind::number, "2", "torque clip of the cost [N m] (Pendulum-v1: 2)"}},
-          false,
-          &make_gym_pendulum};
+      .seed = "Gymnasium Pendulum-v1 (not in the seeds; the reference trainer's task)",
+      .params = gym_pendulum_schema().describe(),
+      .make = &make_gym_pendulum,
+      .resolve = &resolve_with<GymPendulumParams, gym_pendulum_schema>};
 }
 
 }  // namespace rlx::reward_detail

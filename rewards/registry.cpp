@@ -1,11 +1,11 @@
-// The explicit, sorted list of reward terms (DESIGN principle 4) and the tree builder.
+// The explicit, sorted list of reward terms and the tree builder.
 #include "rewards/registry.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/config/registry.hpp"
 #include "core/config_error.hpp"
-#include "core/expr/expression.hpp"
 #include "rewards/terms.hpp"
 
 namespace rlx {
@@ -39,18 +39,11 @@ const std::vector<RewardSpec>& reward_registry() {
 }
 
 const RewardSpec& find_reward(const std::string& name) {
-  const auto& reg = reward_registry();
-  for (const auto& spec : reg)
-    if (spec.name == name) return spec;
-  std::vector<std::string> names;
-  for (const auto& spec : reg) names.push_back(spec.name);
-  std::string msg = "unknown reward term '" + name + "'";
-  const std::string near = nearest_name(name, names);
-  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-  msg += "; valid terms:";
-  for (std::size_t i = 0; i < names.size(); ++i) msg += (i ? ", " : " ") + names[i];
-  throw std::invalid_argument(msg);
+  return find_registered(reward_registry(), name, "reward term",
+                         [](const RewardSpec& s) { return s.name; });
 }
+
+std::string reward_owner(const std::string& term) { return "reward '" + term + "'"; }
 
 std::unique_ptr<RewardTerm> build_reward(const RewardConfig& cfg, VarTable& vars,
                                          const std::string& key) {
@@ -65,6 +58,13 @@ std::unique_ptr<RewardTerm> build_reward(const RewardConfig& cfg, VarTable& vars
   } catch (const std::invalid_argument& e) {
     throw ConfigError(key + ".term", e.what());
   }
+  // Children and weights belong to the combinators; each of them checks its own.
+  if (!spec->combinator && !cfg.terms.empty())
+    throw ConfigError(key + ".terms", "reward term '" + spec->name +
+                                          "' takes no child terms (only sum and product do)");
+  if (!spec->combinator && !cfg.weights.empty())
+    throw ConfigError(key + ".weights",
+                      "reward term '" + spec->name + "' takes no weights (only sum does)");
   return spec->make(cfg, *spec, vars, key);
 }
 

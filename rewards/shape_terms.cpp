@@ -2,14 +2,13 @@
 // these three terms with different parameters.
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "rewards/term_support.hpp"
 #include "rewards/terms.hpp"
 
 namespace rlx::reward_detail {
 namespace {
-
-using Kind = RewardParam::Kind;
 
 // r = (1 - offset) * exp(-k) + offset, k = |e|/s (linear) or (e/s)^2 (quadratic).
 class ExponentialTerm final : public RewardTerm {
@@ -33,13 +32,34 @@ class ExponentialTerm final : public RewardTerm {
   double gain_, offset_;
 };
 
-std::unique_ptr<RewardTerm> make_exponential(const RewardConfig& cfg, const RewardSpec& spec,
+enum class Argument { linear, quadratic };
+
+struct ExponentialParams {
+  std::string error;
+  double scale = 1.0;
+  Argument argument = Argument::linear;
+  double offset = 0.0;
+};
+
+Schema<ExponentialParams> exponential_schema() {
+  using P = ExponentialParams;
+  Schema<P> s(reward_owner("exponential"));
+  s.expression("error", &P::error, "error formula e, e.g. \"x - xd\"", true);
+  s.number("scale", &P::scale, "", "scale s of the error, in e's unit (> 0)", kPositive);
+  s.choice("argument", &P::argument,
+           {{"linear", Argument::linear}, {"quadratic", Argument::quadratic}},
+           "linear: exp(-|e|/s); quadratic: exp(-(e/s)^2)");
+  s.number("offset", &P::offset, "",
+           "floor of the reward: r = (1 - offset) exp(.) + offset, so r(0) = 1 and r -> offset "
+           "far away (Figure 3.5's offset variants: 0.1)");
+  return s;
+}
+
+std::unique_ptr<RewardTerm> make_exponential(const RewardConfig& cfg, const RewardSpec&,
                                              VarTable& vars, const std::string& key) {
-  const Params p(cfg, spec, key);
-  const double scale = p.positive("scale");
-  const bool quadratic = p.choice("argument", {"linear", "quadratic"}) == "quadratic";
-  const double offset = p.number("offset");
-  return std::make_unique<ExponentialTerm>(p.formula("error", vars), scale, quadratic, offset);
+  const ExponentialParams p = exponential_schema().read(cfg.values, key);
+  return std::make_unique<ExponentialTerm>(compile_formula(p.error, vars, key, "error"), p.scale,
+                                           p.argument == Argument::quadratic, p.offset);
 }
 
 // r = b^power with b = 1 - |e|/s, and b = max(0, b) when clip_at_zero.
@@ -67,18 +87,40 @@ class LinearDecayTerm final : public RewardTerm {
   int int_power_ = 0;  // 0 = use std::pow
 };
 
-std::unique_ptr<RewardTerm> make_linear_decay(const RewardConfig& cfg, const RewardSpec& spec,
+struct LinearDecayParams {
+  std::string error;
+  double scale = 1.0;
+  double power = 1.0;
+  int clip_at_zero = 1;
+};
+
+Schema<LinearDecayParams> linear_decay_schema() {
+  using P = LinearDecayParams;
+  Schema<P> s(reward_owner("linear_decay"));
+  s.expression("error", &P::error, "error formula e, e.g. \"x - xd\"", true);
+  s.number("scale", &P::scale, "",
+           "scale s: the error at which r reaches 0, in e's unit (> 0; 001 Table 3.3: "
+           "s_x = 1.3 m, s_theta = pi rad)",
+           kPositive);
+  s.number("power", &P::power, "", "exponent (> 0; whole when clip_at_zero = 0)", kPositive);
+  s.integer("clip_at_zero", &P::clip_at_zero,
+            "1: r = 0 for |e| > s; 0: the literal (1 - |e|/s)^power, which rises again past s "
+            "for even powers",
+            0, 1);
+  return s;
+}
+
+std::unique_ptr<RewardTerm> make_linear_decay(const RewardConfig& cfg, const RewardSpec&,
                                               VarTable& vars, const std::string& key) {
-  const Params p(cfg, spec, key);
-  const double scale = p.positive("scale");
-  const double power = p.positive("power");
-  const bool clip = p.flag("clip_at_zero");
-  if (!clip && power != std::floor(power))
-    throw p.error("power",
-                  "must be a whole number when clip_at_zero is 0 (1 - |e|/s can be "
-                  "negative), got '" +
-                      p.text("power") + "'");
-  return std::make_unique<LinearDecayTerm>(p.formula("error", vars), scale, power, clip);
+  const LinearDecayParams p = linear_decay_schema().read(cfg.values, key);
+  const bool clip = p.clip_at_zero == 1;
+  if (!clip && p.power != std::floor(p.power))
+    throw param_error(key, "power",
+                      "must be a whole number when clip_at_zero is 0 (1 - |e|/s can be "
+                      "negative), got '" +
+                          format_number(p.power) + "'");
+  return std::make_unique<LinearDecayTerm>(compile_formula(p.error, vars, key, "error"), p.scale,
+                                           p.power, clip);
 }
 
 class SparseTerm final : public RewardTerm {
@@ -94,65 +136,68 @@ class SparseTerm final : public RewardTerm {
   double threshold_, inside_, outside_;
 };
 
-std::unique_ptr<RewardTerm> make_sparse(const RewardConfig& cfg, const RewardSpec& spec,
-                                        VarTable& vars, const std::string& key) {
-  const Params p(cfg, spec, key);
-  Formula e = p.formula("error", vars);
-  const double threshold = p.non_negative("threshold");
-  const double inside = p.number("inside");
-  const double outside = p.number("outside");
-  return std::make_unique<SparseTerm>(std::move(e), threshold, inside, outside);
+struct SparseParams {
+  std::string error;
+  double threshold = 0.05;
+  double inside = 1.0;
+  double outside = 0.0;
+};
+
+Schema<SparseParams> sparse_schema() {
+  using P = SparseParams;
+  Schema<P> s(reward_owner("sparse"));
+  s.expression("error", &P::error, "error formula e, e.g. \"x - xd\"", true);
+  s.number("threshold", &P::threshold, "",
+           "half-width of the rewarded band, in e's unit (>= 0; our default, 5 cm for the "
+           "cart position)",
+           0.0);
+  s.number("inside", &P::inside, "", "reward when |e| <= threshold");
+  s.number("outside", &P::outside, "", "reward otherwise");
+  return s;
+}
+
+std::unique_ptr<RewardTerm> make_sparse(const RewardConfig& cfg, const RewardSpec&, VarTable& vars,
+                                        const std::string& key) {
+  const SparseParams p = sparse_schema().read(cfg.values, key);
+  return std::make_unique<SparseTerm>(compile_formula(p.error, vars, key, "error"), p.threshold,
+                                      p.inside, p.outside);
 }
 
 }  // namespace
 
 RewardSpec exponential_spec() {
-  return {"exponential",
-          "exponential of an error; with offset > 0 it stays above zero far from the target",
-          "r = (1 - offset) * exp(-|e|/s) [linear] or (1 - offset) * exp(-(e/s)^2) [quadratic], "
-          "+ offset",
-          "001 eq. (3.6) (linear, s = 1, offset 0) and Figure 3.5 (linear/quadratic, scaled with "
-          "the 0.1 offset)",
-          {{"error", Kind::expression, "", "error formula e, e.g. \"x - xd\""},
-           {"scale", Kind::number, "1", "scale s of the error, in e's unit (> 0)"},
-           {"argument", Kind::text, "linear", "linear: exp(-|e|/s); quadratic: exp(-(e/s)^2)"},
-           {"offset", Kind::number, "0",
-            "floor of the reward: r = (1 - offset) exp(.) + offset, so r(0) = 1 and r -> offset "
-            "far away (Figure 3.5's offset variants: 0.1)"}},
-          false,
-          &make_exponential};
+  return {
+      .name = "exponential",
+      .summary = "exponential of an error; with offset > 0 it stays above zero far from the target",
+      .formula =
+          "r = (1 - offset) * exp(-|e|/s) [linear] or (1 - offset) * exp(-(e/s)^2) "
+          "[quadratic], + offset",
+      .seed =
+          "001 eq. (3.6) (linear, s = 1, offset 0) and Figure 3.5 (linear/quadratic, "
+          "scaled with the 0.1 offset)",
+      .params = exponential_schema().describe(),
+      .make = &make_exponential,
+      .resolve = &resolve_with<ExponentialParams, exponential_schema>};
 }
 
 RewardSpec linear_decay_spec() {
-  return {"linear_decay",
-          "linear decay of an error, optionally raised to a power",
-          "r = max(0, 1 - |e|/s)^power (without the max when clip_at_zero = 0)",
-          "001 eqs. (3.2), (3.3) (power 2), (3.7) (power 1) and Figure 3.5",
-          {{"error", Kind::expression, "", "error formula e, e.g. \"x - xd\""},
-           {"scale", Kind::number, "1",
-            "scale s: the error at which r reaches 0, in e's unit (> 0; 001 Table 3.3: "
-            "s_x = 1.3 m, s_theta = pi rad)"},
-           {"power", Kind::number, "1", "exponent (> 0; whole when clip_at_zero = 0)"},
-           {"clip_at_zero", Kind::number, "1",
-            "1: r = 0 for |e| > s; 0: the literal (1 - |e|/s)^power, which rises again past s "
-            "for even powers"}},
-          false,
-          &make_linear_decay};
+  return {.name = "linear_decay",
+          .summary = "linear decay of an error, optionally raised to a power",
+          .formula = "r = max(0, 1 - |e|/s)^power (without the max when clip_at_zero = 0)",
+          .seed = "001 eqs. (3.2), (3.3) (power 2), (3.7) (power 1) and Figure 3.5",
+          .params = linear_decay_schema().describe(),
+          .make = &make_linear_decay,
+          .resolve = &resolve_with<LinearDecayParams, linear_decay_schema>};
 }
 
 RewardSpec sparse_spec() {
-  return {"sparse",
-          "threshold reward: one value inside a band around the target, another outside",
-          "r = inside if |e| <= threshold else outside",
-          "001 Figure 3.5 (the two sparse shapes; their thresholds are not stated)",
-          {{"error", Kind::expression, "", "error formula e, e.g. \"x - xd\""},
-           {"threshold", Kind::number, "0.05",
-            "half-width of the rewarded band, in e's unit (>= 0; our default, 5 cm for the "
-            "cart position)"},
-           {"inside", Kind::number, "1", "reward when |e| <= threshold"},
-           {"outside", Kind::number, "0", "reward otherwise"}},
-          false,
-          &make_sparse};
+  return {.name = "sparse",
+          .summary = "threshold reward: one value inside a band around the target, another outside",
+          .formula = "r = inside if |e| <= threshold else outside",
+          .seed = "001 Figure 3.5 (the two sparse shapes; their thresholds are not stated)",
+          .params = sparse_schema().describe(),
+          .make = &make_sparse,
+          .resolve = &resolve_with<SparseParams, sparse_schema>};
 }
 
 }  // namespace rlx::reward_detail

@@ -4,17 +4,11 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "core/config/names.hpp"
 #include "core/random/distribution.hpp"
 
 namespace rlx::reward_detail {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 bool is_identifier(const std::string& s) {
   if (s.empty()) return false;
@@ -23,12 +17,6 @@ bool is_identifier(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
   });
-}
-
-std::string join(const std::vector<std::string>& v) {
-  std::string out;
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
-  return out;
 }
 
 }  // namespace
@@ -95,104 +83,30 @@ std::string rename_to_prev(const std::string& text, const VarTable& vars, int* r
   return out;
 }
 
-Params::Params(const RewardConfig& cfg, const RewardSpec& spec, const std::string& key)
-    : cfg_(cfg), spec_(spec), key_(key) {
-  std::vector<std::string> valid;
-  for (const auto& p : spec.params) valid.push_back(p.name);
-  for (const auto& [name, value] : cfg.values) {
-    (void)value;
-    if (std::any_of(valid.begin(), valid.end(), [&](const std::string& v) { return v == name; }))
-      continue;
-    std::string msg = "reward term '" + spec.name + "' has no parameter '" + name + "'";
-    const std::string near = nearest_name(name, valid);
-    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-    msg += valid.empty() ? "; it takes no parameters" : "; its parameters: " + join(valid);
-    throw ConfigError(key + "." + name, msg);
-  }
-  if (!spec.combinator && !cfg.terms.empty())
-    throw ConfigError(key + ".terms", "reward term '" + spec.name +
-                                          "' takes no child terms (only sum and product do)");
-  if (!spec.combinator && !cfg.weights.empty())
-    throw ConfigError(key + ".weights",
-                      "reward term '" + spec.name + "' takes no weights (only sum does)");
+ConfigError param_error(const std::string& key, const std::string& param,
+                        const std::string& message) {
+  return ConfigError(key + "." + param, "parameter '" + param + "': " + message);
 }
 
-const RewardParam& Params::spec_param(const std::string& name) const {
-  for (const auto& p : spec_.params)
-    if (p.name == name) return p;
-  throw std::logic_error("reward term '" + spec_.name + "' reads undeclared parameter '" + name +
-                         "'");
-}
-
-ConfigError Params::error(const std::string& name, const std::string& message) const {
-  return ConfigError(key_ + "." + name,
-                     "reward term '" + spec_.name + "', parameter '" + name + "': " + message);
-}
-
-const std::string& Params::text(const std::string& name) const {
-  const RewardParam& p = spec_param(name);
-  for (const auto& [n, v] : cfg_.values)
-    if (n == name) return v;
-  if (p.default_value.empty()) throw error(name, "is required (" + p.doc + ")");
-  return p.default_value;
-}
-
-double Params::number(const std::string& name) const {
+Formula compile_formula(const std::string& text, VarTable& vars, const std::string& key,
+                        const std::string& param) {
   try {
-    return parse_constant(text(name));
-  } catch (const std::invalid_argument& e) {
-    throw error(name, std::string("expected a number: ") + e.what());
-  }
-}
-
-double Params::positive(const std::string& name) const {
-  const double v = number(name);
-  if (!(v > 0.0)) throw error(name, "must be > 0, got '" + text(name) + "'");
-  return v;
-}
-
-double Params::non_negative(const std::string& name) const {
-  const double v = number(name);
-  if (!(v >= 0.0)) throw error(name, "must be >= 0, got '" + text(name) + "'");
-  return v;
-}
-
-bool Params::flag(const std::string& name) const {
-  const double v = number(name);
-  if (v != 0.0 && v != 1.0) throw error(name, "must be 0 or 1, got '" + text(name) + "'");
-  return v == 1.0;
-}
-
-std::string Params::choice(const std::string& name, const std::vector<std::string>& choices) const {
-  const std::string v = trim(text(name));
-  if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
-  std::string msg = "'" + v + "' is not one of " + join(choices);
-  const std::string near = nearest_name(v, choices);
-  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-  throw error(name, msg);
-}
-
-Formula Params::formula(const std::string& name, VarTable& vars) const {
-  try {
-    return Formula(text(name), vars);
+    return Formula(text, vars);
   } catch (const ExpressionError& e) {
-    throw error(name, e.what());
+    throw param_error(key, param, e.what());
   }
 }
 
-Formula Params::prev_formula(const std::string& name, VarTable& vars) const {
-  const std::string& t = text(name);
+Formula compile_prev_formula(const std::string& text, VarTable& vars, const std::string& key,
+                             const std::string& param) {
   int renamed = 0;
-  const std::string prev = rename_to_prev(t, vars, &renamed);
+  const std::string prev = rename_to_prev(text, vars, &renamed);
   if (renamed == 0)
-    throw error(name, "formula '" + t +
+    throw param_error(key, param,
+                      "formula '" + text +
                           "' names no state or defined variable that has a prev_ value, so its "
                           "previous-step value would always equal its current one");
-  try {
-    return Formula(prev, vars);
-  } catch (const ExpressionError& e) {
-    throw error(name, e.what());
-  }
+  return compile_formula(prev, vars, key, param);
 }
 
 }  // namespace rlx::reward_detail

@@ -1,12 +1,15 @@
 #pragma once
-// Shared building blocks of the reward terms: reading a term's parameters (with the errors
-// a user should see) and compiled formulas with fast paths. Used at build time only, except
+// Shared building blocks of the reward terms: compiled formulas with fast paths, and the
+// errors a user should see when a term's formula does not compile. A term reads its
+// parameters with its own Schema (core/config/schema.hpp). Used at build time only, except
 // Formula::eval, which runs every step.
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/config/schema.hpp"
 #include "core/config_error.hpp"
 #include "core/expr/expression.hpp"
 #include "core/expr/var_table.hpp"
@@ -49,35 +52,30 @@ class Formula {
 // `renamed` (optional) receives how many identifiers were renamed.
 std::string rename_to_prev(const std::string& text, const VarTable& vars, int* renamed = nullptr);
 
-// The values one node of the reward tree gave, checked against its spec: the constructor
-// rejects unknown parameter names (naming the nearest valid one) and children or weights
-// on a term that is not a combinator. Every getter throws ConfigError(key + "." + param).
-class Params {
- public:
-  Params(const RewardConfig& cfg, const RewardSpec& spec, const std::string& key);
+// A value of parameter `param` of the node at `key` ("reward.terms[0]") is wrong:
+// ConfigError(key + "." + param, message).
+ConfigError param_error(const std::string& key, const std::string& param,
+                        const std::string& message);
 
-  // The text written for `name`, or the spec's default; throws if it is required and absent.
-  const std::string& text(const std::string& name) const;
-  double number(const std::string& name) const;
-  double positive(const std::string& name) const;      // > 0
-  double non_negative(const std::string& name) const;  // >= 0
-  bool flag(const std::string& name) const;            // 0 or 1
-  // One of `choices`; the error lists them and the nearest.
-  std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
-  Formula formula(const std::string& name, VarTable& vars) const;
-  // The same formula over the previous step's values (see rename_to_prev). Throws when no
-  // name in it has a prev_ twin, since the "previous" value would then equal the current one.
-  Formula prev_formula(const std::string& name, VarTable& vars) const;
+// Formula `text`, the value of parameter `param` of the node at `key`; a bad formula or an
+// unknown name is param_error(key, param, ...).
+Formula compile_formula(const std::string& text, VarTable& vars, const std::string& key,
+                        const std::string& param);
+// The same formula over the previous step's values (see rename_to_prev). Throws param_error
+// when no name in it has a prev_ twin, since the "previous" value would then equal the
+// current one.
+Formula compile_prev_formula(const std::string& text, VarTable& vars, const std::string& key,
+                             const std::string& param);
 
-  ConfigError error(const std::string& name, const std::string& message) const;
-  const std::string& key() const { return key_; }
+// Lower bound of a number that must be > 0: the schema's ranges are closed, and for doubles
+// v >= denorm_min is v > 0.
+inline constexpr double kPositive = std::numeric_limits<double>::denorm_min();
 
- private:
-  const RewardParam& spec_param(const std::string& name) const;
-
-  const RewardConfig& cfg_;
-  const RewardSpec& spec_;
-  std::string key_;
-};
+// RewardSpec::resolve of a term whose parameters are P, described by `schema()`.
+template <class P, Schema<P> (*schema)()>
+OptionValues resolve_with(const OptionValues& values, const std::string& key) {
+  const Schema<P> s = schema();
+  return s.write(s.read(values, key));
+}
 
 }  // namespace rlx::reward_detail

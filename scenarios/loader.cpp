@@ -14,6 +14,7 @@
 #include "core/config_error.hpp"
 #include "core/random/distribution.hpp"
 #include "plants/registry.hpp"
+#include "scenarios/reward_reader.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/yaml_overrides.hpp"
 #include "scenarios/yaml_reader.hpp"
@@ -27,6 +28,7 @@ using scenario_detail::Entry;
 using scenario_detail::find_entry;
 using scenario_detail::index_path;
 using scenario_detail::join_names;
+using scenario_detail::read_reward;
 using scenario_detail::Reader;
 
 std::vector<std::string> names_of(const std::vector<Quantity>& qs) {
@@ -302,109 +304,6 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
         env.sensors.push_back(read_sensor(r, items[i], index_path(e.path, i), info));
     }
   }
-}
-
-// --------------------------------------------------------------------------------- reward
-
-const RewardSpec& read_reward_spec(Reader& r, const YAML::Node& n, const std::string& path,
-                                   const std::string& name) {
-  std::vector<std::string> names;
-  for (const auto& s : reward_registry()) {
-    if (s.name == name) return s;
-    names.push_back(s.name);
-  }
-  r.fail_unknown(n, path, "unknown reward term", name, names);
-}
-
-RewardConfig read_reward(Reader& r, const YAML::Node& n, const std::string& path) {
-  r.require_map(n, path);
-  const auto es = r.named_entries(n, path);
-  const Entry* term = find_entry(es, "term");
-  const Entry* shorthand = nullptr;
-  for (const char* c : {"sum", "product"})
-    if (!term && !shorthand) shorthand = find_entry(es, c);
-  if (!term && !shorthand) {
-    std::vector<std::string> names;
-    for (const auto& s : reward_registry()) names.push_back(s.name);
-    r.fail(n, path, "missing required key 'term'",
-           "term: one of " + join_names(names) + " (or the shorthand sum: [...] / product: [...])");
-  }
-
-  RewardConfig cfg;
-  const std::string name = term ? r.text(term->value, term->path) : shorthand->key;
-  const RewardSpec& spec = term ? read_reward_spec(r, term->value, term->path, name)
-                                : read_reward_spec(r, shorthand->key_node, shorthand->path, name);
-  cfg.term = spec.name;
-
-  std::vector<std::string> allowed;
-  if (term) {
-    allowed.push_back("term");
-    for (const auto& p : spec.params) allowed.push_back(p.name);
-    if (spec.combinator) allowed.insert(allowed.end(), {"terms", "weights"});
-  } else {
-    allowed = {shorthand->key, "weights"};
-  }
-  const Entry* children = nullptr;
-  const Entry* weights = nullptr;
-  for (const auto& e : es) {
-    if (!contains(allowed, e.key)) {
-      if ((e.key == "terms" || e.key == "weights") && !spec.combinator)
-        r.fail(e.key_node, e.path,
-               "reward term '" + spec.name + "' is not a combinator and takes no '" + e.key + "'",
-               "one of " + join_names(allowed) + "; combine terms with sum or product");
-      r.fail_unknown(e.key_node, e.path,
-                     term ? "unknown " + spec.name + " parameter" : "unknown key", e.key, allowed);
-    }
-    if (e.key == "term") continue;
-    if (e.key == "terms" || (shorthand && e.key == shorthand->key)) {
-      children = &e;
-    } else if (e.key == "weights") {
-      weights = &e;
-    } else {
-      const auto& p = *std::find_if(spec.params.begin(), spec.params.end(),
-                                    [&](const RewardParam& q) { return q.name == e.key; });
-      std::string text;
-      if (p.kind == RewardParam::Kind::number) {
-        r.number(e.value, e.path);  // checked here, kept as written ("pi/2")
-        text = r.text(e.value, e.path);
-      } else if (p.kind == RewardParam::Kind::expression) {
-        text = r.formula(e.value, e.path);
-      } else {
-        text = r.text(e.value, e.path);
-      }
-      cfg.values.emplace_back(e.key, text);
-    }
-  }
-  // Defaults follow the written values, so the resolved config lists every parameter.
-  for (const auto& p : spec.params) {
-    const bool given = std::any_of(cfg.values.begin(), cfg.values.end(),
-                                   [&](const auto& v) { return v.first == p.name; });
-    if (given) continue;
-    if (p.default_value.empty())
-      r.fail(n, path, "missing required parameter '" + p.name + "' of reward '" + spec.name + "'",
-             p.name + ": " + (p.doc.empty() ? "a value" : p.doc));
-    cfg.values.emplace_back(p.name, p.default_value);
-  }
-
-  if (spec.combinator) {
-    const std::string terms_path = child_path(path, "terms");
-    if (children) {
-      const auto items = r.elements(children->value, terms_path);
-      for (std::size_t i = 0; i < items.size(); ++i)
-        cfg.terms.push_back(read_reward(r, items[i], index_path(terms_path, i)));
-    }
-    if (cfg.terms.empty())
-      r.fail(children ? children->value : n, children ? terms_path : path,
-             "combinator '" + spec.name + "' has no terms", "terms: a list of reward nodes");
-    if (weights) {
-      cfg.weights = r.numbers(weights->value, weights->path);
-      if (cfg.weights.size() != cfg.terms.size())
-        r.fail(weights->value, weights->path,
-               fmt::format("{} weights for {} terms", cfg.weights.size(), cfg.terms.size()),
-               "one weight per term (or no weights: all 1)");
-    }
-  }
-  return cfg;
 }
 
 // -------------------------------------------------------------------------------- control

@@ -78,7 +78,7 @@ TEST_CASE("reward registry is sorted, unique and documented", "[unit][rewards]")
     for (const auto& p : spec.params) {
       INFO(p.name);
       CHECK(!p.doc.empty());
-      if (p.kind == rlx::RewardParam::Kind::number) {
+      if (p.kind == rlx::OptionKind::number) {
         CHECK_NOTHROW(rlx::parse_constant(p.default_value));
       }
     }
@@ -97,7 +97,7 @@ TEST_CASE("every leaf term builds from its defaults", "[unit][rewards]") {
     INFO(spec.name);
     RewardConfig c = node(spec.name);
     for (const auto& p : spec.params)
-      if (p.default_value.empty()) c.values.emplace_back(p.name, "x - xd");
+      if (p.required) c.values.emplace_back(p.name, "x - xd");
     CHECK(std::isfinite(eval(c, v)));
   }
 }
