@@ -31,7 +31,7 @@ class CartPole : public rlx::Plant {
     dxdt[3] = (kG * kM * kA * std::sin(x[2]) - kD * x[3] + kM * kA * std::cos(x[2]) * u[0]) /
               (kA * kA * kM + kJ);
   }
-  std::vector<double> param_values() const override { return {kM, kA, kJ, kD}; }
+  rlx::OptionValues param_values() const override { return {}; }  // none listed in info()
 
  private:
   static constexpr double kM = 0.3553, kA = 0.42, kJ = 0.03614, kD = 0.005, kG = 9.81;

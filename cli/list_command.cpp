@@ -32,11 +32,12 @@ void print_plant(const PlantInfo& p, bool full) {
   print_quantities("states", p.states);
   print_quantities("inputs", p.inputs);
   std::cout << "  params (plant.params.<name>):\n";
-  for (const auto& q : p.params)
-    std::cout << fmt::format(
-        "    {:<10} = {:<10} [{}] {}{}\n", q.name,
-        q.is_flag ? (q.value != 0 ? "true" : "false") : fmt::format("{}", q.value),
-        q.unit.empty() ? "-" : q.unit, q.doc, q.is_flag ? "" : " range " + range(q.lo, q.hi));
+  for (const OptionInfo& q : p.params) {
+    const bool numeric = q.kind == OptionKind::number || q.kind == OptionKind::integer;
+    std::cout << fmt::format("    {:<10} = {:<10} [{}] {}{}\n", q.name, q.default_value,
+                             q.unit.empty() ? "-" : q.unit, q.doc,
+                             numeric ? " range " + range(q.lo, q.hi) : "");
+  }
   std::cout << fmt::format(
       "  default: integrator {}{}, dt {} s\n", p.default_integrator,
       p.default_substeps > 1 ? fmt::format(" ({} substeps)", p.default_substeps) : std::string(),

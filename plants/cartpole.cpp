@@ -1,11 +1,21 @@
 #include "plants/cartpole.hpp"
 
 #include <cmath>
-#include <stdexcept>
-
-#include "plants/plant_params.hpp"
 
 namespace rlx {
+
+const Schema<CartPoleParams>& CartPole::schema() {
+  using P = CartPoleParams;
+  static const Schema<P> s =
+      Schema<P>("plant cartpole")
+          .number("m", &P::m, "kg", "pendulum mass", 1e-6, 1e3)
+          .number("a", &P::a, "m", "hinge to pendulum centre of mass", 1e-6, 1e2)
+          .number("J", &P::J, "kg m^2", "pendulum inertia about its centre of mass", 0.0, 1e3)
+          .number("d", &P::d, "N m s", "hinge friction coefficient", 0.0, 1e3)
+          .number("g", &P::g, "m/s^2", "gravitational acceleration", 0.0, 1e2)
+          .number("u_max", &P::u_max, "m/s^2", "cart acceleration limit (input bound)", 1e-6, 1e4);
+  return s;
+}
 
 const PlantInfo& CartPole::static_info() {
   static const PlantInfo info = [] {
@@ -28,14 +38,7 @@ const PlantInfo& CartPole::static_info() {
         {"omega", "rad/s", "pendulum angular velocity", -kInf, kInf},
     };
     i.inputs = {{"u", "m/s^2", "cart acceleration", -10.0, 10.0}};
-    i.params = {
-        {"m", "kg", "pendulum mass", 0.3553, 1e-6, 1e3},
-        {"a", "m", "hinge to pendulum centre of mass", 0.42, 1e-6, 1e2},
-        {"J", "kg m^2", "pendulum inertia about its centre of mass", 0.03614, 0.0, 1e3},
-        {"d", "N m s", "hinge friction coefficient", 0.005, 0.0, 1e3},
-        {"g", "m/s^2", "gravitational acceleration", 9.81, 0.0, 1e2},
-        {"u_max", "m/s^2", "cart acceleration limit (input bound)", 10.0, 1e-6, 1e4},
-    };
+    i.params = schema().describe();
     // The thesis steps 20 ms with an adaptive RK45; dp45 is the same method.
     i.default_integrator = "dp45";
     i.default_substeps = 1;
@@ -45,19 +48,16 @@ const PlantInfo& CartPole::static_info() {
   return info;
 }
 
-std::unique_ptr<Plant> CartPole::make(const std::vector<double>& params) {
-  return std::make_unique<CartPole>(params);
+std::unique_ptr<Plant> CartPole::make(const OptionValues& values) {
+  return std::make_unique<CartPole>(schema().read(values, "plant.params"));
 }
 
-CartPole::CartPole(const std::vector<double>& params)
-    : params_(params), info_(info_with_values(static_info(), params)) {
-  check_params(static_info(), params);
-  const double m = params[0], a = params[1], J = params[2], g = params[4];
-  gma_ = g * m * a;
-  d_ = params[3];
-  ma_ = m * a;
-  inertia_ = a * a * m + J;
-  u_max_ = params[5];
+CartPole::CartPole(const CartPoleParams& p) : p_(p), info_(static_info()) {
+  gma_ = p.g * p.m * p.a;
+  d_ = p.d;
+  ma_ = p.m * p.a;
+  inertia_ = p.a * p.a * p.m + p.J;
+  u_max_ = p.u_max;
   info_.inputs[0].lo = -u_max_;
   info_.inputs[0].hi = u_max_;
 }

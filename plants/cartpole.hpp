@@ -8,21 +8,31 @@
 
 namespace rlx {
 
+// Table 3.1 (the defaults).
+struct CartPoleParams {
+  double m = 0.3553;    // pendulum mass [kg]
+  double a = 0.42;      // hinge to centre of mass [m]
+  double J = 0.03614;   // inertia about the centre of mass [kg m^2]
+  double d = 0.005;     // hinge friction [N m s]
+  double g = 9.81;      // [m/s^2]
+  double u_max = 10.0;  // cart acceleration limit [m/s^2]
+};
+
 class CartPole final : public Plant {
  public:
   // The registry's description (defaults of Table 3.1). `info()` is the instance's copy,
   // carrying its own parameter values and input bound.
   static const PlantInfo& static_info();
-  // params in static_info().params order: m, a, J, d, g, u_max.
-  static std::unique_ptr<Plant> make(const std::vector<double>& params);
+  static const Schema<CartPoleParams>& schema();
+  static std::unique_ptr<Plant> make(const OptionValues& values);
 
-  explicit CartPole(const std::vector<double>& params);
+  explicit CartPole(const CartPoleParams& p = {});
   const PlantInfo& info() const override { return info_; }
   void rhs(double t, const double* x, const double* u, double* dxdt) const override;
-  std::vector<double> param_values() const override { return params_; }
+  OptionValues param_values() const override { return schema().write(p_); }
 
  private:
-  std::vector<double> params_;
+  CartPoleParams p_;
   PlantInfo info_;
   double gma_ = 0.0;      // g m a
   double d_ = 0.0;        // hinge friction

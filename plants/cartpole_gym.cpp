@@ -2,9 +2,21 @@
 
 #include <cmath>
 
-#include "plants/plant_params.hpp"
-
 namespace rlx {
+
+const Schema<CartPoleGymParams>& CartPoleGym::schema() {
+  using P = CartPoleGymParams;
+  static const Schema<P> s =
+      Schema<P>("plant cartpole_gym")
+          .number("gravity", &P::gravity, "m/s^2", "gravitational acceleration", 0.0, 1e2)
+          .number("masscart", &P::masscart, "kg", "cart mass", 1e-6, 1e3)
+          .number("masspole", &P::masspole, "kg", "pole mass", 1e-6, 1e3)
+          .number("length", &P::length, "m", "HALF the pole length (pivot to centre of mass)", 1e-6,
+                  1e2)
+          .number("force_mag", &P::force_mag, "N",
+                  "force limit (input bound); Gymnasium's two actions are +-force_mag", 1e-6, 1e4);
+  return s;
+}
 
 const PlantInfo& CartPoleGym::static_info() {
   static const PlantInfo info = [] {
@@ -34,14 +46,7 @@ const PlantInfo& CartPoleGym::static_info() {
         {"theta_dot", "rad/s", "pole angular velocity", -kInf, kInf},
     };
     i.inputs = {{"force", "N", "horizontal force on the cart", -10.0, 10.0}};
-    i.params = {
-        {"gravity", "m/s^2", "gravitational acceleration", 9.8, 0.0, 1e2},
-        {"masscart", "kg", "cart mass", 1.0, 1e-6, 1e3},
-        {"masspole", "kg", "pole mass", 0.1, 1e-6, 1e3},
-        {"length", "m", "HALF the pole length (pivot to centre of mass)", 0.5, 1e-6, 1e2},
-        {"force_mag", "N", "force limit (input bound); Gymnasium's two actions are +-force_mag",
-         10.0, 1e-6, 1e4},
-    };
+    i.params = schema().describe();
     i.default_integrator = "euler";
     i.default_substeps = 1;
     i.default_dt = 0.02;  // Gymnasium's tau
@@ -50,19 +55,17 @@ const PlantInfo& CartPoleGym::static_info() {
   return info;
 }
 
-std::unique_ptr<Plant> CartPoleGym::make(const std::vector<double>& params) {
-  return std::make_unique<CartPoleGym>(params);
+std::unique_ptr<Plant> CartPoleGym::make(const OptionValues& values) {
+  return std::make_unique<CartPoleGym>(schema().read(values, "plant.params"));
 }
 
-CartPoleGym::CartPoleGym(const std::vector<double>& params)
-    : params_(params), info_(info_with_values(static_info(), params)) {
-  check_params(static_info(), params);
-  gravity_ = params[0];
-  masspole_ = params[2];
-  total_mass_ = params[2] + params[1];  // Gymnasium: masspole + masscart
-  length_ = params[3];
-  polemass_length_ = params[2] * params[3];
-  force_mag_ = params[4];
+CartPoleGym::CartPoleGym(const CartPoleGymParams& p) : p_(p), info_(static_info()) {
+  gravity_ = p.gravity;
+  masspole_ = p.masspole;
+  total_mass_ = p.masspole + p.masscart;  // Gymnasium: masspole + masscart
+  length_ = p.length;
+  polemass_length_ = p.masspole * p.length;
+  force_mag_ = p.force_mag;
   info_.inputs[0].lo = -force_mag_;
   info_.inputs[0].hi = force_mag_;
 }

@@ -10,19 +10,28 @@
 
 namespace rlx {
 
+// Gymnasium CartPole-v1's constants (the defaults).
+struct CartPoleGymParams {
+  double gravity = 9.8;     // [m/s^2]
+  double masscart = 1.0;    // [kg]
+  double masspole = 0.1;    // [kg]
+  double length = 0.5;      // HALF the pole length [m]
+  double force_mag = 10.0;  // [N]
+};
+
 class CartPoleGym final : public Plant {
  public:
   static const PlantInfo& static_info();
-  // params in static_info().params order: gravity, masscart, masspole, length, force_mag.
-  static std::unique_ptr<Plant> make(const std::vector<double>& params);
+  static const Schema<CartPoleGymParams>& schema();
+  static std::unique_ptr<Plant> make(const OptionValues& values);
 
-  explicit CartPoleGym(const std::vector<double>& params);
+  explicit CartPoleGym(const CartPoleGymParams& p = {});
   const PlantInfo& info() const override { return info_; }
   void rhs(double t, const double* x, const double* u, double* dxdt) const override;
-  std::vector<double> param_values() const override { return params_; }
+  OptionValues param_values() const override { return schema().write(p_); }
 
  private:
-  std::vector<double> params_;
+  CartPoleGymParams p_;
   PlantInfo info_;
   double gravity_ = 0.0, masspole_ = 0.0, total_mass_ = 0.0, length_ = 0.0;
   double polemass_length_ = 0.0, force_mag_ = 0.0;

@@ -1,9 +1,6 @@
 #include "plants/continuum3.hpp"
 
 #include <cmath>
-#include <stdexcept>
-
-#include "plants/plant_params.hpp"
 
 namespace rlx {
 
@@ -72,6 +69,20 @@ Jacobian numerical_jacobian(const Eigen::Vector3d& kappa, double length, double 
 
 }  // namespace continuum
 
+const Schema<Continuum3Params>& Continuum3::schema() {
+  using P = Continuum3Params;
+  static const Schema<P> s =
+      Schema<P>("plant continuum3")
+          .number("length", &P::length, "m", "length of each section", 1e-6, 1e2)
+          .number("kappa_min", &P::kappa_min, "1/m", "lower curvature bound", -1e4, 1e4)
+          .number("kappa_max", &P::kappa_max, "1/m", "upper curvature bound", -1e4, 1e4)
+          .number("rate_max", &P::rate_max, "1/(m s)", "curvature-rate limit (input bound)", 1e-9,
+                  1e4)
+          .number("fd_step", &P::fd_step, "1/m", "central-difference step for the Jacobian", 1e-12,
+                  1e-1);
+  return s;
+}
+
 const PlantInfo& Continuum3::static_info() {
   static const PlantInfo info = [] {
     PlantInfo i;
@@ -102,13 +113,7 @@ const PlantInfo& Continuum3::static_info() {
         {"dkappa2", "1/(m s)", "curvature rate of section 2", -1.0, 1.0},
         {"dkappa3", "1/(m s)", "curvature rate of section 3", -1.0, 1.0},
     };
-    i.params = {
-        {"length", "m", "length of each section", 0.1, 1e-6, 1e2},
-        {"kappa_min", "1/m", "lower curvature bound", 4.0, -1e4, 1e4},
-        {"kappa_max", "1/m", "upper curvature bound", 16.0, -1e4, 1e4},
-        {"rate_max", "1/(m s)", "curvature-rate limit (input bound)", 1.0, 1e-9, 1e4},
-        {"fd_step", "1/m", "central-difference step for the Jacobian", 1e-6, 1e-12, 1e-1},
-    };
+    i.params = schema().describe();
     i.default_integrator = "euler";  // the paper's eq. (4): x_{t+1} = x_t + J q' dt
     i.default_substeps = 1;
     i.default_dt = 0.05;
@@ -117,20 +122,20 @@ const PlantInfo& Continuum3::static_info() {
   return info;
 }
 
-std::unique_ptr<Plant> Continuum3::make(const std::vector<double>& params) {
-  return std::make_unique<Continuum3>(params);
+std::unique_ptr<Plant> Continuum3::make(const OptionValues& values) {
+  return std::make_unique<Continuum3>(schema().read(values, "plant.params"));
 }
 
-Continuum3::Continuum3(const std::vector<double>& params)
-    : params_(params), info_(info_with_values(static_info(), params)) {
-  check_params(static_info(), params);
-  length_ = params[0];
-  kappa_min_ = params[1];
-  kappa_max_ = params[2];
-  rate_max_ = params[3];
-  h_ = params[4];
+Continuum3::Continuum3(const Continuum3Params& p) : p_(p), info_(static_info()) {
+  length_ = p.length;
+  kappa_min_ = p.kappa_min;
+  kappa_max_ = p.kappa_max;
+  rate_max_ = p.rate_max;
+  h_ = p.fd_step;
   if (!(kappa_min_ < kappa_max_))
-    throw std::invalid_argument("plant 'continuum3': kappa_min must be < kappa_max");
+    throw ConfigError(
+        "plant.params.kappa_max",
+        "plant continuum3: kappa_max must be > kappa_min (" + format_number(kappa_min_) + ")");
   for (int i = 0; i < 3; ++i) {
     info_.states[i].lo = kappa_min_;
     info_.states[i].hi = kappa_max_;

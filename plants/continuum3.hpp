@@ -26,21 +26,31 @@ Jacobian numerical_jacobian(const Eigen::Vector3d& kappa, double length = 0.1, d
 
 }  // namespace continuum
 
+// Seed 003, Table 1 (the defaults).
+struct Continuum3Params {
+  double length = 0.1;      // length of each section [m]
+  double kappa_min = 4.0;   // [1/m]
+  double kappa_max = 16.0;  // [1/m]
+  double rate_max = 1.0;    // curvature-rate limit [1/(m s)]
+  double fd_step = 1e-6;    // central-difference step of the Jacobian [1/m]
+};
+
 class Continuum3 final : public Plant {
  public:
   static const PlantInfo& static_info();
-  // params in static_info().params order: length, kappa_min, kappa_max, rate_max, fd_step.
-  static std::unique_ptr<Plant> make(const std::vector<double>& params);
+  static const Schema<Continuum3Params>& schema();
+  static std::unique_ptr<Plant> make(const OptionValues& values);
 
-  explicit Continuum3(const std::vector<double>& params);
+  // Throws ConfigError("plant.params.kappa_max") unless kappa_min < kappa_max.
+  explicit Continuum3(const Continuum3Params& p = {});
   const PlantInfo& info() const override { return info_; }
   void rhs(double t, const double* x, const double* u, double* dxdt) const override;
   // Sets the tip (x, y) to the forward kinematics of the curvatures.
   void complete_state(double* x) const override;
-  std::vector<double> param_values() const override { return params_; }
+  OptionValues param_values() const override { return schema().write(p_); }
 
  private:
-  std::vector<double> params_;
+  Continuum3Params p_;
   PlantInfo info_;
   double length_ = 0.0, kappa_min_ = 0.0, kappa_max_ = 0.0, rate_max_ = 0.0, h_ = 0.0;
 };

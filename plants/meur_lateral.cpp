@@ -1,23 +1,37 @@
 #include "plants/meur_lateral.hpp"
 
 #include <cmath>
-#include <stdexcept>
-
-#include "plants/plant_params.hpp"
 
 namespace rlx {
+
+const Schema<MeurLateralParams>& MeurLateral::schema() {
+  using P = MeurLateralParams;
+  static const Schema<P> s =
+      Schema<P>("plant meur_lateral")
+          .number("m1", &P::m1, "kg", "body mass at height L1 (Table 2.1 m1)", 0.0, 1e3)
+          .number("m2", &P::m2, "kg", "reaction-wheel mass", 0.0, 1e3)
+          .number("J1", &P::J1, "kg m^2", "lateral frame inertia", 0.0, 1e3)
+          .number("J2", &P::J2, "kg m^2", "reaction-wheel inertia", 1e-9, 1e3)
+          .number("L1", &P::L1, "m", "height of the centre of mass without the reaction wheel", 0.0,
+                  1e2)
+          .number("L2", &P::L2, "m", "reaction-wheel height", 0.0, 1e2)
+          .number("g", &P::g, "m/s^2", "gravitational acceleration", 0.0, 1e2)
+          .number("tau_max", &P::tau_max, "N m", "motor torque limit (input bound)", 1e-6, 1e4)
+          .boolean("linear", &P::linear, "true: linearised model (2.14); false: nonlinear (2.9)");
+  return s;
+}
 
 const PlantInfo& MeurLateral::static_info() {
   static const PlantInfo info = [] {
     PlantInfo i;
     i.name = "meur_lateral";
     i.summary = "MEUR unicycle roll axis: reaction-wheel pendulum (002 sec. 2.1.1)";
-    i.equation = "002 eq. (2.9) (nonlinear), (2.14) (linear, flag linear=1), Table 2.1";
+    i.equation = "002 eq. (2.9) (nonlinear), (2.14) (linear, linear: true), Table 2.1";
     i.assumptions =
         "Lateral and longitudinal dynamics decoupled, rigid bodies, no friction (002 sec. 2.1). "
         "Solving the mass matrix of (2.9) in closed form gives theta_r'' = (c sin(theta_r) - "
         "tau)/M and phi_rw'' = tau/J2 - theta_r'' with M = m1 L1^2 + J1 + m2 L2^2 and c = (m1 "
-        "L1 + m2 L2) g; linear=1 replaces sin(theta_r) by theta_r (2.14). theta_r is the "
+        "L1 + m2 L2) g; linear: true replaces sin(theta_r) by theta_r (2.14). theta_r is the "
         "absolute roll angle (0 upright), phi_rw the wheel angle relative to the body. m1 is "
         "the mass at height L1 (Table 2.1 labels m1 'drive wheel mass' and m3 'frame mass'; "
         "the equations use m1 as the body, we keep the values as the equations use them). "
@@ -29,17 +43,7 @@ const PlantInfo& MeurLateral::static_info() {
         {"dphi_rw", "rad/s", "reaction-wheel rate relative to the body", -kInf, kInf},
     };
     i.inputs = {{"tau_lat", "N m", "reaction-wheel motor torque", -8.0, 8.0}};
-    i.params = {
-        {"m1", "kg", "body mass at height L1 (Table 2.1 m1)", 5.5, 0.0, 1e3},
-        {"m2", "kg", "reaction-wheel mass", 1.5, 0.0, 1e3},
-        {"J1", "kg m^2", "lateral frame inertia", 0.086, 0.0, 1e3},
-        {"J2", "kg m^2", "reaction-wheel inertia", 0.017, 1e-9, 1e3},
-        {"L1", "m", "height of the centre of mass without the reaction wheel", 0.18, 0.0, 1e2},
-        {"L2", "m", "reaction-wheel height", 0.316, 0.0, 1e2},
-        {"g", "m/s^2", "gravitational acceleration", 9.81, 0.0, 1e2},
-        {"tau_max", "N m", "motor torque limit (input bound)", 8.0, 1e-6, 1e4},
-        {"linear", "", "1: linearised model (2.14); 0: nonlinear (2.9)", 0.0, 0.0, 1.0, true},
-    };
+    i.params = schema().describe();
     i.default_integrator = "rk4";  // the thesis: RK4 with a 0.1 s step
     i.default_substeps = 1;
     i.default_dt = 0.1;
@@ -48,23 +52,19 @@ const PlantInfo& MeurLateral::static_info() {
   return info;
 }
 
-std::unique_ptr<Plant> MeurLateral::make(const std::vector<double>& params) {
-  return std::make_unique<MeurLateral>(params);
+std::unique_ptr<Plant> MeurLateral::make(const OptionValues& values) {
+  return std::make_unique<MeurLateral>(schema().read(values, "plant.params"));
 }
 
-MeurLateral::MeurLateral(const std::vector<double>& params)
-    : params_(params), info_(info_with_values(static_info(), params)) {
-  check_params(static_info(), params);
-  const double m1 = params[0], m2 = params[1], J1 = params[2], J2 = params[3];
-  const double L1 = params[4], L2 = params[5], g = params[6];
-  const double M = m1 * L1 * L1 + J1 + m2 * L2 * L2;
+MeurLateral::MeurLateral(const MeurLateralParams& p) : p_(p), info_(static_info()) {
+  const double M = p.m1 * p.L1 * p.L1 + p.J1 + p.m2 * p.L2 * p.L2;
   if (!(M > 0.0))
-    throw std::invalid_argument("plant 'meur_lateral': m1 L1^2 + J1 + m2 L2^2 must be > 0");
+    throw ConfigError("plant.params.m1", "plant meur_lateral: m1 L1^2 + J1 + m2 L2^2 must be > 0");
   inv_M_ = 1.0 / M;
-  c_ = (m1 * L1 + m2 * L2) * g;
-  inv_J2_ = 1.0 / J2;
-  tau_max_ = params[7];
-  linear_ = params[8] != 0.0;
+  c_ = (p.m1 * p.L1 + p.m2 * p.L2) * p.g;
+  inv_J2_ = 1.0 / p.J2;
+  tau_max_ = p.tau_max;
+  linear_ = p.linear;
   info_.inputs[0].lo = -tau_max_;
   info_.inputs[0].hi = tau_max_;
 }

@@ -1,18 +1,32 @@
 #include "plants/meur_longitudinal.hpp"
 
 #include <cmath>
-#include <stdexcept>
-
-#include "plants/plant_params.hpp"
 
 namespace rlx {
+
+const Schema<MeurLongitudinalParams>& MeurLongitudinal::schema() {
+  using P = MeurLongitudinalParams;
+  static const Schema<P> s =
+      Schema<P>("plant meur_longitudinal")
+          .number("m3", &P::m3, "kg", "drive-wheel mass (Table 2.1 m3)", 0.0, 1e3)
+          .number("m4", &P::m4, "kg", "mass of body + reaction wheel, m1 + m2 (not in Table 2.1)",
+                  0.0, 1e3)
+          .number("J3", &P::J3, "kg m^2", "drive-wheel inertia", 0.0, 1e3)
+          .number("J4", &P::J4, "kg m^2", "longitudinal frame inertia", 0.0, 1e3)
+          .number("L4", &P::L4, "m", "height of the centre of mass (with reaction wheel)", 0.0, 1e2)
+          .number("r", &P::r, "m", "drive-wheel radius", 1e-6, 1e2)
+          .number("g", &P::g, "m/s^2", "gravitational acceleration", 0.0, 1e2)
+          .number("tau_max", &P::tau_max, "N m", "motor torque limit (input bound)", 1e-6, 1e4)
+          .boolean("linear", &P::linear, "true: linearised model (2.24); false: nonlinear (2.20)");
+  return s;
+}
 
 const PlantInfo& MeurLongitudinal::static_info() {
   static const PlantInfo info = [] {
     PlantInfo i;
     i.name = "meur_longitudinal";
     i.summary = "MEUR unicycle pitch axis: inverted pendulum on the drive wheel (002 sec. 2.1.2)";
-    i.equation = "002 eqs. (2.18)-(2.21) (nonlinear), (2.24) (linear, flag linear=1), Table 2.1";
+    i.equation = "002 eqs. (2.18)-(2.21) (nonlinear), (2.24) (linear, linear: true), Table 2.1";
     i.assumptions =
         "Decoupled from the roll axis, rigid bodies, no slip, no friction (002 sec. 2.1). The "
         "nonlinear model solves the 2x2 mass-matrix system (2.20) in closed form at every "
@@ -33,17 +47,7 @@ const PlantInfo& MeurLongitudinal::static_info() {
         {"dphi_dw", "rad/s", "drive-wheel rate relative to the body", -kInf, kInf},
     };
     i.inputs = {{"tau_lon", "N m", "drive-wheel motor torque", -1.25, 1.25}};
-    i.params = {
-        {"m3", "kg", "drive-wheel mass (Table 2.1 m3)", 0.115, 0.0, 1e3},
-        {"m4", "kg", "mass of body + reaction wheel, m1 + m2 (not in Table 2.1)", 7.0, 0.0, 1e3},
-        {"J3", "kg m^2", "drive-wheel inertia", 0.0001, 0.0, 1e3},
-        {"J4", "kg m^2", "longitudinal frame inertia", 0.122, 0.0, 1e3},
-        {"L4", "m", "height of the centre of mass (with reaction wheel)", 0.21, 0.0, 1e2},
-        {"r", "m", "drive-wheel radius", 0.05, 1e-6, 1e2},
-        {"g", "m/s^2", "gravitational acceleration", 9.81, 0.0, 1e2},
-        {"tau_max", "N m", "motor torque limit (input bound)", 1.25, 1e-6, 1e4},
-        {"linear", "", "1: linearised model (2.24); 0: nonlinear (2.20)", 0.0, 0.0, 1.0, true},
-    };
+    i.params = schema().describe();
     i.default_integrator = "rk4";  // the thesis: RK4 with a 0.1 s step
     i.default_substeps = 1;
     i.default_dt = 0.1;
@@ -52,15 +56,12 @@ const PlantInfo& MeurLongitudinal::static_info() {
   return info;
 }
 
-std::unique_ptr<Plant> MeurLongitudinal::make(const std::vector<double>& params) {
-  return std::make_unique<MeurLongitudinal>(params);
+std::unique_ptr<Plant> MeurLongitudinal::make(const OptionValues& values) {
+  return std::make_unique<MeurLongitudinal>(schema().read(values, "plant.params"));
 }
 
-MeurLongitudinal::MeurLongitudinal(const std::vector<double>& params)
-    : params_(params), info_(info_with_values(static_info(), params)) {
-  check_params(static_info(), params);
-  const double m3 = params[0], m4 = params[1], J3 = params[2], J4 = params[3];
-  const double L4 = params[4], r = params[5], g = params[6];
+MeurLongitudinal::MeurLongitudinal(const MeurLongitudinalParams& p) : p_(p), info_(static_info()) {
+  const double m3 = p.m3, m4 = p.m4, J3 = p.J3, J4 = p.J4, L4 = p.L4, r = p.r, g = p.g;
   j_eq_ = m3 * r * r + m4 * r * r + J3;  // (2.21)
   j_body_ = m4 * L4 * L4 + J4;
   j_top_ = j_eq_ + j_body_;
@@ -68,8 +69,9 @@ MeurLongitudinal::MeurLongitudinal(const std::vector<double>& params)
   mgl_ = m4 * g * L4;
   const double det0 = j_eq_ * j_body_ - mrl_ * mrl_;
   if (!(j_eq_ > 0.0) || !(det0 > 0.0))
-    throw std::invalid_argument(
-        "plant 'meur_longitudinal': the mass matrix of (2.20) is singular for these parameters");
+    throw ConfigError("plant.params.r",
+                      "plant meur_longitudinal: the mass matrix of (2.20) is singular for these "
+                      "parameters");
   // (2.24): J_eq,lon2 = (J_eq + m4 L4^2 + J4 + 2 m4 r L4) - (J_eq + m4 r L4)^2 / J_eq.
   const double b0 = j_eq_ + mrl_;
   const double j_eq2 = (j_top_ + 2.0 * mrl_) - b0 * b0 / j_eq_;
@@ -77,8 +79,8 @@ MeurLongitudinal::MeurLongitudinal(const std::vector<double>& params)
   b_th_ = -b0 / (j_eq_ * j_eq2);
   a_ph_ = -b0 * mgl_ / (j_eq_ * j_eq2);
   b_ph_ = b0 * b0 / (j_eq_ * j_eq_ * j_eq2) + 1.0 / j_eq_;
-  tau_max_ = params[7];
-  linear_ = params[8] != 0.0;
+  tau_max_ = p.tau_max;
+  linear_ = p.linear;
   info_.inputs[0].lo = -tau_max_;
   info_.inputs[0].hi = tau_max_;
 }

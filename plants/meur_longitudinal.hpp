@@ -8,19 +8,33 @@
 
 namespace rlx {
 
+// 002 Table 2.1 (the defaults); m4 = m1 + m2 (not in the table).
+struct MeurLongitudinalParams {
+  double m3 = 0.115;      // drive-wheel mass [kg]
+  double m4 = 7.0;        // body + reaction wheel [kg]
+  double J3 = 0.0001;     // drive-wheel inertia [kg m^2]
+  double J4 = 0.122;      // longitudinal frame inertia [kg m^2]
+  double L4 = 0.21;       // [m]
+  double r = 0.05;        // drive-wheel radius [m]
+  double g = 9.81;        // [m/s^2]
+  double tau_max = 1.25;  // motor torque limit [N m]
+  bool linear = false;    // the linearised model (2.24)
+};
+
 class MeurLongitudinal final : public Plant {
  public:
   static const PlantInfo& static_info();
-  // params in static_info().params order: m3, m4, J3, J4, L4, r, g, tau_max, linear.
-  static std::unique_ptr<Plant> make(const std::vector<double>& params);
+  static const Schema<MeurLongitudinalParams>& schema();
+  static std::unique_ptr<Plant> make(const OptionValues& values);
 
-  explicit MeurLongitudinal(const std::vector<double>& params);
+  // Throws ConfigError("plant.params.r") when the mass matrix of (2.20) is singular.
+  explicit MeurLongitudinal(const MeurLongitudinalParams& p = {});
   const PlantInfo& info() const override { return info_; }
   void rhs(double t, const double* x, const double* u, double* dxdt) const override;
-  std::vector<double> param_values() const override { return params_; }
+  OptionValues param_values() const override { return schema().write(p_); }
 
  private:
-  std::vector<double> params_;
+  MeurLongitudinalParams p_;
   PlantInfo info_;
   double j_eq_ = 0.0;    // J_eq,lon = m3 r^2 + m4 r^2 + J3 (2.21)
   double j_body_ = 0.0;  // m4 L4^2 + J4

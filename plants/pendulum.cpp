@@ -2,9 +2,19 @@
 
 #include <cmath>
 
-#include "plants/plant_params.hpp"
-
 namespace rlx {
+
+const Schema<PendulumParams>& Pendulum::schema() {
+  using P = PendulumParams;
+  static const Schema<P> s =
+      Schema<P>("plant pendulum")
+          .number("m", &P::m, "kg", "mass", 1e-6, 1e3)
+          .number("l", &P::l, "m", "length (hinge to mass)", 1e-6, 1e2)
+          .number("g", &P::g, "m/s^2", "gravitational acceleration", 0.0, 1e2)
+          .number("mu", &P::mu, "N m s", "viscous friction at the hinge", 0.0, 1e3)
+          .number("u_max", &P::u_max, "N m", "torque limit (input bound)", 1e-6, 1e4);
+  return s;
+}
 
 const PlantInfo& Pendulum::static_info() {
   static const PlantInfo info = [] {
@@ -24,13 +34,7 @@ const PlantInfo& Pendulum::static_info() {
         {"omega", "rad/s", "angular velocity", -kInf, kInf},
     };
     i.inputs = {{"u", "N m", "torque at the hinge", -5.0, 5.0}};
-    i.params = {
-        {"m", "kg", "mass", 1.0, 1e-6, 1e3},
-        {"l", "m", "length (hinge to mass)", 1.0, 1e-6, 1e2},
-        {"g", "m/s^2", "gravitational acceleration", 9.81, 0.0, 1e2},
-        {"mu", "N m s", "viscous friction at the hinge", 0.01, 0.0, 1e3},
-        {"u_max", "N m", "torque limit (input bound)", 5.0, 1e-6, 1e4},
-    };
+    i.params = schema().describe();
     // rk4 with one 20 ms step per control period: an unforced swing from near the top
     // (|omega| up to 6.2 rad/s, 0.12 rad per step) drifts in energy by 4.8e-7 of m g l over
     // 10 s (tests/test_energy.cpp), far below what learning notices, so substeps buy nothing;
@@ -43,18 +47,15 @@ const PlantInfo& Pendulum::static_info() {
   return info;
 }
 
-std::unique_ptr<Plant> Pendulum::make(const std::vector<double>& params) {
-  return std::make_unique<Pendulum>(params);
+std::unique_ptr<Plant> Pendulum::make(const OptionValues& values) {
+  return std::make_unique<Pendulum>(schema().read(values, "plant.params"));
 }
 
-Pendulum::Pendulum(const std::vector<double>& params)
-    : params_(params), info_(info_with_values(static_info(), params)) {
-  check_params(static_info(), params);
-  const double m = params[0], l = params[1], g = params[2];
-  g_over_l_ = g / l;
-  inv_ml2_ = 1.0 / (m * l * l);
-  mu_ = params[3];
-  u_max_ = params[4];
+Pendulum::Pendulum(const PendulumParams& p) : p_(p), info_(static_info()) {
+  g_over_l_ = p.g / p.l;
+  inv_ml2_ = 1.0 / (p.m * p.l * p.l);
+  mu_ = p.mu;
+  u_max_ = p.u_max;
   info_.inputs[0].lo = -u_max_;
   info_.inputs[0].hi = u_max_;
 }

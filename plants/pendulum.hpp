@@ -8,19 +8,28 @@
 
 namespace rlx {
 
+// Seed 000's Doya benchmark (the defaults), with g = 9.81.
+struct PendulumParams {
+  double m = 1.0;      // [kg]
+  double l = 1.0;      // hinge to mass [m]
+  double g = 9.81;     // [m/s^2]
+  double mu = 0.01;    // viscous friction [N m s]
+  double u_max = 5.0;  // torque limit [N m]
+};
+
 class Pendulum final : public Plant {
  public:
   static const PlantInfo& static_info();
-  // params in static_info().params order: m, l, g, mu, u_max.
-  static std::unique_ptr<Plant> make(const std::vector<double>& params);
+  static const Schema<PendulumParams>& schema();
+  static std::unique_ptr<Plant> make(const OptionValues& values);
 
-  explicit Pendulum(const std::vector<double>& params);
+  explicit Pendulum(const PendulumParams& p = {});
   const PlantInfo& info() const override { return info_; }
   void rhs(double t, const double* x, const double* u, double* dxdt) const override;
-  std::vector<double> param_values() const override { return params_; }
+  OptionValues param_values() const override { return schema().write(p_); }
 
  private:
-  std::vector<double> params_;
+  PendulumParams p_;
   PlantInfo info_;
   double g_over_l_ = 0.0;  // g / l
   double inv_ml2_ = 0.0;   // 1 / (m l^2)

@@ -3,9 +3,20 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "plants/plant_params.hpp"
-
 namespace rlx {
+
+const Schema<PendulumGymParams>& PendulumGym::schema() {
+  using P = PendulumGymParams;
+  static const Schema<P> s =
+      Schema<P>("plant pendulum_gym")
+          .number("g", &P::g, "m/s^2", "gravitational acceleration (Gymnasium default g=10.0)", 0.0,
+                  1e2)
+          .number("m", &P::m, "kg", "rod mass", 1e-6, 1e3)
+          .number("l", &P::l, "m", "rod length", 1e-6, 1e2)
+          .number("max_speed", &P::max_speed, "rad/s", "angular velocity clip", 1e-6, 1e4)
+          .number("max_torque", &P::max_torque, "N m", "torque clip (input bound)", 1e-6, 1e4);
+  return s;
+}
 
 const PlantInfo& PendulumGym::static_info() {
   static const PlantInfo info = [] {
@@ -31,13 +42,7 @@ const PlantInfo& PendulumGym::static_info() {
         {"omega", "rad/s", "angular velocity (clipped to +-max_speed by the map)", -8.0, 8.0},
     };
     i.inputs = {{"u", "N m", "torque", -2.0, 2.0}};
-    i.params = {
-        {"g", "m/s^2", "gravitational acceleration (Gymnasium default g=10.0)", 10.0, 0.0, 1e2},
-        {"m", "kg", "rod mass", 1.0, 1e-6, 1e3},
-        {"l", "m", "rod length", 1.0, 1e-6, 1e2},
-        {"max_speed", "rad/s", "angular velocity clip", 8.0, 1e-6, 1e4},
-        {"max_torque", "N m", "torque clip (input bound)", 2.0, 1e-6, 1e4},
-    };
+    i.params = schema().describe();
     i.default_integrator = "discrete";
     i.default_substeps = 1;
     i.default_dt = 0.05;  // Gymnasium's self.dt
@@ -47,18 +52,16 @@ const PlantInfo& PendulumGym::static_info() {
   return info;
 }
 
-std::unique_ptr<Plant> PendulumGym::make(const std::vector<double>& params) {
-  return std::make_unique<PendulumGym>(params);
+std::unique_ptr<Plant> PendulumGym::make(const OptionValues& values) {
+  return std::make_unique<PendulumGym>(schema().read(values, "plant.params"));
 }
 
-PendulumGym::PendulumGym(const std::vector<double>& params)
-    : params_(params), info_(info_with_values(static_info(), params)) {
-  check_params(static_info(), params);
-  g_ = params[0];
-  m_ = params[1];
-  l_ = params[2];
-  max_speed_ = params[3];
-  max_torque_ = params[4];
+PendulumGym::PendulumGym(const PendulumGymParams& p) : p_(p), info_(static_info()) {
+  g_ = p.g;
+  m_ = p.m;
+  l_ = p.l;
+  max_speed_ = p.max_speed;
+  max_torque_ = p.max_torque;
   info_.states[1].lo = -max_speed_;
   info_.states[1].hi = max_speed_;
   info_.inputs[0].lo = -max_torque_;

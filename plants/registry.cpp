@@ -1,8 +1,6 @@
 #include "plants/registry.hpp"
 
-#include <stdexcept>
-
-#include "core/expr/expression.hpp"
+#include "core/config/registry.hpp"
 #include "plants/cartpole.hpp"
 #include "plants/cartpole_gym.hpp"
 #include "plants/continuum3.hpp"
@@ -28,17 +26,8 @@ const std::vector<PlantEntry>& plant_registry() {
 }
 
 const PlantEntry& find_plant(const std::string& name) {
-  std::vector<std::string> names;
-  for (const PlantEntry& e : plant_registry()) {
-    if (e.info().name == name) return e;
-    names.push_back(e.info().name);
-  }
-  std::string msg = "unknown plant '" + name + "'";
-  const std::string near = nearest_name(name, names);
-  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-  msg += "; valid plants: ";
-  for (std::size_t i = 0; i < names.size(); ++i) msg += (i ? ", " : "") + names[i];
-  throw std::invalid_argument(msg);
+  return find_registered(plant_registry(), name, "plant",
+                         [](const PlantEntry& e) { return e.info().name; });
 }
 
 }  // namespace rlx

@@ -1,5 +1,6 @@
 #pragma once
-// The explicit, sorted list of plants (DESIGN principle 4).
+// The explicit, sorted list of plants: one line per plant, no self-registration, so the list
+// is visible in one place and its order (by name) is deterministic.
 #include <string>
 #include <vector>
 
@@ -9,7 +10,7 @@ namespace rlx {
 
 struct PlantEntry {
   const PlantInfo& (*info)();
-  PlantFactory make;
+  PlantFactory make;  // from written parameter overrides (name -> text)
 };
 
 const std::vector<PlantEntry>& plant_registry();

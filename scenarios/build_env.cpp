@@ -6,20 +6,7 @@
 namespace rlx {
 
 std::unique_ptr<Plant> make_plant(const PlantConfig& cfg) {
-  const PlantEntry& entry = find_plant(cfg.type);
-  const PlantInfo& info = entry.info();
-  std::vector<double> values;
-  for (const auto& p : info.params) values.push_back(p.value);
-  for (const auto& [name, value] : cfg.params) {
-    bool found = false;
-    for (std::size_t i = 0; i < info.params.size(); ++i)
-      if (info.params[i].name == name) {
-        values[i] = value;
-        found = true;
-      }
-    if (!found) throw ConfigError("plant.params." + name, "unknown parameter '" + name + "'");
-  }
-  return entry.make(values);
+  return find_plant(cfg.type).make(cfg.params);
 }
 
 IntegratorConfig resolved_integrator(const PlantConfig& cfg) {

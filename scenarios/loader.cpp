@@ -47,42 +47,26 @@ const PlantInfo& read_plant_type(Reader& r, const Entry& e) {
   r.fail_unknown(e.value, e.path, "unknown plant", type, names);
 }
 
-std::vector<std::pair<std::string, double>> read_plant_params(Reader& r, const Entry& e,
-                                                              const PlantInfo& info) {
-  // Every parameter is listed, in the plant's order, so the resolved config shows them all.
-  std::vector<std::pair<std::string, double>> values;
-  std::vector<std::string> names;
-  for (const auto& p : info.params) {
-    values.emplace_back(p.name, p.value);
-    names.push_back(p.name);
-  }
-  for (const auto& pe : r.named_entries(e.value, e.path)) {
-    const auto it = std::find(names.begin(), names.end(), pe.key);
-    if (it == names.end())
-      r.fail_unknown(pe.key_node, pe.path, "unknown " + info.name + " parameter", pe.key, names);
-    const std::size_t i = static_cast<std::size_t>(it - names.begin());
-    const ParamSpec& spec = info.params[i];
-    double v = 0.0;
-    if (spec.is_flag) {
-      const std::string t = pe.value.IsScalar() ? pe.value.Scalar() : "";
-      if (t == "true" || t == "false") {
-        v = t == "true" ? 1.0 : 0.0;
-      } else {
-        v = r.number(pe.value, pe.path);
-        if (v != 0.0 && v != 1.0)
-          r.fail(pe.value, pe.path, fmt::format("{} is not a yes/no value", v),
-                 "true, false, 1 or 0");
-      }
-    } else {
-      v = r.number(pe.value, pe.path);
-      if (v < spec.lo || v > spec.hi)
-        r.fail(pe.value, pe.path, fmt::format("{} is outside the admissible range", v),
-               fmt::format("a value in [{}, {}]{}", spec.lo, spec.hi,
-                           spec.unit.empty() ? "" : " " + spec.unit));
+// Validated by building the plant through its schema (names, types, ranges and the plant's
+// own cross-checks); a ConfigError points at the entry it names. The resolved values list
+// every parameter in schema order, so the written-back config shows them all.
+OptionValues read_plant_params(Reader& r, const Entry* e, const PlantEntry& plant) {
+  OptionValues written;
+  std::vector<Entry> es;
+  if (e) es = r.named_entries(e->value, e->path);
+  for (const auto& pe : es) written.emplace_back(pe.key, r.text(pe.value, pe.path));
+  try {
+    return plant.make(written)->param_values();
+  } catch (const ConfigError& err) {
+    const auto& options = plant.info().params;
+    for (const auto& pe : es) {
+      if ("plant.params." + pe.key != err.key()) continue;
+      const bool known = std::any_of(options.begin(), options.end(),
+                                     [&](const OptionInfo& o) { return o.name == pe.key; });
+      r.fail(known ? pe.value : pe.key_node, pe.path, err.what());
     }
-    values[i].second = v;
+    r.fail(e ? e->value : YAML::Node(), e ? e->path : "plant.params", err.what());
   }
-  return values;
 }
 
 void read_integrator(Reader& r, const Entry& e, const PlantInfo& info, IntegratorConfig& ic) {
@@ -118,9 +102,9 @@ const PlantInfo& read_plant(Reader& r, const Entry& section, PlantConfig& pc) {
   }
   const PlantInfo& info = read_plant_type(r, *type);
   pc.type = info.name;
-  pc.params = read_plant_params(r, Entry{}, info);  // the defaults, when `params` is absent
+  const Entry* params = find_entry(es, "params");
+  pc.params = read_plant_params(r, params, find_plant(info.name));  // defaults when absent
   for (const auto& e : es) {
-    if (e.key == "params") pc.params = read_plant_params(r, e, info);
     if (e.key == "integrator") read_integrator(r, e, info, pc.integrator);
     if (e.key == "dt") pc.dt = r.number_in(e.value, e.path, 0.0, kInf, true);
   }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/config/schema.hpp"
 #include "core/control/controller_config.hpp"
 #include "core/env/env_config.hpp"
 #include "core/learn/train_config.hpp"
@@ -18,8 +19,9 @@ namespace rlx {
 
 struct PlantConfig {
   std::string type;  // registry name
-  // Overrides of the plant's documented parameters (name -> value); flags are 0 or 1.
-  std::vector<std::pair<std::string, double>> params;
+  // The plant's parameters as text (name -> value), read through its schema; loaded, every
+  // parameter in schema order (the resolved config), numbers in shortest round-trip form.
+  OptionValues params;
   IntegratorConfig integrator;
   double dt = 0.0;  // control period [s]; 0 = the plant's default
 };

@@ -65,15 +65,18 @@ void plant(YAML::Emitter& out, const PlantConfig& p) {
   out << YAML::Key << "params" << YAML::Value;
   if (p.params.empty()) out << YAML::Flow;
   out << YAML::BeginMap;
+  // The values are the schema's text (numbers already in shortest round-trip form); booleans
+  // are written as YAML booleans.
   for (const auto& [name, value] : p.params) {
-    bool flag = false;
+    bool boolean = false;
     if (info)
-      for (const auto& spec : info->params) flag = flag || (spec.name == name && spec.is_flag);
+      for (const auto& o : info->params)
+        boolean = boolean || (o.name == name && o.kind == OptionKind::boolean);
     out << YAML::Key << name << YAML::Value;
-    if (flag) {
-      out << (value != 0.0);
+    if (boolean) {
+      out << parse_boolean_text(value);
     } else {
-      out << num(value);
+      out << value;
     }
   }
   out << YAML::EndMap;

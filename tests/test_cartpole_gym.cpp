@@ -9,7 +9,6 @@
 
 #include "core/sim/integrator.hpp"
 #include "plants/cartpole_gym.hpp"
-#include "plants/plant_params.hpp"
 #include "plants/registry.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
@@ -36,7 +35,7 @@ std::vector<double> gym_step(const std::vector<double>& s, int action) {
 
 std::unique_ptr<Plant> make_gym_plant() {
   const PlantEntry& e = find_plant("cartpole_gym");
-  return e.make(default_params(e.info()));
+  return e.make({});
 }
 
 }  // namespace
@@ -53,7 +52,12 @@ TEST_CASE("cartpole_gym: metadata is Gymnasium CartPole-v1's", "[physics][plants
   REQUIRE(i.inputs.size() == 1);
   CHECK(i.inputs[0].lo == -10.0);
   CHECK(i.inputs[0].hi == 10.0);
-  CHECK(p->param_values() == std::vector<double>{9.8, 1.0, 0.1, 0.5, 10.0});
+  const OptionValues expected = {{"gravity", "9.8"},
+                                 {"masscart", "1"},
+                                 {"masspole", "0.1"},
+                                 {"length", "0.5"},
+                                 {"force_mag", "10"}};
+  CHECK(p->param_values() == expected);
 }
 
 TEST_CASE("cartpole_gym: Euler steps equal Gymnasium's, worked out with its equations",

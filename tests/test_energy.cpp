@@ -18,7 +18,6 @@
 #include <vector>
 
 #include "core/sim/integrator.hpp"
-#include "plants/plant_params.hpp"
 #include "plants/registry.hpp"
 
 namespace {
@@ -74,8 +73,9 @@ double tolerance(const std::string& method) {
 
 std::unique_ptr<rlx::Plant> make_plant(const std::string& name,
                                        std::initializer_list<std::pair<std::string, double>> p) {
-  const rlx::PlantEntry& e = rlx::find_plant(name);
-  return e.make(rlx::params_with(e.info(), p));
+  rlx::OptionValues values;
+  for (const auto& [k, v] : p) values.emplace_back(k, rlx::format_number(v));
+  return rlx::find_plant(name).make(values);
 }
 
 void check_all_integrators(const rlx::Plant& plant, const State& x0, double dt,
@@ -177,8 +177,7 @@ TEST_CASE("energy: explicit Euler's drift is first order in the step", "[physics
 
 TEST_CASE("energy: friction dissipates", "[physics]") {
   // With the seed's friction the same runs lose energy monotonically (a sign check on d, mu).
-  auto cp =
-      rlx::find_plant("cartpole").make(rlx::default_params(rlx::find_plant("cartpole").info()));
+  auto cp = rlx::find_plant("cartpole").make({});
   const double m = 0.3553, a = 0.42, J = 0.03614, g = 9.81;
   auto integ = rlx::make_integrator(config_for("rk4"), cp->info());
   State x = {0.0, 0.0, 2.0, 0.0};

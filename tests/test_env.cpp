@@ -17,7 +17,7 @@ class DoubleIntegrator final : public Plant {
       i.name = "double_integrator";
       i.states = {{"x", "m", "position"}, {"v", "m/s", "velocity"}};
       i.inputs = {{"u", "m/s^2", "acceleration", -2.0, 2.0}};
-      i.params = {{"k", "-", "unused gain", 3.0}};
+      i.params = {{"k", OptionKind::number, "3", "unused gain", -kInf, kInf, "-", {}, false}};
       i.default_integrator = "rk4";
       return i;
     }();
@@ -28,7 +28,7 @@ class DoubleIntegrator final : public Plant {
     dx[0] = x[1];
     dx[1] = u[0];
   }
-  std::vector<double> param_values() const override { return {3.0}; }
+  OptionValues param_values() const override { return {{"k", "3"}}; }
 };
 
 std::unique_ptr<Env> make_test_env(const EnvConfig& cfg, double dt = 0.1) {

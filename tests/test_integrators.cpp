@@ -17,6 +17,7 @@ using Catch::Matchers::Contains;
 using rlx::IntegrationError;
 using rlx::Integrator;
 using rlx::IntegratorConfig;
+using rlx::OptionValues;
 using rlx::Plant;
 using rlx::PlantInfo;
 
@@ -41,7 +42,7 @@ class Oscillator : public Plant {
     dxdt[0] = x[1];
     dxdt[1] = -w_ * w_ * x[0];
   }
-  std::vector<double> param_values() const override { return {w_}; }
+  OptionValues param_values() const override { return {}; }
   void exact(double t, double x0, double v0, double* out) const {
     out[0] = x0 * std::cos(w_ * t) + v0 / w_ * std::sin(w_ * t);
     out[1] = -x0 * w_ * std::sin(w_ * t) + v0 * std::cos(w_ * t);
@@ -60,7 +61,7 @@ class Decay : public Plant {
   void rhs(double, const double* x, const double* u, double* dxdt) const override {
     dxdt[0] = -k_ * x[0] + u[0];
   }
-  std::vector<double> param_values() const override { return {k_}; }
+  OptionValues param_values() const override { return {}; }
   double k() const { return k_; }
 
  private:
@@ -76,7 +77,7 @@ class Clock : public Plant {
   void rhs(double t, const double*, const double*, double* dxdt) const override {
     dxdt[0] = std::cos(t);
   }
-  std::vector<double> param_values() const override { return {}; }
+  OptionValues param_values() const override { return {}; }
 
  private:
   PlantInfo info_;
@@ -91,7 +92,7 @@ class Pendulum : public Plant {
     dxdt[0] = x[1];
     dxdt[1] = -kGl * std::sin(x[0]);
   }
-  std::vector<double> param_values() const override { return {}; }
+  OptionValues param_values() const override { return {}; }
   static double energy(const double* x) { return 0.5 * x[1] * x[1] - kGl * std::cos(x[0]); }
   static constexpr double kGl = 9.81 / 0.5;
 
@@ -107,7 +108,7 @@ class BlowUp : public Plant {
   void rhs(double, const double* x, const double*, double* dxdt) const override {
     dxdt[0] = x[0] * x[0];
   }
-  std::vector<double> param_values() const override { return {}; }
+  OptionValues param_values() const override { return {}; }
 
  private:
   PlantInfo info_;
@@ -121,7 +122,7 @@ class Stiff : public Plant {
   void rhs(double t, const double* x, const double*, double* dxdt) const override {
     dxdt[0] = -lambda_ * (x[0] - std::cos(t)) - std::sin(t);
   }
-  std::vector<double> param_values() const override { return {lambda_}; }
+  OptionValues param_values() const override { return {}; }
 
  private:
   double lambda_;
@@ -137,7 +138,7 @@ class LinearMap : public Plant {
   void discrete_step(const double* x, const double* u, double dt, double* x_next) const override {
     x_next[0] = 0.9 * x[0] + dt * u[0];
   }
-  std::vector<double> param_values() const override { return {}; }
+  OptionValues param_values() const override { return {}; }
 
  private:
   PlantInfo info_;
@@ -151,7 +152,7 @@ class Throwing : public Plant {
   void rhs(double, const double*, const double*, double*) const override {
     throw std::domain_error("rhs refused");
   }
-  std::vector<double> param_values() const override { return {}; }
+  OptionValues param_values() const override { return {}; }
 
  private:
   PlantInfo info_;

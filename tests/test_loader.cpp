@@ -154,11 +154,11 @@ void check_round_trip(const Scenario& s) {
   CHECK(scenario_to_yaml(back) == yaml);
 }
 
-double param(const Scenario& s, const std::string& name) {
+std::string param(const Scenario& s, const std::string& name) {
   for (const auto& [n, v] : s.plant.params)
     if (n == name) return v;
   FAIL("no parameter " << name);
-  return 0.0;
+  return "";
 }
 
 }  // namespace
@@ -169,8 +169,8 @@ TEST_CASE("a full scenario loads into the typed structs", "[unit][loader]") {
   CHECK(s.plant.type == "cartpole");
   // Every plant parameter is listed, written ones replaced, in the plant's order.
   REQUIRE(s.plant.params.size() == 6);
-  CHECK(s.plant.params[0] == std::pair<std::string, double>("m", 0.3553));
-  CHECK(param(s, "d") == 0.005);  // the default of 001 Table 3.1
+  CHECK(s.plant.params[0] == std::pair<std::string, std::string>("m", "0.3553"));
+  CHECK(param(s, "d") == "0.005");  // the default of 001 Table 3.1
   CHECK(s.plant.integrator.method == "dp45");
   CHECK(s.plant.integrator.rtol == 1e-6);
   CHECK(s.plant.integrator.atol == 1e-9);   // IntegratorConfig's default
@@ -244,7 +244,7 @@ TEST_CASE("defaults are resolved from the plant", "[unit][loader]") {
   CHECK(s.plant.integrator.substeps == 1);
   CHECK(s.plant.dt == 0.02);
   REQUIRE(s.plant.params.size() == 5);
-  CHECK(param(s, "g") == 9.81);
+  CHECK(param(s, "g") == "9.81");
   CHECK(s.env.max_steps == 1000);
   CHECK(s.env.init.empty());
   CHECK(s.env.normalize_actions);
@@ -252,7 +252,10 @@ TEST_CASE("defaults are resolved from the plant", "[unit][loader]") {
   // Flags read as true/false or 0/1.
   const Scenario m = load_scenario_text(
       "name: m\nplant:\n  type: meur_longitudinal\n  params: {linear: true}\n", "m.yaml");
-  CHECK(param(m, "linear") == 1.0);
+  CHECK(param(m, "linear") == "true");
+  CHECK(param(load_scenario_text(
+                  "name: m\nplant:\n  type: meur_longitudinal\n  params: {linear: 1}\n", "m.yaml"),
+              "linear") == "true");
   check_round_trip(m);
 }
 
@@ -329,10 +332,10 @@ TEST_CASE("values out of range are rejected", "[unit][loader]") {
         "t.yaml:4:39: plant.integrator.substeps: 0 is out of range; expected a whole number "
         ">= 1");
   CHECK(error_of(cartpole("  params: {m: -1}\n")) ==
-        "t.yaml:4:15: plant.params.m: -1 is outside the admissible range; expected a value in "
-        "[1e-06, 1000] kg");
-  CHECK_THAT(error_of("name: t\nplant: {type: meur_longitudinal, params: {linear: 2}}\n"),
-             Contains("plant.params.linear: 2 is not a yes/no value"));
+        "t.yaml:4:15: plant.params.m: '-1': out of range; expected a value in [1e-06, 1000] kg");
+  CHECK_THAT(
+      error_of("name: t\nplant: {type: meur_longitudinal, params: {linear: 2}}\n"),
+      Contains("t.yaml:2:63: plant.params.linear: '2': not a boolean; expected true or false"));
   CHECK_THAT(error_of(cartpole("env:\n  sensors:\n    - {type: gaussian, variable: x, "
                                "sigma: -1}\n")),
              StartsWith("t.yaml:6:44: env.sensors[0].sigma: -1 is out of range"));
@@ -460,7 +463,7 @@ TEST_CASE("--set overrides are applied before validation", "[unit][loader]") {
 
   // Missing maps are created on the way down.
   const Scenario m = load_scenario_text(kMinimal, "pend.yaml", {"plant.params.mu=0.1"});
-  CHECK(param(m, "mu") == 0.1);
+  CHECK(param(m, "mu") == "0.1");
   CHECK(m.where("plant.params") == "--set plant.params.mu");
 }
 
@@ -504,7 +507,8 @@ TEST_CASE("the resolved YAML re-loads to equal structs", "[unit][loader]") {
         {"plant.params.m=0.30000000000000004", "plant.dt=0.1234567890123456789",
          "plant.integrator.rtol=3.3333333333333335e-07", "plant.params.mu=1e-300",
          "env.define.odd=\"a: b # c\"", "env.observe=[\"-theta\", \"[x]\", '\"q\"', ~x]"});
-    CHECK(param(s, "m") == 0.30000000000000004);
+    CHECK(param(s, "m") == "0.30000000000000004");
+    CHECK(std::stod(param(s, "m")) == 0.30000000000000004);
     CHECK(s.plant.dt == 0.1234567890123456789);
     check_round_trip(s);
   }

@@ -15,7 +15,6 @@
 #include "plants/meur_longitudinal.hpp"
 #include "plants/pendulum.hpp"
 #include "plants/pendulum_gym.hpp"
-#include "plants/plant_params.hpp"
 #include "plants/registry.hpp"
 
 namespace {
@@ -69,9 +68,9 @@ void rk4_step(const Plant& p, State& x, const State& u, double h) {
   for (std::size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
 }
 
-std::unique_ptr<Plant> make(const std::string& name, const State& params = {}) {
-  const rlx::PlantEntry& e = rlx::find_plant(name);
-  return e.make(params.empty() ? rlx::default_params(e.info()) : params);
+// Built through the registry from written overrides (name -> text), as a scenario does.
+std::unique_ptr<Plant> make(const std::string& name, const rlx::OptionValues& values = {}) {
+  return rlx::find_plant(name).make(values);
 }
 
 // Tip by the textbook arc sums (cos/sin differences), independent of the chord form used in
@@ -283,9 +282,8 @@ TEST_CASE("meur: nonlinear rhs solves (2.9) and (2.20)", "[physics][plants]") {
 TEST_CASE("meur: linear models (2.14), (2.24) are the linearisations at upright",
           "[physics][plants]") {
   for (const std::string name : {"meur_lateral", "meur_longitudinal"}) {
-    const rlx::PlantInfo& info = rlx::find_plant(name).info();
-    auto nl = make(name, rlx::params_with(info, {{"linear", 0.0}}));
-    auto li = make(name, rlx::params_with(info, {{"linear", 1.0}}));
+    auto nl = make(name, {{"linear", "false"}});
+    auto li = make(name, {{"linear", "true"}});
     const State x0(4, 0.0), u0 = {0.0};
     const Linearisation a = linearise(*nl, x0, u0, 1e-5);
     const Linearisation b = linearise(*li, x0, u0, 1e-3);  // exact for a linear rhs
@@ -302,21 +300,18 @@ TEST_CASE("meur: linear models (2.14), (2.24) are the linearisations at upright"
   }
   // (2.24) by hand with Table 2.1 and m4 = 7: J_eq = 0.0178875, J_eq,lon2 = 0.5955875 -
   // 0.0913875^2 / 0.0178875 = 0.128687, A[1][0] = m4 g L4 / J_eq,lon2 = 112.06 1/s^2.
-  auto li = make("meur_longitudinal",
-                 rlx::params_with(rlx::find_plant("meur_longitudinal").info(), {{"linear", 1}}));
+  auto li = make("meur_longitudinal", {{"linear", "1"}});
   CHECK(rhs_of(*li, {1.0, 0.0, 0.0, 0.0}, {0.0})[1] == Approx(112.06).epsilon(1e-4));
   // (2.14) by hand: c / M = (5.5 0.18 + 1.5 0.316) 9.81 / (5.5 0.18^2 + 0.086 + 1.5 0.316^2)
   // = 1.464 9.81 / 0.413984 = 14.36184 / 0.413984 = 34.692 1/s^2.
-  auto ll = make("meur_lateral",
-                 rlx::params_with(rlx::find_plant("meur_lateral").info(), {{"linear", 1}}));
+  auto ll = make("meur_lateral", {{"linear", "1"}});
   CHECK(rhs_of(*ll, {1.0, 0.0, 0.0, 0.0}, {0.0})[1] == Approx(34.692).epsilon(1e-4));
 }
 
 TEST_CASE("meur: nonlinear and linear rhs differ by O(theta^2) near upright", "[physics][plants]") {
   for (const std::string name : {"meur_lateral", "meur_longitudinal"}) {
-    const rlx::PlantInfo& info = rlx::find_plant(name).info();
-    auto nl = make(name, rlx::params_with(info, {{"linear", 0.0}}));
-    auto li = make(name, rlx::params_with(info, {{"linear", 1.0}}));
+    auto nl = make(name, {{"linear", "false"}});
+    auto li = make(name, {{"linear", "true"}});
     for (int i : {1, 3}) {
       double rel[2];
       const double thetas[2] = {1e-3, 1e-2};
@@ -336,9 +331,8 @@ TEST_CASE("meur: nonlinear and linear rhs differ by O(theta^2) near upright", "[
 
 TEST_CASE("meur: stabilised trajectories of both models agree over 1 s", "[physics][plants]") {
   for (const std::string name : {"meur_lateral", "meur_longitudinal"}) {
-    const rlx::PlantInfo& info = rlx::find_plant(name).info();
-    auto nl = make(name, rlx::params_with(info, {{"linear", 0.0}}));
-    auto li = make(name, rlx::params_with(info, {{"linear", 1.0}}));
+    auto nl = make(name, {{"linear", "false"}});
+    auto li = make(name, {{"linear", "true"}});
     // Upright is unstable, so close a PD loop on the body angle placing the linear model's
     // poles at a double root -10 1/s: theta'' = a theta + b tau, tau = -(kp theta + kd dtheta).
     const Linearisation lin = linearise(*li, State(4, 0.0), {0.0}, 1e-3);
@@ -369,8 +363,7 @@ TEST_CASE("meur: torque is clipped to tau_max", "[physics][plants]") {
   CHECK(rhs_of(*lon, x, {-100.0}) == rhs_of(*lon, x, {-1.25}));
   CHECK(lat->info().inputs[0].hi == 8.0);
   CHECK(lon->info().inputs[0].hi == 1.25);
-  auto lon2 = make("meur_longitudinal",
-                   rlx::params_with(rlx::find_plant("meur_longitudinal").info(), {{"tau_max", 2}}));
+  auto lon2 = make("meur_longitudinal", {{"tau_max", "2"}});
   CHECK(lon2->info().inputs[0].hi == 2.0);
   CHECK(rhs_of(*lon2, x, {100.0}) == rhs_of(*lon2, x, {2.0}));
 }
@@ -404,7 +397,8 @@ TEST_CASE("cartpole: finite-difference linearisation equals the analytic A, B at
 
 TEST_CASE("pendulum: rhs of m l^2 theta'' = -mu omega + m g l sin(theta) + u",
           "[physics][plants]") {
-  auto p = make("pendulum", {2.0, 0.5, 9.81, 0.1, 5.0});  // m, l, g, mu, u_max
+  auto p =
+      make("pendulum", {{"m", "2"}, {"l", "0.5"}, {"g", "9.81"}, {"mu", "0.1"}, {"u_max", "5"}});
   // m l^2 = 0.5: theta'' = (-0.1 * 3 + 2 * 9.81 * 0.5 * sin(1) + 1.5) / 0.5.
   const State dx = rhs_of(*p, {1.0, 3.0}, {1.5});
   CHECK(dx[0] == 3.0);
@@ -515,23 +509,27 @@ TEST_CASE("plant registry: sorted, unique, self-consistent", "[unit][plants]") {
     for (const auto& q : info.states) CHECK(seen.insert(q.name).second);
     for (const auto& q : info.inputs) CHECK(seen.insert(q.name).second);
     for (const auto& q : info.inputs) CHECK(q.lo < q.hi);
+    rlx::OptionValues defaults;
     for (const auto& s : info.params) {
       CHECK(!s.doc.empty());
-      CHECK(s.value >= s.lo);
-      CHECK(s.value <= s.hi);
+      CHECK(!s.default_value.empty());
+      if (s.kind == rlx::OptionKind::number) {
+        CHECK(std::stod(s.default_value) >= s.lo);
+        CHECK(std::stod(s.default_value) <= s.hi);
+      }
+      defaults.emplace_back(s.name, s.default_value);
     }
-    const std::vector<double> defaults = rlx::default_params(info);
-    auto plant = e.make(defaults);
+    auto plant = e.make({});
     CHECK(plant->param_values() == defaults);
     CHECK(plant->info().name == info.name);
     CHECK(plant->n_states() == static_cast<int>(info.states.size()));
     CHECK(plant->n_inputs() == static_cast<int>(info.inputs.size()));
-    // Wrong count and an out-of-range value are refused, naming the plant and parameter.
-    CHECK_THROWS_WITH(e.make({}), Catch::Contains(info.name) && Catch::Contains("parameters"));
-    std::vector<double> bad = defaults;
-    bad[0] = info.params[0].hi * 2 + 1;
-    CHECK_THROWS_WITH(e.make(bad),
-                      Catch::Contains(info.params[0].name) && Catch::Contains("admissible range"));
+    // An unknown name and an out-of-range value are refused, naming the plant and parameter.
+    CHECK_THROWS_WITH(e.make({{"no_such", "1"}}),
+                      Catch::Contains(info.name) && Catch::Contains("'no_such'"));
+    const std::string bad = rlx::format_number(info.params[0].hi * 2 + 1);
+    CHECK_THROWS_WITH(e.make({{info.params[0].name, bad}}),
+                      Catch::Contains(bad) && Catch::Contains("out of range"));
   }
 }
 
@@ -548,20 +546,32 @@ TEST_CASE("plant registry: unknown names suggest the nearest and list all", "[un
 }
 
 TEST_CASE("plant params: flags, ranges and instance bounds", "[unit][plants]") {
-  const rlx::PlantInfo& info = rlx::find_plant("meur_lateral").info();
-  CHECK_THROWS_WITH(rlx::params_with(info, {{"lnear", 1.0}}), Catch::Contains("'lnear'"));
-  CHECK_THROWS_WITH(rlx::find_plant("meur_lateral").make(rlx::params_with(info, {{"linear", 0.5}})),
-                    Catch::Contains("'linear'") && Catch::Contains("0 or 1"));
-  CHECK_THROWS_WITH(rlx::find_plant("cartpole").make({0.3553, 0.42, 0.03614, -1.0, 9.81, 10.0}),
-                    Catch::Contains("'d'"));
-  // An instance's info carries its own values and the bounds its parameters imply.
-  auto c = make("continuum3", {0.1, 5.0, 15.0, 0.5, 1e-6});
+  const rlx::PlantEntry& lat = rlx::find_plant("meur_lateral");
+  CHECK_THROWS_WITH(lat.make({{"lnear", "1"}}),
+                    Catch::Contains("'lnear'") && Catch::Contains("did you mean 'linear'"));
+  CHECK_THROWS_WITH(lat.make({{"linear", "0.5"}}),
+                    Catch::Contains("'0.5'") && Catch::Contains("true or false"));
+  try {
+    rlx::find_plant("cartpole").make({{"d", "-1"}});
+    FAIL("d = -1 accepted");
+  } catch (const rlx::ConfigError& e) {
+    CHECK(e.key() == "plant.params.d");
+  }
+  // Cross-parameter checks name a parameter too.
+  try {
+    make("continuum3", {{"kappa_min", "5"}, {"kappa_max", "5"}});
+    FAIL("kappa_min = kappa_max accepted");
+  } catch (const rlx::ConfigError& e) {
+    CHECK(e.key() == "plant.params.kappa_max");
+  }
+  // An instance carries its own values and its info the bounds its parameters imply.
+  auto c = make("continuum3", {{"kappa_min", "5"}, {"kappa_max", "15"}, {"rate_max", "0.5"}});
   CHECK(c->info().states[0].lo == 5.0);
   CHECK(c->info().states[2].hi == 15.0);
   CHECK(c->info().inputs[1].hi == 0.5);
-  CHECK(c->info().params[1].value == 5.0);
-  CHECK(rlx::find_plant("continuum3").info().params[1].value == 4.0);  // registry unchanged
-  auto g = make("pendulum_gym", {10.0, 1.0, 1.0, 6.0, 3.0});
+  CHECK(c->param_values()[1] == std::pair<std::string, std::string>("kappa_min", "5"));
+  CHECK(rlx::find_plant("continuum3").info().params[1].default_value == "4");  // registry unchanged
+  auto g = make("pendulum_gym", {{"max_speed", "6"}, {"max_torque", "3"}});
   CHECK(g->info().states[1].hi == 6.0);
   CHECK(g->info().inputs[0].lo == -3.0);
 }

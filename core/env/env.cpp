@@ -54,9 +54,9 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
   for (const auto& in : info.inputs) input_slot_.push_back(add(in.name, "plant.type"));
   for (std::size_t i = 0; i < cfg_.goals.size(); ++i)
     goal_slot_.push_back(add(cfg_.goals[i].first, "env.goals." + cfg_.goals[i].first));
-  const auto params = plant_->param_values();
-  for (std::size_t i = 0; i < info.params.size(); ++i)
-    *add(info.params[i].name, "plant.params." + info.params[i].name) = params[i];
+  // Plant parameters are constants in formulas (booleans as 0 / 1).
+  for (const auto& [name, value] : param_numbers(*plant_))
+    *add(name, "plant.params." + name) = value;
   for (const auto& [name, formula] : cfg_.define)
     define_slot_.push_back(add(name, "env.define." + name));
   for (const auto& s : info.states) prev_state_slot_.push_back(add("prev_" + s.name, "plant.type"));

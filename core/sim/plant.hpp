@@ -1,10 +1,13 @@
 #pragma once
-// A plant is a const function plus the data that describes it (DESIGN principle 1):
-// state lives in the runner, never in the plant. No RNG, no counters, no rewards here.
+// A plant is a const function plus the data that describes it: state lives in the runner,
+// never in the plant, so one plant instance can serve many environments. No RNG, no counters,
+// no rewards here.
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "core/config/schema.hpp"
 
 namespace rlx {
 
@@ -19,17 +22,6 @@ struct Quantity {
   double hi = kInf;
 };
 
-// A physical parameter with its default (from the seed's table) and admissible range.
-struct ParamSpec {
-  std::string name;
-  std::string unit;
-  std::string doc;
-  double value = 0.0;
-  double lo = -kInf;
-  double hi = kInf;
-  bool is_flag = false;  // a yes/no switch (e.g. `linear`), stored as 0 or 1
-};
-
 struct PlantInfo {
   std::string name;
   std::string summary;   // one line for `rlx list plants`
@@ -37,7 +29,9 @@ struct PlantInfo {
   std::string assumptions;
   std::vector<Quantity> states;
   std::vector<Quantity> inputs;
-  std::vector<ParamSpec> params;
+  // The physical parameters (plant.params.<name>): the plant's Schema<XxxParams>::describe(),
+  // defaults from the seed's table, each with unit, doc and admissible range.
+  std::vector<OptionInfo> params;
   std::string default_integrator;  // euler | rk4 | dp45 | cvode | cvode_adams | discrete
   int default_substeps = 1;
   double default_dt = 0.02;  // control period [s]
@@ -58,14 +52,24 @@ class Plant {
   // Makes a sampled initial state consistent, e.g. a tip position from the curvatures.
   virtual void complete_state(double* /*x*/) const {}
 
-  // Current parameter values, in the order of info().params.
-  virtual std::vector<double> param_values() const = 0;
+  // This instance's parameter values as text, every one in the order of info().params (the
+  // schema's write()): the resolved config, and building from them gives the same plant.
+  virtual OptionValues param_values() const = 0;
 
   int n_states() const { return static_cast<int>(info().states.size()); }
   int n_inputs() const { return static_cast<int>(info().inputs.size()); }
 };
 
-// Builds a plant from parameter values ordered as its PlantInfo::params.
-using PlantFactory = std::unique_ptr<Plant> (*)(const std::vector<double>& params);
+// Builds a plant from written overrides of its parameters (name -> text), read through the
+// plant's schema: ConfigError("plant.params.<name>", ...) for an unknown name (with the
+// nearest valid one), a wrong type or a value out of range.
+using PlantFactory = std::unique_ptr<Plant> (*)(const OptionValues& values);
+
+// The parameter values as numbers, for formulas (booleans as 0 / 1), by name in the order of
+// info().params; options that are not numeric are left out.
+std::vector<std::pair<std::string, double>> param_numbers(const Plant& plant);
+
+// An input limited to its bounds [lo, hi].
+inline double clip(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 }  // namespace rlx
