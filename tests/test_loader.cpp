@@ -335,7 +335,7 @@ TEST_CASE("values out of range are rejected", "[unit][loader]") {
         "t.yaml:4:15: plant.params.m: '-1': out of range; expected a value in [1e-06, 1000] kg");
   CHECK_THAT(
       error_of("name: t\nplant: {type: meur_longitudinal, params: {linear: 2}}\n"),
-      Contains("t.yaml:2:63: plant.params.linear: '2': not a boolean; expected true or false"));
+      Contains("t.yaml:2:51: plant.params.linear: '2': not a boolean; expected true or false"));
   CHECK_THAT(error_of(cartpole("env:\n  sensors:\n    - {type: gaussian, variable: x, "
                                "sigma: -1}\n")),
              StartsWith("t.yaml:6:44: env.sensors[0].sigma: -1 is out of range"));
