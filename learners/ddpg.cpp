@@ -11,18 +11,15 @@ namespace rlx {
 namespace {
 
 std::unique_ptr<Learner> make_ddpg(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
-  const LearnerSpec spec = ddpg_spec();
-  HyperParams hp(cfg, spec);
   offp::check_context("ddpg", ctx);
   Td3Config c;
-  c.name = "ddpg";
-  c.common = offp::read_common(hp, ctx);
-  read_deterministic_ac(hp, c);
+  c.ac = ddpg_schema("learner ddpg").read(cfg.values, "learner");
+  offp::resolve_common(c.ac.common, ctx);
   c.n_critics = 1;
   c.policy_delay = 1;
   c.target_policy_noise = 0.0;
   c.target_noise_clip = 0.0;
-  return make_td3_learner(c, ctx, rng);
+  return make_td3_learner("ddpg", c, ctx, rng);
 }
 
 }  // namespace
@@ -37,8 +34,7 @@ LearnerSpec ddpg_spec() {
   // SB3 DDPG defaults; 003 Table 5 would be actor_learning_rate 1e-4, critic_learning_rate
   // 3e-4, batch_size 128, tau 0.001, actor_hidden [64, 64, 64], critic_hidden [32, 32, 32],
   // critic_loss mae, noise_type ornstein_uhlenbeck with noise_sigma 0.2.
-  s.params = offp::common_params({.learning_rate = "1e-3", .hidden = "[400, 300]"});
-  for (auto& p : deterministic_ac_params()) s.params.push_back(p);
+  s.params = ddpg_schema("learner ddpg").describe();
   s.make = &make_ddpg;
   return s;
 }

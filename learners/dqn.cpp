@@ -119,22 +119,13 @@ class Dqn final : public Learner {
     return true;
   }
 
-  void save(TensorStore& out) const override {
-    save_mlp(out, "q_net", q_net_);
-    save_mlp(out, "q_net_target", q_target_);
-    offp::save_adam(out, "q_net_opt", opt_);
-    buffer_.save(out, "replay.");
-    sched_.save(out, "counters.");
-    out.put_int("counters.episodes", episodes_);
-  }
-
-  void load(const TensorStore& in) override {
-    load_mlp(in, "q_net", q_net_);
-    load_mlp(in, "q_net_target", q_target_);
-    offp::load_adam(in, "q_net_opt", opt_);
-    buffer_.load(in, "replay.");
-    sched_.load(in, "counters.");
-    episodes_ = in.get_int("counters.episodes");
+  void visit_state(StateVisitor& v) override {
+    visit_mlp(v, "q_net", q_net_);
+    visit_mlp(v, "q_net_target", q_target_);
+    visit_adam(v, "q_net_opt", opt_);
+    buffer_.visit_state(v, "replay.");
+    sched_.visit_state(v, "counters.");
+    v.value("counters.episodes", episodes_);
   }
 
   std::string name() const override { return "dqn"; }
@@ -197,27 +188,32 @@ class Dqn final : public Learner {
   Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1> action_;
 };
 
+// SB3 DQN's exploration options on the linear schedule; the exponential per-episode one is
+// 002's (learners/tabular.hpp).
+Schema<tabular::EpsilonSchedule> epsilon_schema() {
+  using E = tabular::EpsilonSchedule;
+  Schema<E> s("epsilon schedule");
+  s.choice("exploration_schedule", &E::kind,
+           {{"linear", tabular::EpsilonKind::kLinear},
+            {"exponential_per_episode", tabular::EpsilonKind::kExponentialPerEpisode}},
+           "epsilon schedule: linear (SB3, over exploration_fraction of the budget) or "
+           "exponential_per_episode (eps = max(final, initial * decay^episodes))")
+      .number("exploration_initial_eps", &E::initial, "", "epsilon at the start", 0, 1)
+      .number("exploration_final_eps", &E::final_eps, "",
+              "epsilon at the end of the linear schedule / floor of the exponential one", 0, 1)
+      .number("exploration_fraction", &E::fraction, "",
+              "linear: share of the training budget over which epsilon falls", 1e-12, 1)
+      .number("exploration_decay", &E::decay, "",
+              "exponential_per_episode: factor applied per finished training episode", 0, 1);
+  return s;
+}
+
 std::unique_ptr<Learner> make_dqn(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
-  const LearnerSpec spec = dqn_spec();
-  HyperParams hp(cfg, spec);
-  DqnConfig c;
-  c.learning_rate = hp.number("learning_rate");
-  c.buffer_size = hp.integer("buffer_size");
-  c.learning_starts = hp.integer("learning_starts");
-  c.batch_size = static_cast<int>(hp.integer("batch_size"));
-  c.tau = hp.number("tau");
-  c.gamma = hp.number("gamma");
-  c.train_freq = hp.integer("train_freq");
-  c.gradient_steps = hp.integer("gradient_steps");
-  c.target_update_interval = hp.integer("target_update_interval");
-  c.max_grad_norm = hp.number("max_grad_norm");
-  c.hidden = hp.int_list("hidden");
-  c.activation =
-      keyed("activation", [&] { return nn::activation_from_name(hp.text("activation")); });
-  c.init = keyed("init", [&] { return nn::init_from_name(hp.text("init")); });
-  c.loss = keyed("loss", [&] { return nn::loss_from_name(hp.text("loss")); });
-  c.double_q = hp.boolean("double_q");
-  c.epsilon = tabular::read_epsilon(hp, ctx);
+  DqnConfig c = dqn_schema().read(cfg.values, "learner");
+  c.epsilon.total_steps = ctx.total_steps;
+  if (c.epsilon.kind == tabular::EpsilonKind::kLinear && ctx.total_steps <= 0)
+    throw ConfigError("learner.exploration_schedule",
+                      "the linear schedule needs the training budget (train.steps > 0)");
   return make_dqn_learner(c, ctx, rng);
 }
 
@@ -232,8 +228,40 @@ std::unique_ptr<Learner> make_dqn_learner(const DqnConfig& cfg, const LearnerCon
   return std::make_unique<Dqn>(cfg, ctx, rng);
 }
 
+Schema<DqnConfig> dqn_schema() {
+  using C = DqnConfig;
+  Schema<C> s("learner dqn");
+  s.number("learning_rate", &C::learning_rate, "", "Adam step size", 0, 1)
+      .integer("buffer_size", &C::buffer_size, "replay buffer capacity [transitions]", 1, 1e9,
+               "transitions")
+      .integer("learning_starts", &C::learning_starts,
+               "env steps of uniform random actions before learning starts", 0, 1e12, "env steps")
+      .integer("batch_size", &C::batch_size, "mini-batch size per gradient step", 1, 1e7)
+      .number("tau", &C::tau, "",
+              "target update coefficient: 1 = hard copy, < 1 = Polyak averaging", 0, 1)
+      .number("gamma", &C::gamma, "", "discount factor", 0, 1)
+      .integer("train_freq", &C::train_freq, "update every train_freq env steps (per env)", 1, 1e9,
+               "env steps")
+      .integer("gradient_steps", &C::gradient_steps,
+               "gradient steps per update; -1 = as many as env steps collected", -1, 1e9)
+      .integer("target_update_interval", &C::target_update_interval,
+               "env steps between target updates (SB3: divided by n_envs)", 1, 1e12, "env steps")
+      .number("max_grad_norm", &C::max_grad_norm, "", "clip of the gradient's global L2 norm",
+              1e-12, 1e12)
+      .int_list("hidden", &C::hidden, "hidden layer sizes of the Q network", 1, 1e6)
+      .choice("activation", &C::activation, offp::activation_words(),
+              "hidden activation: " + nn::activation_names())
+      .choice("init", &C::init, offp::init_words(),
+              "weight initialiser (default = PyTorch nn.Linear): " + nn::init_names())
+      .choice("loss", &C::loss, offp::loss_words(),
+              "TD regression loss (SB3: smooth_l1 = huber at delta 1): " + nn::loss_names())
+      .boolean("double_q", &C::double_q,
+               "double DQN: the online net chooses a', the target net evaluates it")
+      .include(epsilon_schema(), &C::epsilon);
+  return s;
+}
+
 LearnerSpec dqn_spec() {
-  using K = HyperParam::Kind;
   LearnerSpec s;
   s.name = "dqn";
   s.summary =
@@ -244,32 +272,7 @@ LearnerSpec dqn_spec() {
       "Stable-Baselines3 DQN defaults";
   s.continuous_actions = false;
   s.on_policy = false;
-  s.params = {
-      {"learning_rate", K::number, "1e-4", "Adam step size", 0, 1},
-      {"buffer_size", K::integer, "1000000", "replay buffer capacity [transitions]", 1, 1e9},
-      {"learning_starts", K::integer, "100",
-       "env steps of uniform random actions before learning starts", 0, 1e12},
-      {"batch_size", K::integer, "32", "mini-batch size per gradient step", 1, 1e7},
-      {"tau", K::number, "1.0", "target update coefficient: 1 = hard copy, < 1 = Polyak averaging",
-       0, 1},
-      {"gamma", K::number, "0.99", "discount factor", 0, 1},
-      {"train_freq", K::integer, "4", "update every train_freq env steps (per env)", 1, 1e9},
-      {"gradient_steps", K::integer, "1",
-       "gradient steps per update; -1 = as many as env steps collected", -1, 1e9},
-      {"target_update_interval", K::integer, "10000",
-       "env steps between target updates (SB3: divided by n_envs)", 1, 1e12},
-      {"max_grad_norm", K::number, "10", "clip of the gradient's global L2 norm", 1e-12, 1e12},
-      {"hidden", K::int_list, "[64, 64]", "hidden layer sizes of the Q network", 1, 1e6},
-      {"activation", K::text, "relu", "hidden activation: " + nn::activation_names()},
-      {"init", K::text, "default",
-       "weight initialiser (default = PyTorch nn.Linear): " + nn::init_names()},
-      {"loss", K::text, "huber",
-       "TD regression loss (SB3: smooth_l1 = huber at delta 1): " + nn::loss_names()},
-      {"double_q", K::boolean, "false",
-       "double DQN: the online net chooses a', the target net evaluates it"},
-  };
-  for (auto& e : tabular::epsilon_params("linear", "1.0", "0.05", "0.1", "0.97"))
-    s.params.push_back(e);
+  s.params = dqn_schema().describe();
   s.make = &make_dqn;
   return s;
 }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
 #include "core/nn/activation.hpp"
 #include "core/nn/init.hpp"
@@ -32,9 +33,15 @@ struct DqnConfig {
   nn::Init init = nn::Init::kDefault;
   nn::Loss loss = nn::Loss::kHuber;
   bool double_q = false;
-  tabular::EpsilonSchedule epsilon;
+  tabular::EpsilonSchedule epsilon;  // total_steps comes from the context, not an option
 };
 
+// learning_rate, buffer_size, learning_starts, batch_size, tau, gamma, train_freq,
+// gradient_steps, target_update_interval, max_grad_norm, hidden, activation, init, loss,
+// double_q, then the exploration_* options of the epsilon schedule.
+Schema<DqnConfig> dqn_schema();
+
+// cfg.epsilon.total_steps already set (the linear schedule needs it > 0).
 std::unique_ptr<Learner> make_dqn_learner(const DqnConfig& cfg, const LearnerContext& ctx,
                                           Rng& rng);
 

@@ -33,7 +33,9 @@
 #include <string>
 #include <vector>
 
+#include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
+#include "core/learn/replay_buffer.hpp"
 #include "core/nn/loss.hpp"
 #include "core/nn/mlp.hpp"
 #include "core/nn/optim.hpp"
@@ -103,8 +105,9 @@ void golden_section_max(float lo, float hi, float tol, Eigen::Index n, F&& f, Go
     best(k) = s.fc(k) > s.fd(k) ? 0.5f * (s.a(k) + s.d(k)) : 0.5f * (s.c(k) + s.b(k));
 }
 
+enum class MemorySampling { kLast, kRandom };
+
 struct DqnContinuousConfig {
-  int obs_dim = 0, n_envs = 1;
   std::vector<int> hidden{100, 100};  // Tables 4.6, 4.12: 2 x 100
   nn::Activation activation = nn::Activation::kRelu;
   nn::Init init = nn::Init::kGlorotUniform;  // "Xavier" (Keras' Dense default)
@@ -112,28 +115,31 @@ struct DqnContinuousConfig {
   double alpha = 1.0;                        // eq. 3.1's rate in the target
   double gamma = 0.9;                        // Tables 4.6, 4.12
   double epsilon_start = 1.0, epsilon_decay = 0.97, epsilon_min = 0.01;
-  long buffer_size = 100000;   // replay memory D capacity
-  int memory_window = 2000;    // experiences per training step
-  bool sample_last = true;     // last window of D, or a random subset
-  long learning_starts = 128;  // experiences in D before the first fit
-  long train_every = 0;        // 0: once per finished episode (thesis)
+  long buffer_size = 100000;                               // replay memory D capacity
+  int memory_window = 2000;                                // experiences per training step
+  MemorySampling memory_sampling = MemorySampling::kLast;  // last window of D, or a random subset
+  long learning_starts = 128;                              // experiences in D before the first fit
+  long train_every = 0;                                    // 0: once per finished episode (thesis)
   int batch_size = 128, epochs = 100;
   double validation_split = 0.3;
   nn::Loss loss = nn::Loss::kMae;
   int target_update_interval = 1;  // training steps between Q' <- Q
-  float golden_tol = 0.05f;        // bracket width, normalised action units
+  double golden_tol = 0.05;        // bracket width, normalised action units
 };
+
+// The options in the order of the struct (rlx list learners dqn_continuous).
+Schema<DqnContinuousConfig> dqn_continuous_schema();
 
 class DqnContinuous final : public Learner {
  public:
-  DqnContinuous(const DqnContinuousConfig& cfg, Rng& rng);
+  // ctx: obs_dim and n_envs (one action dimension).
+  DqnContinuous(const DqnContinuousConfig& cfg, const LearnerContext& ctx, Rng& rng);
 
   void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override;
   void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override;
   void observe(const TransitionBatch& batch) override;
   bool update(Rng& rng, LearnerMetrics& metrics) override;
-  void save(TensorStore& out) const override;
-  void load(const TensorStore& in) override;
+  void visit_state(StateVisitor& v) override;
   std::string name() const override { return "dqn_continuous"; }
 
   // eps_k = max(eps_min, eps_0 decay^k) after k finished episodes.
@@ -158,15 +164,18 @@ class DqnContinuous final : public Learner {
  private:
   // One Keras-style fit on the selected window; returns the losses.
   void train_step(Rng& rng, double& loss, double& val_loss, double& mean_target);
+  // The window of D one fit uses, gathered into window_data_ and fit_x_ ([s; a]).
+  void select_window(Rng& rng);
+  // Targets of Algorithm 2 line 14 into fit_y_; returns their mean.
+  double form_targets();
+  // Keras fit on fit_x_ -> fit_y_; returns the last epoch's training loss and n_train.
+  double fit(Rng& rng, int& n_train);
 
   DqnContinuousConfig cfg_;
+  int obs_dim_ = 0;
   nn::Mlp<float> q_, target_;
   nn::Adam<float> opt_;
-  // Replay memory D: a ring of buffer_size transitions.
-  Eigen::MatrixXf mem_obs_, mem_next_obs_;
-  Eigen::VectorXf mem_action_, mem_reward_;
-  std::vector<std::uint8_t> mem_terminal_;
-  std::int64_t mem_pos_ = 0, mem_size_ = 0;
+  ReplayBuffer memory_;              // replay memory D: a ring of buffer_size transitions
   std::int64_t episodes_ = 0;        // finished episodes (the epsilon schedule)
   std::int64_t pending_trains_ = 0;  // training steps due at the next update()
   std::int64_t steps_ = 0;           // env steps observed (all envs)
@@ -176,9 +185,11 @@ class DqnContinuous final : public Learner {
   std::vector<std::uint8_t> explore_;
   nn::Mlp<float>::Workspace ws_;
   nn::Mlp<float>::Tape tape_;
-  Eigen::MatrixXf fit_x_, fit_next_, mb_x_, mb_y_, grad_;
+  Eigen::MatrixXf fit_x_, mb_x_, mb_y_, grad_;
   Eigen::VectorXf fit_y_;
-  std::vector<int> window_, order_;
+  std::vector<long> window_;
+  std::vector<int> order_;
+  ReplaySample window_data_;
 };
 
 }  // namespace rlx

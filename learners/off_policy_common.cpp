@@ -5,22 +5,69 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/config_error.hpp"
 
 namespace rlx::offp {
+namespace {
 
-NoiseType noise_type_from_name(const std::string& name) {
-  if (name == "none") return NoiseType::kNone;
-  if (name == "normal") return NoiseType::kNormal;
-  if (name == "ornstein_uhlenbeck") return NoiseType::kOrnsteinUhlenbeck;
-  throw ConfigError(
-      "learner.noise_type",
-      "'" + name + "' is not a noise type; expected none, normal, ornstein_uhlenbeck");
+// The words of a ", "-separated name list (what core/nn's *_names() return), each with the
+// enum value its parser gives.
+template <class E>
+std::vector<std::pair<std::string, E>> words_of(const std::string& names,
+                                                E (*from_name)(std::string_view)) {
+  std::vector<std::pair<std::string, E>> out;
+  std::size_t start = 0;
+  while (start < names.size()) {
+    const auto comma = names.find(',', start);
+    const std::string w =
+        trim(names.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (!w.empty()) out.emplace_back(w, from_name(w));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, nn::Activation>> activation_words() {
+  return words_of(nn::activation_names(), &nn::activation_from_name);
+}
+std::vector<std::pair<std::string, nn::Init>> init_words() {
+  return words_of(nn::init_names(), &nn::init_from_name);
+}
+std::vector<std::pair<std::string, nn::Loss>> loss_words() {
+  return words_of(nn::loss_names(), &nn::loss_from_name);
+}
+
+Schema<NoiseConfig> noise_schema() {
+  Schema<NoiseConfig> s("exploration noise");
+  s.choice("noise_type", &NoiseConfig::type,
+           {{"none", NoiseType::kNone},
+            {"normal", NoiseType::kNormal},
+            {"ornstein_uhlenbeck", NoiseType::kOrnsteinUhlenbeck}},
+           "exploration noise added to actions, then clipped to [-1, 1]: none, normal, "
+           "ornstein_uhlenbeck")
+      .number("noise_sigma", &NoiseConfig::sigma, "", "std of the normal noise / OU sigma", 0, 1e3)
+      .number("noise_mu", &NoiseConfig::mu, "", "mean of the noise (normal and OU)", -1e3, 1e3)
+      .number("noise_theta", &NoiseConfig::theta, "1/s", "OU mean-reversion rate theta", 0, 1e6)
+      .number("noise_dt", &NoiseConfig::dt, "s",
+              "OU time step; 0 = the env's control period, or SB3's 1e-2 when the env has none", 0,
+              1e6);
+  return s;
+}
+
+double resolve_noise_dt(double dt, const LearnerContext& ctx) {
+  return dt > 0 ? dt : (ctx.dt > 0 ? static_cast<double>(ctx.dt) : 1e-2);
 }
 
 ActionNoise::ActionNoise(const NoiseConfig& cfg, int act_dim, int n_envs)
-    : cfg_(cfg), state_(Eigen::MatrixXd::Zero(act_dim, n_envs)) {}
+    : cfg_(cfg), state_(Eigen::MatrixXd::Zero(act_dim, n_envs)) {
+  if (cfg.type == NoiseType::kOrnsteinUhlenbeck && !(cfg.dt > 0))
+    throw std::invalid_argument("ActionNoise: an Ornstein-Uhlenbeck process needs dt > 0");
+}
 
 void ActionNoise::add_to(Eigen::MatrixXf& actions, Rng& rng) {
   switch (cfg_.type) {
@@ -48,12 +95,9 @@ void ActionNoise::reset(int env) {
   if (env >= 0 && env < state_.cols()) state_.col(env).setZero();
 }
 
-void ActionNoise::save(TensorStore& store, const std::string& prefix) const {
-  store.put_f64(prefix + "ou_state", state_.data(), {state_.cols(), state_.rows()});
-}
-
-void ActionNoise::load(const TensorStore& store, const std::string& prefix) {
-  store.get_f64(prefix + "ou_state", state_.data(), static_cast<std::size_t>(state_.size()));
+void ActionNoise::visit_state(StateVisitor& v, const std::string& prefix) {
+  // Column-major act_dim x n_envs is row-major [n_envs, act_dim].
+  v.f64(prefix + "ou_state", state_.data(), {state_.cols(), state_.rows()});
 }
 
 void Schedule::on_observe(int n_envs) {
@@ -63,69 +107,47 @@ void Schedule::on_observe(int n_envs) {
     pending += gradient_steps >= 0 ? gradient_steps : train_freq * n_envs;
 }
 
-void Schedule::save(TensorStore& store, const std::string& prefix) const {
-  store.put_int(prefix + "num_timesteps", num_timesteps);
-  store.put_int(prefix + "n_calls", n_calls);
-  store.put_int(prefix + "pending", pending);
-  store.put_int(prefix + "n_updates", n_updates);
+void Schedule::visit_state(StateVisitor& v, const std::string& prefix) {
+  v.value(prefix + "num_timesteps", num_timesteps);
+  v.value(prefix + "n_calls", n_calls);
+  v.value(prefix + "pending", pending);
+  v.value(prefix + "n_updates", n_updates);
 }
 
-void Schedule::load(const TensorStore& store, const std::string& prefix) {
-  num_timesteps = store.get_int(prefix + "num_timesteps");
-  n_calls = store.get_int(prefix + "n_calls");
-  pending = store.get_int(prefix + "pending");
-  n_updates = store.get_int(prefix + "n_updates");
+Schema<CommonConfig> common_schema() {
+  using C = CommonConfig;
+  Schema<C> s("off-policy learner");
+  s.number("learning_rate", &C::learning_rate, "", "Adam step size of every network", 0, 1)
+      .integer("buffer_size", &C::buffer_size, "replay buffer capacity [transitions]", 1, 1e9,
+               "transitions")
+      .integer("learning_starts", &C::learning_starts,
+               "env steps of uniform random actions before learning starts", 0, 1e12, "env steps")
+      .integer("batch_size", &C::batch_size, "mini-batch size per gradient step", 1, 1e7)
+      .number("tau", &C::tau, "", "Polyak coefficient of the target networks (1 = hard copy)", 0, 1)
+      .number("gamma", &C::gamma, "", "discount factor", 0, 1)
+      .integer("train_freq", &C::train_freq, "update every train_freq env steps (per env)", 1, 1e9,
+               "env steps")
+      .integer("gradient_steps", &C::gradient_steps,
+               "gradient steps per update; -1 = as many as env steps collected", -1, 1e9)
+      .int_list("hidden", &C::hidden, "hidden layer sizes of actor and critics", 1, 1e6)
+      .choice("activation", &C::activation, activation_words(),
+              "hidden activation: " + nn::activation_names())
+      .choice("init", &C::init, init_words(),
+              "weight initialiser (default = PyTorch nn.Linear): " + nn::init_names())
+      .include(noise_schema(), &C::noise);
+  return s;
 }
 
-std::vector<HyperParam> common_params(const ParamDefaults& d) {
-  using K = HyperParam::Kind;
-  return {
-      {"learning_rate", K::number, d.learning_rate, "Adam step size of every network", 0, 1},
-      {"buffer_size", K::integer, "1000000", "replay buffer capacity [transitions]", 1, 1e9},
-      {"learning_starts", K::integer, d.learning_starts,
-       "env steps of uniform random actions before learning starts", 0, 1e12},
-      {"batch_size", K::integer, d.batch_size, "mini-batch size per gradient step", 1, 1e7},
-      {"tau", K::number, d.tau, "Polyak coefficient of the target networks (1 = hard copy)", 0, 1},
-      {"gamma", K::number, "0.99", "discount factor", 0, 1},
-      {"train_freq", K::integer, "1", "update every train_freq env steps (per env)", 1, 1e9},
-      {"gradient_steps", K::integer, "1",
-       "gradient steps per update; -1 = as many as env steps collected", -1, 1e9},
-      {"hidden", K::int_list, d.hidden, "hidden layer sizes of actor and critics", 1, 1e6},
-      {"activation", K::text, "relu", "hidden activation: " + nn::activation_names()},
-      {"init", K::text, "default",
-       "weight initialiser (default = PyTorch nn.Linear): " + nn::init_names()},
-      {"noise_type", K::text, d.noise_type,
-       "exploration noise added to actions, then clipped to [-1, 1]: none, normal, "
-       "ornstein_uhlenbeck"},
-      {"noise_sigma", K::number, d.noise_sigma, "std of the normal noise / OU sigma", 0, 1e3},
-      {"noise_mu", K::number, "0", "mean of the noise (normal and OU)", -1e3, 1e3},
-      {"noise_theta", K::number, "0.15", "OU mean-reversion rate theta", 0, 1e6},
-      {"noise_dt", K::number, "0",
-       "OU time step; 0 = the env's control period, or SB3's 1e-2 when the env has none", 0, 1e6},
-  };
+void resolve_common(CommonConfig& c, const LearnerContext& ctx) {
+  c.noise.dt = resolve_noise_dt(c.noise.dt, ctx);
 }
 
-CommonConfig read_common(const HyperParams& hp, const LearnerContext& ctx) {
-  CommonConfig c;
-  c.learning_rate = hp.number("learning_rate");
-  c.buffer_size = hp.integer("buffer_size");
-  c.learning_starts = hp.integer("learning_starts");
-  c.batch_size = static_cast<int>(hp.integer("batch_size"));
-  c.tau = hp.number("tau");
-  c.gamma = hp.number("gamma");
-  c.train_freq = hp.integer("train_freq");
-  c.gradient_steps = hp.integer("gradient_steps");
-  c.hidden = hp.int_list("hidden");
-  c.activation =
-      keyed("activation", [&] { return nn::activation_from_name(hp.text("activation")); });
-  c.init = keyed("init", [&] { return nn::init_from_name(hp.text("init")); });
-  c.noise.type = noise_type_from_name(hp.text("noise_type"));
-  c.noise.sigma = hp.number("noise_sigma");
-  c.noise.mu = hp.number("noise_mu");
-  c.noise.theta = hp.number("noise_theta");
-  const double dt = hp.number("noise_dt");
-  c.noise.dt = dt > 0 ? dt : (ctx.dt > 0 ? static_cast<double>(ctx.dt) : 1e-2);
-  return c;
+Schedule schedule_of(const CommonConfig& c) {
+  Schedule s;
+  s.learning_starts = c.learning_starts;
+  s.train_freq = c.train_freq;
+  s.gradient_steps = c.gradient_steps;
+  return s;
 }
 
 void check_context(const std::string& learner, const LearnerContext& ctx) {
@@ -168,23 +190,6 @@ void store_transitions(const TransitionBatch& b, ReplayBuffer& buffer, ActionNoi
     if ((*b.terminated)[k] || (*b.truncated)[k]) noise.reset(static_cast<int>(j));
   }
   sched.on_observe(static_cast<int>(n));
-}
-
-void save_adam(TensorStore& store, const std::string& name, const nn::Adam<float>& opt) {
-  const auto& s = opt.state();
-  store.put_f32(name + ".m", s.m.data(), {s.m.size()});
-  store.put_f32(name + ".v", s.v.data(), {s.v.size()});
-  store.put_int(name + ".step", s.step);
-}
-
-void load_adam(const TensorStore& store, const std::string& name, nn::Adam<float>& opt) {
-  nn::AdamState<float> s;
-  s.m.resize(opt.state().m.size());
-  s.v.resize(opt.state().v.size());
-  store.get_f32(name + ".m", s.m.data(), static_cast<std::size_t>(s.m.size()));
-  store.get_f32(name + ".v", s.v.data(), static_cast<std::size_t>(s.v.size()));
-  s.step = store.get_int(name + ".step");
-  opt.set_state(std::move(s));
 }
 
 }  // namespace rlx::offp

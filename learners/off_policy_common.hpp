@@ -1,17 +1,22 @@
 #pragma once
 // Pieces the off-policy actor-critic learners (DDPG, TD3, SAC) share, as free functions and
-// value types (DESIGN principle 5): exploration noise processes, the SB3 collection schedule
-// (learning_starts, train_freq, gradient_steps), hyperparameter lists with SB3 names, and
-// checkpoint helpers for networks and Adam states.
+// value types: exploration noise processes, the SB3 collection schedule (learning_starts,
+// train_freq, gradient_steps), the shared hyperparameter schema with SB3 names, and the enum
+// choice lists of the network options.
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/config/schema.hpp"
 #include "core/io/tensor_store.hpp"
 #include "core/learn/learner.hpp"
 #include "core/learn/replay_buffer.hpp"
+#include "core/learn/state_visitor.hpp"
+#include "core/nn/activation.hpp"
 #include "core/nn/init.hpp"
+#include "core/nn/loss.hpp"
 #include "core/nn/mlp.hpp"
 #include "core/nn/mlp_store.hpp"
 #include "core/nn/optim.hpp"
@@ -22,16 +27,19 @@ namespace rlx::offp {
 
 // ---- Exploration noise (SB3 stable_baselines3/common/noise.py) ------------------------------
 enum class NoiseType { kNone, kNormal, kOrnsteinUhlenbeck };
-// "none", "normal", "ornstein_uhlenbeck"; anything else throws ConfigError("learner.noise_type").
-NoiseType noise_type_from_name(const std::string& name);
 
 struct NoiseConfig {
   NoiseType type = NoiseType::kNone;
-  double mu = 0.0;      // mean (both kinds)
   double sigma = 0.1;   // std of the normal noise / OU volatility
+  double mu = 0.0;      // mean (both kinds)
   double theta = 0.15;  // OU mean-reversion rate
-  double dt = 1e-2;     // OU time step (SB3 default 1e-2)
+  // OU time step; <= 0 until resolve_noise_dt() sets it from the env (an OU process needs > 0).
+  double dt = 0.0;
 };
+// noise_type, noise_sigma, noise_mu, noise_theta, noise_dt.
+Schema<NoiseConfig> noise_schema();
+// noise_dt <= 0 means the env's control period, or SB3's 1e-2 when the env has none.
+double resolve_noise_dt(double dt, const LearnerContext& ctx);
 
 // One noise process per env (SB3's VectorizedActionNoise), act_dim x n_envs.
 //   normal: n ~ N(mu, sigma^2) independently per step (NormalActionNoise)
@@ -40,13 +48,14 @@ struct NoiseConfig {
 class ActionNoise {
  public:
   ActionNoise() = default;
+  // Throws std::invalid_argument for an OU process with dt <= 0.
   ActionNoise(const NoiseConfig& cfg, int act_dim, int n_envs);
   bool active() const { return cfg_.type != NoiseType::kNone; }
   // Adds one draw to every column of `actions` (act_dim x n_envs). Allocation-free.
   void add_to(Eigen::MatrixXf& actions, Rng& rng);
   void reset(int env);  // OU state back to 0 for the env whose episode ended
-  void save(TensorStore& store, const std::string& prefix) const;
-  void load(const TensorStore& store, const std::string& prefix);
+  // The OU state as `<prefix>ou_state`, f64 [n_envs, act_dim] (shape-checked on load).
+  void visit_state(StateVisitor& v, const std::string& prefix);
 
  private:
   NoiseConfig cfg_;
@@ -69,12 +78,10 @@ struct Schedule {
   bool warmup() const { return num_timesteps < learning_starts; }
   // After one lockstep transition of n_envs envs.
   void on_observe(int n_envs);
-  void save(TensorStore& store, const std::string& prefix) const;
-  void load(const TensorStore& store, const std::string& prefix);
+  // The four counters as `<prefix>num_timesteps`, ... (i64 scalars).
+  void visit_state(StateVisitor& v, const std::string& prefix);
 };
 
-// ---- Hyperparameters ------------------------------------------------------------------------
-// Defaults that differ between the three learners (SB3's per-algorithm defaults).
 // Stores every env's transition of a lockstep batch in the replay buffer, resets the
 // exploration noise of the envs whose episode ended and advances the update schedule. Only
 // a true terminal state stops the bootstrap; truncation keeps it (SB3
@@ -82,21 +89,16 @@ struct Schedule {
 void store_transitions(const TransitionBatch& b, ReplayBuffer& buffer, ActionNoise& noise,
                        Schedule& sched);
 
-struct ParamDefaults {
-  std::string learning_rate;
-  std::string hidden;
-  std::string learning_starts = "100";
-  std::string batch_size = "256";
-  std::string tau = "0.005";
-  std::string noise_type = "none";
-  std::string noise_sigma = "0.1";
-};
-// buffer_size, learning_starts, batch_size, tau, gamma, train_freq, gradient_steps,
-// learning_rate, hidden, activation, init, noise_type, noise_sigma, noise_mu, noise_theta,
-// noise_dt.
-std::vector<HyperParam> common_params(const ParamDefaults& d);
+// ---- Hyperparameters ------------------------------------------------------------------------
+// The enum words of the network options, for Schema::choice (the names core/nn parses).
+std::vector<std::pair<std::string, nn::Activation>> activation_words();
+std::vector<std::pair<std::string, nn::Init>> init_words();
+std::vector<std::pair<std::string, nn::Loss>> loss_words();
 
+// What SAC, TD3 and DDPG share. The in-class defaults are SB3's where the three agree;
+// learning_rate and hidden are SAC's, and each learner sets its own with Schema::default_for.
 struct CommonConfig {
+  double learning_rate = 3e-4;
   long buffer_size = 1000000;
   long learning_starts = 100;
   int batch_size = 256;
@@ -104,14 +106,18 @@ struct CommonConfig {
   double gamma = 0.99;
   long train_freq = 1;
   long gradient_steps = 1;
-  double learning_rate = 3e-4;
-  std::vector<int> hidden;
+  std::vector<int> hidden = {256, 256};
   nn::Activation activation = nn::Activation::kRelu;
   nn::Init init = nn::Init::kDefault;
   NoiseConfig noise;
 };
-// Reads the common_params() names; noise_dt <= 0 means ctx.dt when the env has one, else 1e-2.
-CommonConfig read_common(const HyperParams& hp, const LearnerContext& ctx);
+// learning_rate, buffer_size, learning_starts, batch_size, tau, gamma, train_freq,
+// gradient_steps, hidden, activation, init, then noise_schema()'s options.
+Schema<CommonConfig> common_schema();
+// The context-dependent part of reading: noise_dt (resolve_noise_dt).
+void resolve_common(CommonConfig& c, const LearnerContext& ctx);
+// The schedule of `c` at its start.
+Schedule schedule_of(const CommonConfig& c);
 // Throws ConfigError for a context the off-policy learners cannot serve.
 void check_context(const std::string& learner, const LearnerContext& ctx);
 
@@ -127,8 +133,5 @@ void concat_rows(const Eigen::MatrixXf& top, const Eigen::MatrixXf& bottom, Eige
 // Networks in checkpoints: core/nn/mlp_store.hpp (per layer, PyTorch layout).
 using rlx::load_mlp;
 using rlx::save_mlp;
-// `<name>.m`, `<name>.v` (flat, parameter layout) and `<name>.step`.
-void save_adam(TensorStore& store, const std::string& name, const nn::Adam<float>& opt);
-void load_adam(const TensorStore& store, const std::string& name, nn::Adam<float>& opt);
 
 }  // namespace rlx::offp

@@ -72,42 +72,68 @@ namespace {
 using Mat = Eigen::MatrixXf;
 using nn::Mlp;
 
+// SAC's hyperparameters; actor_hidden / critic_hidden [] mean common.hidden.
 struct SacConfig {
   offp::CommonConfig common;
   std::vector<int> actor_hidden, critic_hidden;
+  std::string ent_coef = "auto";        // "auto", "auto_<init>" or a fixed positive number
+  std::string target_entropy = "auto";  // "auto" (= -act_dim) or a number
+  long target_update_interval = 1;
+};
+
+Schema<SacConfig> sac_schema() {
+  Schema<SacConfig> s("learner sac");
+  s.include(offp::common_schema(), &SacConfig::common)
+      .int_list("actor_hidden", &SacConfig::actor_hidden, "actor hidden sizes; [] = hidden", 1, 1e6)
+      .int_list("critic_hidden", &SacConfig::critic_hidden, "critic hidden sizes; [] = hidden", 1,
+                1e6)
+      .text("ent_coef", &SacConfig::ent_coef,
+            "entropy coefficient alpha: auto (learned, starts at 1), auto_<init> (learned, starts "
+            "at init) or a fixed positive number")
+      .text("target_entropy", &SacConfig::target_entropy,
+            "entropy target of the learned alpha; auto = -act_dim")
+      .integer("target_update_interval", &SacConfig::target_update_interval,
+               "gradient steps between Polyak updates of the target critics", 1, 1e9)
+      .default_for("learning_rate", "3e-4")
+      .default_for("hidden", "[256, 256]");
+  return s;
+}
+
+// What ent_coef and target_entropy resolve to.
+struct Entropy {
   bool auto_alpha = true;
   double alpha_init = 1.0;  // "auto" starts at 1 (SB3); "auto_0.1" at 0.1; a number is fixed
-  double target_entropy = 0.0;
-  long target_update_interval = 1;
+  double target = 0.0;
 };
 
 class SacLearner final : public Learner {
  public:
-  SacLearner(const SacConfig& cfg, const LearnerContext& ctx, Rng& rng)
+  SacLearner(const SacConfig& cfg, const Entropy& entropy, const LearnerContext& ctx, Rng& rng)
       : cfg_(cfg),
+        entropy_(entropy),
         ctx_(ctx),
         buffer_(cfg.common.buffer_size, ctx.obs_dim, ctx.act_dim),
+        sched_(offp::schedule_of(cfg.common)),
         noise_(cfg.common.noise, ctx.act_dim, ctx.n_envs) {
     const auto& c = cfg.common;
-    sched_.learning_starts = c.learning_starts;
-    sched_.train_freq = c.train_freq;
-    sched_.gradient_steps = c.gradient_steps;
+    const auto& actor_hidden = cfg.actor_hidden.empty() ? c.hidden : cfg.actor_hidden;
+    const auto& critic_hidden = cfg.critic_hidden.empty() ? c.hidden : cfg.critic_hidden;
     const nn::AdamConfig adam{.lr = c.learning_rate};
     // SB3 Actor: latent = mlp(obs); mu = Linear(latent), log_std = Linear(latent). Two linear
     // heads on one latent are one linear layer with 2 act_dim outputs (same init fan-in).
-    actor_ = Mlp<float>(offp::layer_sizes(ctx.obs_dim, cfg.actor_hidden, 2 * ctx.act_dim),
-                        c.activation, nn::Activation::kLinear);
+    actor_ = Mlp<float>(offp::layer_sizes(ctx.obs_dim, actor_hidden, 2 * ctx.act_dim), c.activation,
+                        nn::Activation::kLinear);
     actor_.init(c.init, rng);
     actor_opt_ = nn::Adam<float>(actor_.num_params(), adam);
     for (int i = 0; i < 2; ++i) {
-      Mlp<float> q(offp::layer_sizes(ctx.obs_dim + ctx.act_dim, cfg.critic_hidden, 1), c.activation,
+      Mlp<float> q(offp::layer_sizes(ctx.obs_dim + ctx.act_dim, critic_hidden, 1), c.activation,
                    nn::Activation::kLinear);
       q.init(c.init, rng);
       critics_[i] = q;
       critic_targets_[i] = q;
       critic_opts_[i] = nn::Adam<float>(q.num_params(), adam);
     }
-    log_alpha_ = Eigen::VectorXf::Constant(1, static_cast<float>(std::log(cfg.alpha_init)));
+    log_alpha_ = Eigen::VectorXf::Constant(1, static_cast<float>(std::log(entropy.alpha_init)));
     alpha_grad_ = Eigen::VectorXf::Zero(1);
     alpha_opt_ = nn::Adam<float>(1, adam);
   }
@@ -144,41 +170,25 @@ class SacLearner final : public Learner {
     metrics.set("critic_loss", s.critic / n);
     metrics.set("actor_loss", s.actor / n);
     metrics.set("ent_coef", s.alpha / n);
-    if (cfg_.auto_alpha) metrics.set("ent_coef_loss", s.alpha_loss / n);
+    if (entropy_.auto_alpha) metrics.set("ent_coef_loss", s.alpha_loss / n);
     metrics.set("n_updates", static_cast<double>(sched_.n_updates));
     return true;
   }
 
-  void save(TensorStore& out) const override {
-    offp::save_mlp(out, "actor", actor_);
-    offp::save_adam(out, "actor_opt", actor_opt_);
+  void visit_state(StateVisitor& v) override {
+    visit_mlp(v, "actor", actor_);
+    visit_adam(v, "actor_opt", actor_opt_);
     for (int i = 0; i < 2; ++i) {
       const std::string q = "critic" + std::to_string(i + 1);
-      offp::save_mlp(out, q, critics_[i]);
-      offp::save_mlp(out, q + "_target", critic_targets_[i]);
-      offp::save_adam(out, q + "_opt", critic_opts_[i]);
+      visit_mlp(v, q, critics_[i]);
+      visit_mlp(v, q + "_target", critic_targets_[i]);
+      visit_adam(v, q + "_opt", critic_opts_[i]);
     }
-    out.put_f32("log_ent_coef", log_alpha_.data(), {1});
-    offp::save_adam(out, "ent_coef_opt", alpha_opt_);
-    buffer_.save(out, "replay.");
-    sched_.save(out, "counters.");
-    noise_.save(out, "noise.");
-  }
-
-  void load(const TensorStore& in) override {
-    offp::load_mlp(in, "actor", actor_);
-    offp::load_adam(in, "actor_opt", actor_opt_);
-    for (int i = 0; i < 2; ++i) {
-      const std::string q = "critic" + std::to_string(i + 1);
-      offp::load_mlp(in, q, critics_[i]);
-      offp::load_mlp(in, q + "_target", critic_targets_[i]);
-      offp::load_adam(in, q + "_opt", critic_opts_[i]);
-    }
-    in.get_f32("log_ent_coef", log_alpha_.data(), 1);
-    offp::load_adam(in, "ent_coef_opt", alpha_opt_);
-    buffer_.load(in, "replay.");
-    sched_.load(in, "counters.");
-    noise_.load(in, "noise.");
+    v.f32("log_ent_coef", log_alpha_.data(), {1});
+    visit_adam(v, "ent_coef_opt", alpha_opt_);
+    buffer_.visit_state(v, "replay.");
+    sched_.visit_state(v, "counters.");
+    noise_.visit_state(v, "noise.");
   }
 
   std::string name() const override { return "sac"; }
@@ -202,8 +212,8 @@ class SacLearner final : public Learner {
 
     // 2. Entropy temperature: d/dlog_alpha of -mean(log_alpha (log pi + H_target)).
     const float alpha = std::exp(log_alpha_(0));
-    if (cfg_.auto_alpha) {
-      const float m = (logp_.array() + static_cast<float>(cfg_.target_entropy)).mean();
+    if (entropy_.auto_alpha) {
+      const float m = (logp_.array() + static_cast<float>(entropy_.target)).mean();
       sums.alpha_loss += -static_cast<double>(log_alpha_(0)) * m;
       alpha_grad_(0) = -m;
       alpha_opt_.step(log_alpha_, alpha_grad_);
@@ -261,6 +271,7 @@ class SacLearner final : public Learner {
   }
 
   SacConfig cfg_;
+  Entropy entropy_;
   LearnerContext ctx_;
   Mlp<float> actor_;
   Mlp<float> critics_[2], critic_targets_[2];
@@ -279,31 +290,22 @@ class SacLearner final : public Learner {
   Mat q1_pi_, dq1_, dq2_, dlda_, dout_actor_;
 };
 
-std::unique_ptr<Learner> make_sac(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
-  const LearnerSpec spec = sac_spec();
-  HyperParams hp(cfg, spec);
-  offp::check_context("sac", ctx);
-  SacConfig c;
-  c.common = offp::read_common(hp, ctx);
-  c.actor_hidden = hp.int_list("actor_hidden");
-  if (c.actor_hidden.empty()) c.actor_hidden = c.common.hidden;
-  c.critic_hidden = hp.int_list("critic_hidden");
-  if (c.critic_hidden.empty()) c.critic_hidden = c.common.hidden;
-  c.target_update_interval = hp.integer("target_update_interval");
-
-  const std::string ent = hp.text("ent_coef");
+// ent_coef and target_entropy, which need the text and the context.
+Entropy read_entropy(const SacConfig& c, const LearnerContext& ctx) {
+  Entropy e;
+  const std::string& ent = c.ent_coef;
   try {
     if (ent.rfind("auto", 0) == 0) {  // SB3: "auto" or "auto_<init>"
-      c.auto_alpha = true;
+      e.auto_alpha = true;
       if (ent == "auto")
-        c.alpha_init = 1.0;
+        e.alpha_init = 1.0;
       else if (ent.size() > 5 && ent[4] == '_')
-        c.alpha_init = parse_constant(ent.substr(5));
+        e.alpha_init = parse_constant(ent.substr(5));
       else
         throw std::invalid_argument(ent);
     } else {
-      c.auto_alpha = false;
-      c.alpha_init = parse_constant(ent);
+      e.auto_alpha = false;
+      e.alpha_init = parse_constant(ent);
     }
   } catch (const std::invalid_argument&) {
     throw ConfigError("learner.ent_coef",
@@ -311,44 +313,40 @@ std::unique_ptr<Learner> make_sac(const LearnerConfig& cfg, const LearnerContext
                           "' is not an entropy coefficient; expected auto, auto_<init> "
                           "(e.g. auto_0.1) or a positive number");
   }
-  if (!(c.alpha_init > 0))
+  if (!(e.alpha_init > 0))
     throw ConfigError("learner.ent_coef", "'" + ent + "': the coefficient must be positive");
 
-  const std::string te = hp.text("target_entropy");
+  const std::string& te = c.target_entropy;
   if (te == "auto") {
-    c.target_entropy = -static_cast<double>(ctx.act_dim);  // SB3: -prod(action shape)
+    e.target = -static_cast<double>(ctx.act_dim);  // SB3: -prod(action shape)
   } else {
     try {
-      c.target_entropy = parse_constant(te);
+      e.target = parse_constant(te);
     } catch (const std::invalid_argument&) {
       throw ConfigError("learner.target_entropy", "'" + te + "' is not auto or a number");
     }
   }
-  return std::make_unique<SacLearner>(c, ctx, rng);
+  return e;
+}
+
+std::unique_ptr<Learner> make_sac(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
+  offp::check_context("sac", ctx);
+  SacConfig c = sac_schema().read(cfg.values, "learner");
+  offp::resolve_common(c.common, ctx);
+  const Entropy e = read_entropy(c, ctx);
+  return std::make_unique<SacLearner>(c, e, ctx, rng);
 }
 
 }  // namespace
 
 LearnerSpec sac_spec() {
-  using K = HyperParam::Kind;
   LearnerSpec s;
   s.name = "sac";
   s.summary = "Soft Actor-Critic: twin critics, squashed Gaussian actor, auto entropy tuning";
   s.source = "Haarnoja et al. 2018 (arXiv:1812.05905); Stable-Baselines3 SAC defaults";
   s.continuous_actions = true;
   s.on_policy = false;
-  s.params = offp::common_params({.learning_rate = "3e-4", .hidden = "[256, 256]"});
-  s.params.push_back(
-      {"actor_hidden", K::int_list, "[]", "actor hidden sizes; [] = hidden", 1, 1e6});
-  s.params.push_back(
-      {"critic_hidden", K::int_list, "[]", "critic hidden sizes; [] = hidden", 1, 1e6});
-  s.params.push_back({"ent_coef", K::text, "auto",
-                      "entropy coefficient alpha: auto (learned, starts at 1), auto_<init> "
-                      "(learned, starts at init) or a fixed positive number"});
-  s.params.push_back(
-      {"target_entropy", K::text, "auto", "entropy target of the learned alpha; auto = -act_dim"});
-  s.params.push_back({"target_update_interval", K::integer, "1",
-                      "gradient steps between Polyak updates of the target critics", 1, 1e9});
+  s.params = sac_schema().describe();
   s.make = &make_sac;
   return s;
 }

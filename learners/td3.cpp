@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "core/config_error.hpp"
 #include "core/learn/replay_buffer.hpp"
@@ -27,29 +28,35 @@ using nn::Mlp;
 
 class DeterministicActorCritic final : public Learner {
  public:
-  DeterministicActorCritic(const Td3Config& cfg, const LearnerContext& ctx, Rng& rng)
-      : cfg_(cfg),
+  DeterministicActorCritic(std::string name, const Td3Config& cfg, const LearnerContext& ctx,
+                           Rng& rng)
+      : name_(std::move(name)),
+        cfg_(cfg),
         ctx_(ctx),
-        buffer_(cfg.common.buffer_size, ctx.obs_dim, ctx.act_dim),
-        noise_(cfg.common.noise, ctx.act_dim, ctx.n_envs) {
-    const auto& c = cfg.common;
-    sched_.learning_starts = c.learning_starts;
-    sched_.train_freq = c.train_freq;
-    sched_.gradient_steps = c.gradient_steps;
+        buffer_(cfg.ac.common.buffer_size, ctx.obs_dim, ctx.act_dim),
+        sched_(offp::schedule_of(cfg.ac.common)),
+        noise_(cfg.ac.common.noise, ctx.act_dim, ctx.n_envs) {
+    const DdpgConfig& ac = cfg.ac;
+    const auto& c = ac.common;
+    const auto& actor_hidden = ac.actor_hidden.empty() ? c.hidden : ac.actor_hidden;
+    const auto& critic_hidden = ac.critic_hidden.empty() ? c.hidden : ac.critic_hidden;
+    const double actor_lr = ac.actor_learning_rate > 0 ? ac.actor_learning_rate : c.learning_rate;
+    const double critic_lr =
+        ac.critic_learning_rate > 0 ? ac.critic_learning_rate : c.learning_rate;
     // SB3 Actor: mlp(obs) -> act_dim with a tanh output (squashes to [-1, 1]).
-    actor_ = Mlp<float>(offp::layer_sizes(ctx.obs_dim, cfg.actor_hidden, ctx.act_dim), c.activation,
+    actor_ = Mlp<float>(offp::layer_sizes(ctx.obs_dim, actor_hidden, ctx.act_dim), c.activation,
                         nn::Activation::kTanh);
     actor_.init(c.init, rng);
     actor_target_ = actor_;
-    actor_opt_ = nn::Adam<float>(actor_.num_params(), {.lr = cfg.actor_lr});
+    actor_opt_ = nn::Adam<float>(actor_.num_params(), {.lr = actor_lr});
     for (int i = 0; i < cfg.n_critics; ++i) {
       // SB3 ContinuousCritic: each q-net is mlp([obs, action]) -> 1, linear output.
-      Mlp<float> q(offp::layer_sizes(ctx.obs_dim + ctx.act_dim, cfg.critic_hidden, 1), c.activation,
+      Mlp<float> q(offp::layer_sizes(ctx.obs_dim + ctx.act_dim, critic_hidden, 1), c.activation,
                    nn::Activation::kLinear);
       q.init(c.init, rng);
       critics_.push_back(q);
       critic_targets_.push_back(q);
-      critic_opts_.emplace_back(q.num_params(), nn::AdamConfig{.lr = cfg.critic_lr});
+      critic_opts_.emplace_back(q.num_params(), nn::AdamConfig{.lr = critic_lr});
     }
     tape_critic_.resize(critics_.size());
     ws_critic_target_.resize(critics_.size());
@@ -90,41 +97,26 @@ class DeterministicActorCritic final : public Learner {
     return true;
   }
 
-  void save(TensorStore& out) const override {
-    offp::save_mlp(out, "actor", actor_);
-    offp::save_mlp(out, "actor_target", actor_target_);
-    offp::save_adam(out, "actor_opt", actor_opt_);
+  void visit_state(StateVisitor& v) override {
+    visit_mlp(v, "actor", actor_);
+    visit_mlp(v, "actor_target", actor_target_);
+    visit_adam(v, "actor_opt", actor_opt_);
     for (std::size_t i = 0; i < critics_.size(); ++i) {
       const std::string q = "critic" + std::to_string(i + 1);
-      offp::save_mlp(out, q, critics_[i]);
-      offp::save_mlp(out, q + "_target", critic_targets_[i]);
-      offp::save_adam(out, q + "_opt", critic_opts_[i]);
+      visit_mlp(v, q, critics_[i]);
+      visit_mlp(v, q + "_target", critic_targets_[i]);
+      visit_adam(v, q + "_opt", critic_opts_[i]);
     }
-    buffer_.save(out, "replay.");
-    sched_.save(out, "counters.");
-    noise_.save(out, "noise.");
+    buffer_.visit_state(v, "replay.");
+    sched_.visit_state(v, "counters.");
+    noise_.visit_state(v, "noise.");
   }
 
-  void load(const TensorStore& in) override {
-    offp::load_mlp(in, "actor", actor_);
-    offp::load_mlp(in, "actor_target", actor_target_);
-    offp::load_adam(in, "actor_opt", actor_opt_);
-    for (std::size_t i = 0; i < critics_.size(); ++i) {
-      const std::string q = "critic" + std::to_string(i + 1);
-      offp::load_mlp(in, q, critics_[i]);
-      offp::load_mlp(in, q + "_target", critic_targets_[i]);
-      offp::load_adam(in, q + "_opt", critic_opts_[i]);
-    }
-    buffer_.load(in, "replay.");
-    sched_.load(in, "counters.");
-    noise_.load(in, "noise.");
-  }
-
-  std::string name() const override { return cfg_.name; }
+  std::string name() const override { return name_; }
 
  private:
   void train_step(Rng& rng, double& critic_loss, double& actor_loss, long& actor_steps) {
-    const auto& c = cfg_.common;
+    const auto& c = cfg_.ac.common;
     const int B = c.batch_size;
     ++sched_.n_updates;
     buffer_.sample(B, rng, batch_);
@@ -151,7 +143,7 @@ class DeterministicActorCritic final : public Learner {
     double loss = 0.0;
     for (std::size_t i = 0; i < critics_.size(); ++i) {
       const Mat& q = critics_[i].forward_train(sa_, tape_critic_[i]);
-      loss += nn::compute_loss(cfg_.critic_loss, q, target_q_, loss_grad_);
+      loss += nn::compute_loss(cfg_.ac.critic_loss, q, target_q_, loss_grad_);
       critics_[i].zero_grad();
       critics_[i].backward(tape_critic_[i], loss_grad_);
       critic_opts_[i].step(critics_[i].params(), critics_[i].grad());
@@ -176,6 +168,7 @@ class DeterministicActorCritic final : public Learner {
     nn::polyak_update(actor_target_, actor_, tau);
   }
 
+  std::string name_;
   Td3Config cfg_;
   LearnerContext ctx_;
   Mlp<float> actor_, actor_target_;
@@ -197,74 +190,63 @@ class DeterministicActorCritic final : public Learner {
 };
 
 std::unique_ptr<Learner> make_td3(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
-  const LearnerSpec spec = td3_spec();
-  HyperParams hp(cfg, spec);
   offp::check_context("td3", ctx);
-  Td3Config c;
-  c.name = "td3";
-  c.common = offp::read_common(hp, ctx);
-  read_deterministic_ac(hp, c);
-  c.n_critics = static_cast<int>(hp.integer("n_critics"));
-  c.policy_delay = hp.integer("policy_delay");
-  c.target_policy_noise = hp.number("target_policy_noise");
-  c.target_noise_clip = hp.number("target_noise_clip");
-  return make_td3_learner(c, ctx, rng);
+  Td3Config c = td3_schema().read(cfg.values, "learner");
+  offp::resolve_common(c.ac.common, ctx);
+  return make_td3_learner("td3", c, ctx, rng);
 }
 
 }  // namespace
 
-std::unique_ptr<Learner> make_td3_learner(const Td3Config& cfg, const LearnerContext& ctx,
-                                          Rng& rng) {
+std::unique_ptr<Learner> make_td3_learner(const std::string& name, const Td3Config& cfg,
+                                          const LearnerContext& ctx, Rng& rng) {
   if (cfg.n_critics < 1) throw std::invalid_argument("td3: n_critics must be >= 1");
   if (cfg.policy_delay < 1) throw std::invalid_argument("td3: policy_delay must be >= 1");
-  return std::make_unique<DeterministicActorCritic>(cfg, ctx, rng);
+  return std::make_unique<DeterministicActorCritic>(name, cfg, ctx, rng);
 }
 
-std::vector<HyperParam> deterministic_ac_params() {
-  using K = HyperParam::Kind;
-  return {
-      {"actor_hidden", K::int_list, "[]", "actor hidden sizes; [] = hidden", 1, 1e6},
-      {"critic_hidden", K::int_list, "[]", "critic hidden sizes; [] = hidden", 1, 1e6},
-      {"actor_learning_rate", K::number, "0", "actor Adam step size; 0 = learning_rate", 0, 1},
-      {"critic_learning_rate", K::number, "0", "critic Adam step size; 0 = learning_rate", 0, 1},
-      {"critic_loss", K::text, "mse", "critic regression loss: " + nn::loss_names()},
-  };
+Schema<DdpgConfig> ddpg_schema(const std::string& owner) {
+  using C = DdpgConfig;
+  Schema<C> s(owner);
+  s.include(offp::common_schema(), &C::common)
+      .int_list("actor_hidden", &C::actor_hidden, "actor hidden sizes; [] = hidden", 1, 1e6)
+      .int_list("critic_hidden", &C::critic_hidden, "critic hidden sizes; [] = hidden", 1, 1e6)
+      .number("actor_learning_rate", &C::actor_learning_rate, "",
+              "actor Adam step size; 0 = learning_rate", 0, 1)
+      .number("critic_learning_rate", &C::critic_learning_rate, "",
+              "critic Adam step size; 0 = learning_rate", 0, 1)
+      .choice("critic_loss", &C::critic_loss, offp::loss_words(),
+              "critic regression loss: " + nn::loss_names())
+      .default_for("learning_rate", "1e-3")
+      .default_for("hidden", "[400, 300]");
+  return s;
 }
 
-void read_deterministic_ac(const HyperParams& hp, Td3Config& cfg) {
-  const auto& c = cfg.common;
-  cfg.actor_hidden = hp.int_list("actor_hidden");
-  if (cfg.actor_hidden.empty()) cfg.actor_hidden = c.hidden;
-  cfg.critic_hidden = hp.int_list("critic_hidden");
-  if (cfg.critic_hidden.empty()) cfg.critic_hidden = c.hidden;
-  const double alr = hp.number("actor_learning_rate");
-  const double clr = hp.number("critic_learning_rate");
-  cfg.actor_lr = alr > 0 ? alr : c.learning_rate;
-  cfg.critic_lr = clr > 0 ? clr : c.learning_rate;
-  try {
-    cfg.critic_loss = nn::loss_from_name(hp.text("critic_loss"));
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError("learner.critic_loss", e.what());
-  }
+Schema<Td3Config> td3_schema() {
+  using C = Td3Config;
+  Schema<C> s("learner td3");
+  s.include(ddpg_schema("learner td3"), &C::ac)
+      .integer("n_critics", &C::n_critics, "number of Q networks (min over them)", 1, 16)
+      .integer("policy_delay", &C::policy_delay, "critic updates per actor and target update", 1,
+               1e9)
+      .number("target_policy_noise", &C::target_policy_noise, "",
+              "std of the target policy smoothing noise (0 = off)", 0, 1e3)
+      .number("target_noise_clip", &C::target_noise_clip, "",
+              "clip of the target policy smoothing noise", 0, 1e3)
+      // include() takes the options, not the defaults ddpg_schema() set.
+      .default_for("learning_rate", "1e-3")
+      .default_for("hidden", "[400, 300]");
+  return s;
 }
 
 LearnerSpec td3_spec() {
-  using K = HyperParam::Kind;
   LearnerSpec s;
   s.name = "td3";
   s.summary = "Twin Delayed DDPG: clipped double Q, delayed policy updates, target smoothing";
   s.source = "Fujimoto et al. 2018 (arXiv:1802.09477); Stable-Baselines3 TD3 defaults";
   s.continuous_actions = true;
   s.on_policy = false;
-  s.params = offp::common_params({.learning_rate = "1e-3", .hidden = "[400, 300]"});
-  for (auto& p : deterministic_ac_params()) s.params.push_back(p);
-  s.params.push_back({"n_critics", K::integer, "2", "number of Q networks (min over them)", 1, 16});
-  s.params.push_back(
-      {"policy_delay", K::integer, "2", "critic updates per actor and target update", 1, 1e9});
-  s.params.push_back({"target_policy_noise", K::number, "0.2",
-                      "std of the target policy smoothing noise (0 = off)", 0, 1e3});
-  s.params.push_back(
-      {"target_noise_clip", K::number, "0.5", "clip of the target policy smoothing noise", 0, 1e3});
+  s.params = td3_schema().describe();
   s.make = &make_td3;
   return s;
 }

@@ -90,7 +90,9 @@ TEST_CASE("dqn_continuous targets follow Algorithm 2 line 14 and eq. 3.1",
   // an end, so max_a' Q'(s', a') can be computed without the golden search.
   for (const double alpha : {1.0, 0.3}) {
     rlx::DqnContinuousConfig cfg;
-    cfg.obs_dim = 2;
+    rlx::LearnerContext ctx;
+    ctx.obs_dim = 2;
+    ctx.act_dim = 1;
     cfg.hidden = {5};
     cfg.activation = rlx::nn::Activation::kLinear;
     cfg.learning_rate = 0.0;  // the fit leaves Q unchanged: losses are then checkable
@@ -103,7 +105,7 @@ TEST_CASE("dqn_continuous targets follow Algorithm 2 line 14 and eq. 3.1",
     cfg.loss = rlx::nn::Loss::kMae;
     cfg.golden_tol = 1e-4f;
     Rng rng(7);
-    rlx::DqnContinuous l(cfg, rng);
+    rlx::DqnContinuous l(cfg, ctx, rng);
     const rlx::nn::Mlp<float> q0 = l.q_network();
     Eigen::MatrixXf s(2, 10), s2(2, 10), a(1, 10);
     Eigen::VectorXf r(10);

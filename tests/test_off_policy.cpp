@@ -100,10 +100,12 @@ TEST_CASE("ReplayBuffer save/load restores contents and position", "[unit][repla
     a.add(o, act, float(k), n, false);
   }
   TensorStore store;
-  a.save(store, "replay.");
+  SaveVisitor save(store);
+  a.visit_state(save, "replay.");
   CHECK(store.at("replay.obs").shape == std::vector<std::int64_t>{4, 3});
   ReplayBuffer b(6, 3, 2);
-  b.load(store, "replay.");
+  LoadVisitor load(store);
+  b.visit_state(load, "replay.");
   CHECK(b.size() == 4);
   CHECK(b.pos() == 4);
   Rng r1(9), r2(9);
@@ -115,10 +117,12 @@ TEST_CASE("ReplayBuffer save/load restores contents and position", "[unit][repla
   CHECK(s1.rewards == s2.rewards);
 
   ReplayBuffer wrong(7, 3, 2);
-  CHECK_THROWS_WITH(wrong.load(store, "replay."), Catch::Contains("replay.capacity"));
+  CHECK_THROWS_WITH(wrong.visit_state(load, "replay."), Catch::Contains("replay.capacity"));
+  ReplayBuffer wider(6, 4, 2);
+  CHECK_THROWS_WITH(wider.visit_state(load, "replay."), Catch::Contains("replay.obs"));
   store.tensors().erase("replay.next_obs");
   ReplayBuffer c(6, 3, 2);
-  CHECK_THROWS_WITH(c.load(store, "replay."), Catch::Contains("replay.next_obs"));
+  CHECK_THROWS_WITH(c.visit_state(load, "replay."), Catch::Contains("replay.next_obs"));
 }
 
 // ---- Noise processes ----------------------------------------------------------------------
@@ -158,7 +162,8 @@ TEST_CASE("Ornstein-Uhlenbeck noise has the stationary moments of its Euler recu
   // Reset returns the state to 0: the next draw is theta mu dt + sigma sqrt(dt) xi.
   noise.reset(0);
   TensorStore st;
-  noise.save(st, "noise.");
+  SaveVisitor save(st);
+  noise.visit_state(save, "noise.");
   CHECK(st.get_vector_f64("noise.ou_state") == std::vector<double>{0.0});
 }
 
@@ -220,17 +225,19 @@ TEST_CASE("Off-policy specs carry SB3 names and defaults", "[unit][offp]") {
       if (p.name == name) return p.default_value;
     return std::string("<absent>");
   };
-  CHECK(dflt("sac", "learning_rate") == "3e-4");
+  CHECK(dflt("sac", "learning_rate") == "0.0003");
   CHECK(dflt("sac", "hidden") == "[256, 256]");
   CHECK(dflt("sac", "ent_coef") == "auto");
   CHECK(dflt("sac", "batch_size") == "256");
-  CHECK(dflt("td3", "learning_rate") == "1e-3");
+  CHECK(dflt("td3", "learning_rate") == "0.001");
+  CHECK(dflt("ddpg", "learning_rate") == "0.001");
   CHECK(dflt("td3", "hidden") == "[400, 300]");
   CHECK(dflt("td3", "policy_delay") == "2");
   CHECK(dflt("td3", "target_policy_noise") == "0.2");
   CHECK(dflt("td3", "target_noise_clip") == "0.5");
   CHECK(dflt("ddpg", "hidden") == "[400, 300]");
   CHECK(dflt("ddpg", "critic_loss") == "mse");
+  CHECK(dflt("td3", "noise_dt") == "0");
   CHECK(dflt("ddpg", "policy_delay") == "<absent>");  // fixed at 1 for DDPG
   for (const char* l : {"sac", "td3", "ddpg"}) {
     CHECK(dflt(l, "buffer_size") == "1000000");

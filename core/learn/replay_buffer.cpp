@@ -69,38 +69,65 @@ void ReplayBuffer::copy_to(Eigen::Index i, Eigen::Index b, ReplaySample& out) co
   out.terminated(0, b) = terminated_(i);
 }
 
-void ReplayBuffer::save(TensorStore& store, const std::string& prefix) const {
-  const std::int64_t n = size();
-  store.put_int(prefix + "capacity", capacity_);
-  store.put_int(prefix + "pos", pos_);
-  store.put_int(prefix + "full", full_ ? 1 : 0);
-  // Column-major (dim x n) memory is row-major (n x dim): one row per transition.
-  store.put_f32(prefix + "obs", obs_.data(), {n, obs_dim_});
-  store.put_f32(prefix + "actions", actions_.data(), {n, act_dim_});
-  store.put_f32(prefix + "rewards", rewards_.data(), {n});
-  store.put_f32(prefix + "next_obs", next_obs_.data(), {n, obs_dim_});
-  store.put_f32(prefix + "terminated", terminated_.data(), {n});
-}
-
-void ReplayBuffer::load(const TensorStore& store, const std::string& prefix) {
-  const std::int64_t cap = store.get_int(prefix + "capacity");
+void ReplayBuffer::visit_state(StateVisitor& v, const std::string& prefix) {
+  std::int64_t cap = capacity_, pos = pos_;
+  bool full = full_;
+  v.value(prefix + "capacity", cap);
   if (cap != capacity_)
     throw std::runtime_error("checkpoint tensor '" + prefix + "capacity' is " +
                              std::to_string(cap) + ", this learner's buffer_size is " +
                              std::to_string(capacity_));
-  const std::int64_t pos = store.get_int(prefix + "pos");
-  const bool full = store.get_int(prefix + "full") != 0;
+  v.value(prefix + "pos", pos);
+  v.value(prefix + "full", full);
   if (pos < 0 || pos >= capacity_)
     throw std::runtime_error("checkpoint tensor '" + prefix + "pos' = " + std::to_string(pos) +
                              " is outside [0, " + std::to_string(capacity_) + ")");
-  const std::size_t n = full ? static_cast<std::size_t>(capacity_) : static_cast<std::size_t>(pos);
-  store.get_f32(prefix + "obs", obs_.data(), n * static_cast<std::size_t>(obs_dim_));
-  store.get_f32(prefix + "actions", actions_.data(), n * static_cast<std::size_t>(act_dim_));
-  store.get_f32(prefix + "rewards", rewards_.data(), n);
-  store.get_f32(prefix + "next_obs", next_obs_.data(), n * static_cast<std::size_t>(obs_dim_));
-  store.get_f32(prefix + "terminated", terminated_.data(), n);
+  // Column-major (dim x n) memory is row-major (n x dim): one row per transition.
+  const std::int64_t n = full ? capacity_ : pos;
+  v.f32(prefix + "obs", obs_.data(), {n, obs_dim_});
+  v.f32(prefix + "actions", actions_.data(), {n, act_dim_});
+  v.f32(prefix + "rewards", rewards_.data(), {n});
+  v.f32(prefix + "next_obs", next_obs_.data(), {n, obs_dim_});
+  v.f32(prefix + "terminated", terminated_.data(), {n});
   pos_ = pos;
   full_ = full;
+}
+
+void ReplayBuffer::zero_unfilled() {
+  const Eigen::Index rest = capacity_ - size();
+  obs_.rightCols(rest).setZero();
+  next_obs_.rightCols(rest).setZero();
+  actions_.rightCols(rest).setZero();
+  rewards_.tail(rest).setZero();
+  terminated_.tail(rest).setZero();
+}
+
+void ReplayBuffer::visit_state_whole_capacity(StateVisitor& v, const std::string& prefix) {
+  if (act_dim_ != 1)
+    throw std::logic_error("ReplayBuffer: the whole-capacity layout holds one action entry");
+  if (!v.loading()) zero_unfilled();  // the storage is uninitialised beyond size()
+  const std::int64_t cap = capacity_;
+  v.f32(prefix + "obs", obs_.data(), {cap, obs_dim_});
+  v.f32(prefix + "next_obs", next_obs_.data(), {cap, obs_dim_});
+  v.f32(prefix + "action", actions_.data(), {cap});
+  v.f32(prefix + "reward", rewards_.data(), {cap});
+  std::vector<std::int64_t> term(static_cast<std::size_t>(cap));
+  for (std::size_t i = 0; i < term.size(); ++i)
+    term[i] = terminated_(static_cast<Eigen::Index>(i)) != 0.0f;
+  v.i64(prefix + "terminal", term.data(), {cap});
+  std::int64_t pos = pos_, size = this->size();
+  v.value(prefix + "pos", pos);
+  v.value(prefix + "size", size);
+  if (pos < 0 || pos >= capacity_ || size < 0 || size > capacity_ ||
+      (size < capacity_ && size != pos))
+    throw std::runtime_error("checkpoint tensors '" + prefix + "pos' = " + std::to_string(pos) +
+                             " and '" + prefix + "size' = " + std::to_string(size) +
+                             " are not a ring position and fill of capacity " +
+                             std::to_string(capacity_));
+  for (std::size_t i = 0; i < term.size(); ++i)
+    terminated_(static_cast<Eigen::Index>(i)) = term[i] != 0 ? 1.0f : 0.0f;
+  pos_ = pos;
+  full_ = size == capacity_;
 }
 
 }  // namespace rlx

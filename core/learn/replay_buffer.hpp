@@ -1,6 +1,6 @@
 #pragma once
-// A fixed-capacity ring buffer of transitions for the off-policy learners (DDPG, TD3, SAC), as a
-// value type (DESIGN principle 5). Stores float obs, action, reward, next_obs and `terminated`
+// A fixed-capacity ring buffer of transitions for the off-policy learners (DDPG, TD3, SAC, DQN,
+// dqn_continuous), as a value type. Stores float obs, action, reward, next_obs and `terminated`
 // (1 = a true terminal state, no bootstrap). A time-limit truncation is stored as
 // terminated = 0 with next_obs = the final observation, so the learner bootstraps from it:
 // SB3's ReplayBuffer with handle_timeout_termination=True.
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/tensor_store.hpp"
+#include "core/learn/state_visitor.hpp"
 #include "core/random/rng.hpp"
 
 namespace rlx {
@@ -52,14 +52,20 @@ class ReplayBuffer {
   // their own indices (SB3 splits sample() from _get_samples()). Allocation-free once shaped.
   void gather(const std::vector<long>& indices, ReplaySample& out) const;
 
-  // Writes the filled part and the positions as `<prefix>obs`, `<prefix>actions`, ... in
-  // row-major (transition x feature) layout; load() checks capacity and dimensions and throws
-  // std::runtime_error naming the tensor on a mismatch.
-  void save(TensorStore& store, const std::string& prefix) const;
-  void load(const TensorStore& store, const std::string& prefix);
+  // The filled part and the positions as `<prefix>capacity`, `<prefix>pos`, `<prefix>full`
+  // (i64) and `<prefix>obs`, `<prefix>actions`, `<prefix>rewards`, `<prefix>next_obs`,
+  // `<prefix>terminated` (f32, row-major transition x feature). Loading checks the capacity
+  // and the dimensions and throws std::runtime_error naming the tensor on a mismatch.
+  void visit_state(StateVisitor& v, const std::string& prefix);
+  // The layout of dqn_continuous's checkpoints (from when it kept its own ring): every slot of
+  // the capacity, zeros beyond the filled part, as `<prefix>obs`, `<prefix>next_obs` [capacity,
+  // obs_dim], `<prefix>action`, `<prefix>reward` [capacity] (f32; act_dim must be 1),
+  // `<prefix>terminal` [capacity] (i64 0 / 1) and the counters `<prefix>pos`, `<prefix>size`.
+  void visit_state_whole_capacity(StateVisitor& v, const std::string& prefix);
 
  private:
   void copy_to(Eigen::Index slot, Eigen::Index column, ReplaySample& out) const;
+  void zero_unfilled();
   long capacity_ = 0;
   int obs_dim_ = 0, act_dim_ = 0;
   long pos_ = 0;
