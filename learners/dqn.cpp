@@ -257,7 +257,12 @@ Schema<DqnConfig> dqn_schema() {
               "TD regression loss (SB3: smooth_l1 = huber at delta 1): " + nn::loss_names())
       .boolean("double_q", &C::double_q,
                "double DQN: the online net chooses a', the target net evaluates it")
-      .include(epsilon_schema(), &C::epsilon);
+      .include(epsilon_schema(), &C::epsilon)
+      // The defaults as rlx has always written them, so resolved configs (and the checkpoints
+      // that embed them) of earlier runs stay byte-identical and resumable.
+      .default_for("learning_rate", "1e-4")
+      .default_for("tau", "1.0")
+      .default_for("exploration_initial_eps", "1.0");
   return s;
 }
 

@@ -286,6 +286,11 @@ Schema<DqnContinuousConfig> dqn_continuous_schema() {
   Schema<C> s("learner dqn_continuous");
   network_options(s);
   fit_options(s);
+  // The defaults as rlx has always written them, so resolved configs (and the checkpoints that
+  // embed them) of earlier runs stay byte-identical and resumable.
+  s.default_for("learning_rate", "1e-3")
+      .default_for("alpha", "1.0")
+      .default_for("exploration_initial_eps", "1.0");
   return s;
 }
 

@@ -225,12 +225,12 @@ TEST_CASE("Off-policy specs carry SB3 names and defaults", "[unit][offp]") {
       if (p.name == name) return p.default_value;
     return std::string("<absent>");
   };
-  CHECK(dflt("sac", "learning_rate") == "0.0003");
+  CHECK(dflt("sac", "learning_rate") == "3e-4");
   CHECK(dflt("sac", "hidden") == "[256, 256]");
   CHECK(dflt("sac", "ent_coef") == "auto");
   CHECK(dflt("sac", "batch_size") == "256");
-  CHECK(dflt("td3", "learning_rate") == "0.001");
-  CHECK(dflt("ddpg", "learning_rate") == "0.001");
+  CHECK(dflt("td3", "learning_rate") == "1e-3");
+  CHECK(dflt("ddpg", "learning_rate") == "1e-3");
   CHECK(dflt("td3", "hidden") == "[400, 300]");
   CHECK(dflt("td3", "policy_delay") == "2");
   CHECK(dflt("td3", "target_policy_noise") == "0.2");

@@ -207,7 +207,7 @@ class Schema {
     std::vector<OptionInfo> out;
     for (const Field<T>& f : fields_) {
       OptionInfo i = f.info;
-      i.default_value = f.info.required ? "" : f.write(d);
+      i.default_value = f.info.required ? "" : default_text(f, d);
       out.push_back(std::move(i));
     }
     return out;
@@ -242,6 +242,13 @@ class Schema {
     return nullptr;
   }
   const Field<T>& field(const std::string& name) const { return *find(name); }
+  // A default_for() text is listed as written ("3e-4", not "0.0003"), so resolved configs and
+  // the checkpoints that embed them keep the text earlier versions wrote.
+  std::string default_text(const Field<T>& f, const T& d) const {
+    for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
+      if (it->first == f.info.name) return trim(it->second);
+    return f.write(d);
+  }
   static bool written(const OptionValues& values, const std::string& name) {
     for (const auto& v : values)
       if (v.first == name) return true;
