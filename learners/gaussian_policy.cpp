@@ -16,6 +16,21 @@ namespace {
 
 constexpr float kHalfLog2Pi = 0.91893853320467274f;  // log(2 pi) / 2
 
+// "a, b, c" -> {"a", "b", "c"}.
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start < list.size()) {
+    const auto comma = list.find(',', start);
+    const std::string w =
+        trim(list.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (!w.empty()) out.push_back(w);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 template <class F>
 auto config_value(const std::string& key, F&& f) {
   try {
@@ -69,23 +84,6 @@ std::optional<double> none_or_number(const std::string& text, const std::string&
   return v;
 }
 
-void save_adam(TensorStore& out, const std::string& name, const nn::Adam<float>& opt) {
-  const auto& st = opt.state();
-  out.put_f32(name + ".m", st.m.data(), {st.m.size()});
-  out.put_f32(name + ".v", st.v.data(), {st.v.size()});
-  out.put_int(name + ".step", st.step);
-}
-
-void load_adam(const TensorStore& in, const std::string& name, nn::Adam<float>& opt) {
-  nn::AdamState<float> st;
-  st.m.resize(opt.state().m.size());
-  st.v.resize(opt.state().v.size());
-  in.get_f32(name + ".m", st.m.data(), static_cast<std::size_t>(st.m.size()));
-  in.get_f32(name + ".v", st.v.data(), static_cast<std::size_t>(st.v.size()));
-  st.step = in.get_int(name + ".step");
-  opt.set_state(std::move(st));
-}
-
 void random_permutation(std::vector<int>& idx, int n, Rng& rng) {
   idx.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) idx[static_cast<std::size_t>(i)] = i;
@@ -94,26 +92,47 @@ void random_permutation(std::vector<int>& idx, int n, Rng& rng) {
               idx[rng.uniform_index(static_cast<std::uint64_t>(i) + 1)]);
 }
 
-void add_network_params(std::vector<HyperParam>& p) {
-  using K = HyperParam::Kind;
-  p.push_back({"hidden", K::int_list, "[64, 64]",
-               "hidden layer sizes of the actor and of the critic (separate networks)", 1, 4096});
-  p.push_back({"activation", K::text, "tanh", "hidden activation: " + nn::activation_names()});
-  p.push_back({"init", K::text, "orthogonal",
-               "weight initialiser: orthogonal (SB3 ortho_init: gain sqrt(2) hidden, 0.01 policy "
-               "output, 1 value output, zero biases) or one of " +
-                   nn::init_names()});
-  p.push_back({"log_std_init", K::number, "0", "initial log standard deviation of pi", -20, 2});
-  p.push_back({"normalize_obs", K::boolean, "false",
-               "observation normalisation as SB3 VecNormalize (running mean / var, eps 1e-8, "
-               "clip 10); the statistics are saved in the checkpoint"});
-  p.push_back({"normalize_reward", K::boolean, "false",
-               "reward scaling as SB3 VecNormalize(norm_reward=True): divide by the running std "
-               "of the discounted return, clip 10"});
-  p.push_back({"clip_obs", K::number, "10", "clip of normalised observations", 1e-6, 1e300});
+std::vector<std::pair<std::string, nn::Activation>> activation_choices() {
+  std::vector<std::pair<std::string, nn::Activation>> out;
+  for (const std::string& w : split_names(nn::activation_names()))
+    out.emplace_back(w, nn::activation_from_name(w));
+  return out;
 }
 
-OnPolicyConfig read_on_policy_config(const HyperParams& hp, const LearnerContext& ctx) {
+std::vector<std::string> on_policy_init_choices() {
+  std::vector<std::string> out{"orthogonal"};
+  for (const std::string& w : split_names(nn::init_names())) out.push_back(w);
+  return out;
+}
+
+Schema<NetShape> net_shape_schema() {
+  Schema<NetShape> s("network");
+  s.int_list("hidden", &NetShape::hidden,
+             "hidden layer sizes of the actor and of the critic (separate networks)", 1, 4096);
+  s.choice("activation", &NetShape::activation, activation_choices(), "hidden activation");
+  s.choice("init", &NetShape::init, on_policy_init_choices(),
+           "weight initialiser: orthogonal (SB3 ortho_init: gain sqrt(2) hidden, 0.01 policy "
+           "output, 1 value output, zero biases) or an nn initialiser");
+  return s;
+}
+
+Schema<NetworkOptions> network_schema() {
+  Schema<NetworkOptions> s("network");
+  s.include(net_shape_schema(), &NetworkOptions::shape);
+  s.number("log_std_init", &NetworkOptions::log_std_init, "",
+           "initial log standard deviation of pi", -20, 2);
+  s.boolean("normalize_obs", &NetworkOptions::normalize_obs,
+            "observation normalisation as SB3 VecNormalize (running mean / var, eps 1e-8, clip "
+            "10); the statistics are saved in the checkpoint");
+  s.boolean("normalize_reward", &NetworkOptions::normalize_reward,
+            "reward scaling as SB3 VecNormalize(norm_reward=True): divide by the running std of "
+            "the discounted return, clip 10");
+  s.number("clip_obs", &NetworkOptions::clip_obs, "", "clip of normalised observations", 1e-6,
+           1e300);
+  return s;
+}
+
+OnPolicyConfig on_policy_config(const NetworkOptions& net, const LearnerContext& ctx) {
   if (ctx.n_actions > 0) throw ConfigError("learner.type", "this learner needs continuous actions");
   if (ctx.obs_dim <= 0 || ctx.act_dim <= 0 || ctx.n_envs <= 0)
     throw std::invalid_argument("on-policy learner: obs_dim, act_dim and n_envs must be > 0");
@@ -121,15 +140,13 @@ OnPolicyConfig read_on_policy_config(const HyperParams& hp, const LearnerContext
   c.obs_dim = ctx.obs_dim;
   c.act_dim = ctx.act_dim;
   c.n_envs = ctx.n_envs;
-  c.hidden = hp.int_list("hidden");
-  c.activation =
-      config_value("activation", [&] { return nn::activation_from_name(hp.text("activation")); });
-  c.init = hp.text("init");
-  if (c.init != "orthogonal") config_value("init", [&] { return nn::init_from_name(c.init); });
-  c.log_std_init = static_cast<float>(hp.number("log_std_init"));
-  c.normalize_obs = hp.boolean("normalize_obs");
-  c.normalize_reward = hp.boolean("normalize_reward");
-  c.clip_obs = hp.number("clip_obs");
+  c.hidden = net.shape.hidden;
+  c.activation = net.shape.activation;
+  c.init = net.shape.init;
+  c.log_std_init = static_cast<float>(net.log_std_init);
+  c.normalize_obs = net.normalize_obs;
+  c.normalize_reward = net.normalize_reward;
+  c.clip_obs = net.clip_obs;
   return c;
 }
 
@@ -308,23 +325,14 @@ float GaussianActorCritic::clip_grad_norm(float max_norm) {
   return nn::clip_grad_norm({&actor.grad(), &critic.grad(), &log_std_grad}, max_norm);
 }
 
-void GaussianActorCritic::save(TensorStore& out, const std::string& p) const {
-  save_mlp(out, p + "actor", actor);
-  save_mlp(out, p + "critic", critic);
-  out.put_f32(p + "log_std", log_std.data(), {log_std.size()});
-  buffer.save(out, p + "rollout");
-  obs_rms.save(out, p + "obs_rms");
-  reward_norm.save(out, p + "reward_norm");
-}
-
-void GaussianActorCritic::load(const TensorStore& in, const std::string& p) {
-  load_mlp(in, p + "actor", actor);
-  load_mlp(in, p + "critic", critic);
-  in.get_f32(p + "log_std", log_std.data(), static_cast<std::size_t>(log_std.size()));
-  buffer.load(in, p + "rollout");
-  obs_rms.load(in, p + "obs_rms");
-  reward_norm.load(in, p + "reward_norm");
-  has_pending_ = false;
+void GaussianActorCritic::visit_state(StateVisitor& v, const std::string& p) {
+  visit_mlp(v, p + "actor", actor);
+  visit_mlp(v, p + "critic", critic);
+  v.f32(p + "log_std", log_std.data(), {log_std.size()});
+  buffer.visit_state(v, p + "rollout");
+  obs_rms.visit_state(v, p + "obs_rms");
+  reward_norm.visit_state(v, p + "reward_norm");
+  if (v.loading()) has_pending_ = false;
 }
 
 }  // namespace rlx

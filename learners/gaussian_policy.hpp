@@ -14,14 +14,15 @@
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
 #include "core/learn/rollout_buffer.hpp"
 #include "core/learn/running_mean_std.hpp"
 #include "core/nn/mlp.hpp"
 #include "core/nn/optim.hpp"
-#include "learners/registry.hpp"
 
 namespace rlx {
 
@@ -38,16 +39,30 @@ std::string on_policy_init_names();
 // "none" -> nullopt, else a positive number; ConfigError("learner.<key>") otherwise.
 std::optional<double> none_or_number(const std::string& text, const std::string& key);
 
-// Adam / RMSprop state in a checkpoint: <name>.m, <name>.v, <name>.step (Adam);
-// <name>.square_avg, <name>.step (RMSprop).
-void save_adam(TensorStore& out, const std::string& name, const nn::Adam<float>& opt);
-void load_adam(const TensorStore& in, const std::string& name, nn::Adam<float>& opt);
-
 // Fisher-Yates shuffle of 0..n-1 into idx (np.random.permutation), from the caller's rng.
 void random_permutation(std::vector<int>& idx, int n, Rng& rng);
 
-// Hyperparameters both learners declare (network, normalisation): appended to a spec.
-void add_network_params(std::vector<HyperParam>& params);
+// The activation words of core/nn as choices of a schema option.
+std::vector<std::pair<std::string, nn::Activation>> activation_choices();
+// "orthogonal" and the nn initialisers.
+std::vector<std::string> on_policy_init_choices();
+
+// The networks' shape: the options of the actor-critic learners (ppo, a2c, a2c_meur).
+struct NetShape {
+  std::vector<int> hidden{64, 64};
+  nn::Activation activation = nn::Activation::kTanh;
+  std::string init = "orthogonal";
+};
+Schema<NetShape> net_shape_schema();
+
+// What PPO and A2C share: the shape, the initial log_std and SB3 VecNormalize's options.
+struct NetworkOptions {
+  NetShape shape;
+  double log_std_init = 0.0;
+  bool normalize_obs = false, normalize_reward = false;
+  double clip_obs = 10.0;
+};
+Schema<NetworkOptions> network_schema();
 
 struct OnPolicyConfig {
   int obs_dim = 0, act_dim = 0, n_envs = 1, n_steps = 2048;
@@ -59,8 +74,10 @@ struct OnPolicyConfig {
   bool normalize_obs = false, normalize_reward = false;
   double clip_obs = 10.0;
 };
-// Reads the shared hyperparameters of a spec built with add_network_params().
-OnPolicyConfig read_on_policy_config(const HyperParams& hp, const LearnerContext& ctx);
+// The network part of an OnPolicyConfig from the options and the context (continuous
+// actions; ConfigError("learner.type") otherwise). n_steps, gamma and gae_lambda are the
+// learner's to set.
+OnPolicyConfig on_policy_config(const NetworkOptions& net, const LearnerContext& ctx);
 
 class GaussianActorCritic {
  public:
@@ -90,8 +107,9 @@ class GaussianActorCritic {
   // Every trainable vector, for a global grad-norm clip.
   float clip_grad_norm(float max_norm);
 
-  void save(TensorStore& out, const std::string& prefix) const;
-  void load(const TensorStore& in, const std::string& prefix);
+  // `<prefix>actor.*`, `<prefix>critic.*`, `<prefix>log_std`, `<prefix>rollout.*`,
+  // `<prefix>obs_rms.*`, `<prefix>reward_norm.*`.
+  void visit_state(StateVisitor& v, const std::string& prefix);
 
   nn::Mlp<float> actor, critic;
   Eigen::VectorXf log_std, log_std_grad;

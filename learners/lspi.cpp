@@ -104,52 +104,44 @@ class Lspi final : public Learner {
     return true;
   }
 
-  void save(TensorStore& out) const override {
-    const std::int64_t n = size();
+  void visit_state(StateVisitor& v) override {
     // The policy: one row of weights per action, [out = n_actions, in = m] like a layer.
-    out.put_f64("q.weight", w_.data(), {ctx_.n_actions, m_});
-    Eigen::MatrixXf o = obs_.leftCols(n), no = next_obs_.leftCols(n);
-    out.put_f32("samples.obs", o.data(), {n, ctx_.obs_dim});
-    out.put_f32("samples.next_obs", no.data(), {n, ctx_.obs_dim});
-    std::vector<std::int64_t> a(actions_.begin(), actions_.begin() + n);
-    out.put_i64("samples.actions", a.data(), {n});
-    out.put_f32("samples.rewards", rewards_.data(), {n});
-    std::vector<std::int64_t> t(terminal_.begin(), terminal_.begin() + n);
-    out.put_i64("samples.terminal", t.data(), {n});
-    out.put_int("samples.pos", pos_);
-    out.put_int("samples.full", full_ ? 1 : 0);
-    out.put_int("counters.new_samples", new_samples_);
-    out.put_int("counters.n_solves", n_solves_);
-  }
-
-  void load(const TensorStore& in) override {
-    in.get_f64("q.weight", w_.data(), static_cast<std::size_t>(k_));
-    pos_ = in.get_int("samples.pos");
-    full_ = in.get_int("samples.full") != 0;
-    if (pos_ < 0 || pos_ >= cfg_.buffer_size)
+    v.f64("q.weight", w_.data(), {ctx_.n_actions, m_});
+    std::int64_t pos = pos_;
+    v.value("samples.pos", pos);
+    v.value("samples.full", full_);
+    if (v.loading() && (pos < 0 || pos >= cfg_.buffer_size))
       throw std::runtime_error("checkpoint tensor 'samples.pos' is outside the buffer");
-    const auto n = static_cast<std::size_t>(size());
-    const auto od = static_cast<std::size_t>(ctx_.obs_dim);
-    in.get_f32("samples.obs", obs_.data(), n * od);
-    in.get_f32("samples.next_obs", next_obs_.data(), n * od);
-    std::vector<std::int64_t> v(n);
-    in.get_i64("samples.actions", v.data(), n);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (v[i] < 0 || v[i] >= ctx_.n_actions)
-        throw std::runtime_error("checkpoint tensor 'samples.actions' holds an invalid action");
-      actions_[i] = static_cast<int>(v[i]);
-    }
-    in.get_f32("samples.rewards", rewards_.data(), n);
-    in.get_i64("samples.terminal", v.data(), n);
-    for (std::size_t i = 0; i < n; ++i) terminal_[i] = static_cast<std::uint8_t>(v[i] != 0);
-    new_samples_ = in.get_int("counters.new_samples");
-    n_solves_ = in.get_int("counters.n_solves");
+    pos_ = static_cast<long>(pos);
+    visit_samples(v);
+    v.value("counters.new_samples", new_samples_);
+    v.value("counters.n_solves", n_solves_);
   }
 
   std::string name() const override { return "lspi"; }
 
  private:
   long size() const { return full_ ? cfg_.buffer_size : pos_; }
+
+  // The filled part of the ring, in slot order (obs_ is column-major, so its first n columns
+  // are the row-major [n, obs_dim] tensor).
+  void visit_samples(StateVisitor& v) {
+    const std::int64_t n = size();
+    v.f32("samples.obs", obs_.data(), {n, ctx_.obs_dim});
+    v.f32("samples.next_obs", next_obs_.data(), {n, ctx_.obs_dim});
+    std::vector<std::int64_t> a(actions_.begin(), actions_.begin() + n);
+    v.i64("samples.actions", a.data(), {n});
+    v.f32("samples.rewards", rewards_.data(), {n});
+    std::vector<std::int64_t> t(terminal_.begin(), terminal_.begin() + n);
+    v.i64("samples.terminal", t.data(), {n});
+    if (!v.loading()) return;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i] < 0 || a[i] >= ctx_.n_actions)
+        throw std::runtime_error("checkpoint tensor 'samples.actions' holds an invalid action");
+      actions_[i] = static_cast<int>(a[i]);
+      terminal_[i] = static_cast<std::uint8_t>(t[i] != 0);
+    }
+  }
 
   // [rbf(s); 1] into x.
   void features(const float* s, Vec& x) const {
@@ -220,20 +212,10 @@ class Lspi final : public Learner {
 
 std::unique_ptr<Learner> make_lspi(const LearnerConfig& cfg, const LearnerContext& ctx,
                                    Rng& /*rng*/) {
-  const LearnerSpec spec = lspi_spec();
-  HyperParams hp(cfg, spec);
+  LspiConfig c = lspi_schema().read(cfg.values, "learner");
   if (ctx.n_actions < 1)
     throw ConfigError("env.actions", "lspi needs a discrete action set (env.actions)");
-  LspiConfig c;
-  c.rbf = read_rbf(hp, ctx.obs_dim);
-  c.gamma = hp.number("gamma");
-  c.samples_per_iteration = hp.integer("samples_per_iteration");
-  c.buffer_size = hp.integer("buffer_size");
-  c.max_iterations = hp.integer("max_iterations");
-  c.tolerance = hp.number("tolerance");
-  c.ridge = hp.number("ridge");
-  c.epsilon = hp.number("epsilon");
-  c.bias = hp.boolean("bias");
+  c.rbf = rbf_config(c.grid, ctx.obs_dim);
   return make_lspi_learner(c, ctx);
 }
 
@@ -243,31 +225,37 @@ std::unique_ptr<Learner> make_lspi_learner(const LspiConfig& cfg, const LearnerC
   return std::make_unique<Lspi>(cfg, ctx);
 }
 
+const Schema<LspiConfig>& lspi_schema() {
+  static const Schema<LspiConfig> s = [] {
+    using C = LspiConfig;
+    Schema<C> t("learner lspi");
+    t.include(rbf_schema(), &C::grid);
+    t.default_for("rbf_normalize", "false");
+    t.number("gamma", &C::gamma, "", "discount factor per step", 0, 1);
+    t.integer("samples_per_iteration", &C::samples_per_iteration,
+              "new samples collected between two LSPI runs", 1, 1e9);
+    t.integer("buffer_size", &C::buffer_size, "samples kept for LSTD-Q (oldest dropped)", 1, 1e9);
+    t.integer("max_iterations", &C::max_iterations, "LSTD-Q solves per LSPI run at most", 1, 1e6);
+    t.number("tolerance", &C::tolerance, "", "stop when ||w - w_old||_2 < tolerance", 0, 1e9);
+    t.number("ridge", &C::ridge, "", "regularisation: solve (A + ridge I) w = b", 0, 1e9);
+    t.number("epsilon", &C::epsilon, "",
+             "exploration while collecting: uniform action with this probability (always "
+             "uniform before the first solve)",
+             0, 1);
+    t.boolean("bias", &C::bias, "a constant feature in every action block");
+    return t;
+  }();
+  return s;
+}
+
 LearnerSpec lspi_spec() {
-  using K = HyperParam::Kind;
   LearnerSpec s;
   s.name = "lspi";
   s.summary = "Least-squares policy iteration: LSTD-Q on RBF features x discrete actions";
   s.source = "Lagoudakis & Parr 2003, JMLR 4 (seed 000 slide 20)";
   s.continuous_actions = false;
   s.on_policy = false;
-  s.params = rbf_params(false);
-  s.params.push_back({"gamma", K::number, "0.95", "discount factor per step", 0, 1});
-  s.params.push_back({"samples_per_iteration", K::integer, "5000",
-                      "new samples collected between two LSPI runs", 1, 1e9});
-  s.params.push_back(
-      {"buffer_size", K::integer, "100000", "samples kept for LSTD-Q (oldest dropped)", 1, 1e9});
-  s.params.push_back(
-      {"max_iterations", K::integer, "20", "LSTD-Q solves per LSPI run at most", 1, 1e6});
-  s.params.push_back(
-      {"tolerance", K::number, "1e-4", "stop when ||w - w_old||_2 < tolerance", 0, 1e9});
-  s.params.push_back(
-      {"ridge", K::number, "0.01", "regularisation: solve (A + ridge I) w = b", 0, 1e9});
-  s.params.push_back({"epsilon", K::number, "1",
-                      "exploration while collecting: uniform action with this probability "
-                      "(always uniform before the first solve)",
-                      0, 1});
-  s.params.push_back({"bias", K::boolean, "true", "a constant feature in every action block"});
+  s.params = lspi_schema().describe();
   s.make = &make_lspi;
   return s;
 }

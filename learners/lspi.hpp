@@ -10,8 +10,9 @@
 
 namespace rlx {
 
+// The options of `learner: {type: lspi}`; lspi_schema() lists them.
 struct LspiConfig {
-  RbfConfig rbf;
+  RbfOptions grid;
   double gamma = 0.95;
   long samples_per_iteration = 5000;  // new samples between two policy-iteration runs
   long buffer_size = 100000;          // samples kept (oldest dropped)
@@ -20,7 +21,9 @@ struct LspiConfig {
   double ridge = 0.01;                // (A + ridge I) w = b
   double epsilon = 1.0;               // exploration while collecting (1 = uniform random)
   bool bias = true;                   // a constant feature per action block
+  RbfConfig rbf;                      // the grid for the env's observation, resolved by the factory
 };
+const Schema<LspiConfig>& lspi_schema();
 
 std::unique_ptr<Learner> make_lspi_learner(const LspiConfig& cfg, const LearnerContext& ctx);
 

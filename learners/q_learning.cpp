@@ -26,7 +26,7 @@ class QLearning final : public Learner {
  public:
   QLearning(const TabularConfig& cfg, const LearnerContext& ctx)
       : cfg_(cfg),
-        disc_(cfg.bins, cfg.low, cfg.high),
+        disc_(cfg.bins, cfg.low_values, cfg.high_values),
         q_(tabular::QTable::Constant(disc_.n_cells(), ctx.n_actions, cfg.q_init)) {
     pending_.reserve(static_cast<std::size_t>(4 * ctx.n_envs));
   }
@@ -69,18 +69,11 @@ class QLearning final : public Learner {
     return true;
   }
 
-  void save(TensorStore& out) const override {
-    tabular::save_table(out, "q_table", q_);
-    tabular::save_transitions(out, "pending", pending_);
-    out.put_int("counters.num_timesteps", num_timesteps_);
-    out.put_int("counters.episodes", episodes_);
-  }
-
-  void load(const TensorStore& in) override {
-    tabular::load_table(in, "q_table", q_);
-    tabular::load_transitions(in, "pending", pending_);
-    num_timesteps_ = in.get_int("counters.num_timesteps");
-    episodes_ = in.get_int("counters.episodes");
+  void visit_state(StateVisitor& v) override {
+    tabular::visit_table(v, "q_table", q_);
+    tabular::visit_transitions(v, "pending", pending_);
+    v.value("counters.num_timesteps", num_timesteps_);
+    v.value("counters.episodes", episodes_);
   }
 
   std::string name() const override { return "q_learning"; }
@@ -96,12 +89,16 @@ class QLearning final : public Learner {
 
 std::unique_ptr<Learner> make_q_learning(const LearnerConfig& cfg, const LearnerContext& ctx,
                                          Rng&) {
-  const LearnerSpec spec = q_learning_spec();
-  HyperParams hp(cfg, spec);
-  return std::make_unique<QLearning>(tabular::read_tabular("q_learning", hp, ctx), ctx);
+  return std::make_unique<QLearning>(tabular::read_tabular(q_learning_schema(), cfg.values, ctx),
+                                     ctx);
 }
 
 }  // namespace
+
+const Schema<tabular::TabularConfig>& q_learning_schema() {
+  static const Schema<tabular::TabularConfig> s = tabular::tabular_schema("learner q_learning");
+  return s;
+}
 
 LearnerSpec q_learning_spec() {
   LearnerSpec s;
@@ -112,7 +109,7 @@ LearnerSpec q_learning_spec() {
   s.source = "Watkins 1989; Sutton & Barto 2018 sec. 6.5 eq. (6.8)";
   s.continuous_actions = false;
   s.on_policy = false;
-  s.params = tabular::tabular_params();
+  s.params = q_learning_schema().describe();
   s.make = &make_q_learning;
   return s;
 }

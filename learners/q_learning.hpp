@@ -8,6 +8,9 @@
 
 namespace rlx {
 
+// The options of `learner: {type: q_learning}`.
+const Schema<tabular::TabularConfig>& q_learning_schema();
+
 // The off-policy TD target r + gamma (1 - terminated) max_a' Q(s', a').
 double q_learning_target(const tabular::QTable& q, long next_row, double reward, double gamma,
                          bool terminated);

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
-#include "core/random/distribution.hpp"
+#include "learners/number_list.hpp"
 
 namespace rlx {
 
@@ -106,52 +106,27 @@ Eigen::VectorXd RbfFeatures::centre(int k) const {
   return c;
 }
 
-std::vector<HyperParam> rbf_params(bool normalize_default) {
-  using K = HyperParam::Kind;
-  return {
-      {"rbf_centres", K::int_list, "[10]",
-       "RBF centres per observation dimension; one entry = the same for every dimension", 1, 1e4},
-      {"rbf_low", K::text, "[-1]",
-       "lower end of the centre grid per dimension (constant expressions, e.g. [-pi, -8])"},
-      {"rbf_high", K::text, "[1]", "upper end of the centre grid per dimension"},
-      {"rbf_periodic", K::int_list, "[]",
-       "0-based indices of periodic (angle) dimensions: centres on [low, high) as a circle", 0,
-       1e4},
-      {"rbf_width", K::number, "1",
-       "Gaussian width in centre spacings: a = exp(-sum ((s - c) / (width * spacing))^2)", 1e-6,
-       1e6},
-      {"rbf_normalize", K::boolean, normalize_default ? "true" : "false",
-       "normalised Gaussian network: phi = a / sum(a) (Doya 2000)"},
-  };
+Schema<RbfOptions> rbf_schema() {
+  using O = RbfOptions;
+  Schema<O> s("rbf grid");
+  s.int_list("rbf_centres", &O::centres,
+             "RBF centres per observation dimension; one entry = the same for every dimension", 1,
+             1e4);
+  s.text("rbf_low", &O::low,
+         "lower end of the centre grid per dimension (constant expressions, e.g. [-pi, -8])");
+  s.text("rbf_high", &O::high, "upper end of the centre grid per dimension");
+  s.int_list("rbf_periodic", &O::periodic,
+             "0-based indices of periodic (angle) dimensions: centres on [low, high) as a circle",
+             0, 1e4);
+  s.number("rbf_width", &O::width, "",
+           "Gaussian width in centre spacings: a = exp(-sum ((s - c) / (width * spacing))^2)", 1e-6,
+           1e6);
+  s.boolean("rbf_normalize", &O::normalize,
+            "normalised Gaussian network: phi = a / sum(a) (Doya 2000)");
+  return s;
 }
 
-std::vector<double> number_list(const HyperParams& hp, const std::string& name) {
-  std::string v = hp.text(name);
-  if (v.size() < 2 || v.front() != '[' || v.back() != ']')
-    throw ConfigError("learner." + name, "'" + v + "' is not a list; expected e.g. [-pi, -8]");
-  v = v.substr(1, v.size() - 2);
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= v.size()) {
-    const auto comma = v.find(',', start);
-    std::string item =
-        v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty()) {
-      try {
-        out.push_back(parse_constant(item));
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError("learner." + name, "'" + item + "' is not a number: " + e.what());
-      }
-    }
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-RbfConfig read_rbf(const HyperParams& hp, int obs_dim) {
+RbfConfig rbf_config(const RbfOptions& o, int obs_dim) {
   RbfConfig c;
   const auto n = static_cast<std::size_t>(obs_dim);
   auto broadcast = [&](auto list, const char* name) {
@@ -162,10 +137,10 @@ RbfConfig read_rbf(const HyperParams& hp, int obs_dim) {
                                     list.size(), obs_dim));
     return list;
   };
-  c.counts = broadcast(hp.int_list("rbf_centres"), "rbf_centres");
-  c.low = broadcast(number_list(hp, "rbf_low"), "rbf_low");
-  c.high = broadcast(number_list(hp, "rbf_high"), "rbf_high");
-  c.periodic = hp.int_list("rbf_periodic");
+  c.counts = broadcast(o.centres, "rbf_centres");
+  c.low = broadcast(parse_number_list(o.low, "learner.rbf_low"), "rbf_low");
+  c.high = broadcast(parse_number_list(o.high, "learner.rbf_high"), "rbf_high");
+  c.periodic = o.periodic;
   for (int p : c.periodic)
     if (p >= obs_dim)
       throw ConfigError("learner.rbf_periodic",
@@ -175,8 +150,8 @@ RbfConfig read_rbf(const HyperParams& hp, int obs_dim) {
       throw ConfigError(
           "learner.rbf_high",
           fmt::format("rbf_high[{}] = {} must exceed rbf_low[{}] = {}", i, c.high[i], i, c.low[i]));
-  c.width = hp.number("rbf_width");
-  c.normalize = hp.boolean("rbf_normalize");
+  c.width = o.width;
+  c.normalize = o.normalize;
   return c;
 }
 

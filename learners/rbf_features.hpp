@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "learners/registry.hpp"
+#include "core/config/schema.hpp"
 
 namespace rlx {
 
@@ -53,13 +53,19 @@ class RbfFeatures {
   std::vector<int> offset_;
 };
 
-// The hyperparameters every RBF learner exposes: rbf_centres, rbf_low, rbf_high,
-// rbf_periodic, rbf_width, rbf_normalize (defaults given per learner).
-std::vector<HyperParam> rbf_params(bool normalize_default);
-// Reads them; a one-element list applies to every dimension. Throws ConfigError.
-RbfConfig read_rbf(const HyperParams& hp, int obs_dim);
-// "[-pi, 8, 2.5]" -> numbers (each item a constant expression); throws ConfigError naming
-// learner.<name>.
-std::vector<double> number_list(const HyperParams& hp, const std::string& name);
+// The grid as written: the options every RBF learner exposes (rbf_centres, rbf_low, rbf_high,
+// rbf_periodic, rbf_width, rbf_normalize); a one-element list applies to every dimension.
+struct RbfOptions {
+  std::vector<int> centres{10};
+  std::string low = "[-1]", high = "[1]";  // number lists (constant expressions)
+  std::vector<int> periodic;
+  double width = 1.0;
+  bool normalize = true;
+};
+// A learner whose default differs sets it with default_for("rbf_normalize", ...).
+Schema<RbfOptions> rbf_schema();
+// The grid for an observation of obs_dim entries (lists broadcast, edges checked); throws
+// ConfigError("learner.rbf_*").
+RbfConfig rbf_config(const RbfOptions& options, int obs_dim);
 
 }  // namespace rlx

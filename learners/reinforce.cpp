@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "core/nn/mlp_store.hpp"
 #include "learners/gaussian_policy.hpp"
 #include "learners/off_policy_common.hpp"
 #include "learners/specs.hpp"
@@ -22,7 +23,7 @@ Reinforce::Reinforce(const ReinforceConfig& cfg, Rng& rng) : cfg_(cfg) {
     init_network(critic_, cfg.init, 1.0f, rng);
     opt_critic_ = nn::Adam<float>(critic_.num_params(), {cfg.vf_learning_rate, 0.9, 0.999, 1e-8});
   }
-  log_std_ = Eigen::VectorXf::Constant(cfg.act_dim, cfg.log_std_init);
+  log_std_ = Eigen::VectorXf::Constant(cfg.act_dim, static_cast<float>(cfg.log_std_init));
   log_std_grad_ = Eigen::VectorXf::Zero(cfg.act_dim);
   const nn::AdamConfig adam{cfg.learning_rate, 0.9, 0.999, 1e-8};
   opt_actor_ = nn::Adam<float>(actor_.num_params(), adam);
@@ -34,7 +35,7 @@ Reinforce::Reinforce(const ReinforceConfig& cfg, Rng& rng) : cfg_(cfg) {
 }
 
 float Reinforce::squash(float u) const {
-  return cfg_.squash_tanh ? std::tanh(u) : std::clamp(u, -1.0f, 1.0f);
+  return cfg_.squash == ReinforceSquash::kTanh ? std::tanh(u) : std::clamp(u, -1.0f, 1.0f);
 }
 
 void Reinforce::act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) {
@@ -179,113 +180,106 @@ bool Reinforce::update(Rng&, LearnerMetrics& metrics) {
   return true;
 }
 
-void Reinforce::save(TensorStore& out) const {
-  offp::save_mlp(out, "actor", actor_);
-  out.put_f32("actor.log_std", log_std_.data(), {log_std_.size()});
-  save_adam(out, "adam.actor", opt_actor_);
-  save_adam(out, "adam.log_std", opt_log_std_);
+void Reinforce::visit_state(StateVisitor& v) {
+  visit_mlp(v, "actor", actor_);
+  v.f32("actor.log_std", log_std_.data(), {log_std_.size()});
+  visit_adam(v, "adam.actor", opt_actor_);
+  visit_adam(v, "adam.log_std", opt_log_std_);
   if (cfg_.baseline == ReinforceBaseline::kValue) {
-    offp::save_mlp(out, "critic", critic_);
-    save_adam(out, "adam.critic", opt_critic_);
+    visit_mlp(v, "critic", critic_);
+    visit_adam(v, "adam.critic", opt_critic_);
   }
-  for (std::size_t e = 0; e < traj_.size(); ++e) {
-    const std::string p = "reinforce.env" + std::to_string(e);
-    out.put_vector(p + ".obs", traj_[e].obs);
-    out.put_vector(p + ".u", traj_[e].u);
-    out.put_vector(p + ".reward", traj_[e].reward);
-  }
-  out.put_vector("reinforce.ep_return", ep_return_);
-  out.put_vector("reinforce.batch.obs", batch_obs_);
-  out.put_vector("reinforce.batch.u", batch_u_);
-  out.put_vector("reinforce.batch.return", batch_ret_);
-  out.put_vector("reinforce.batch.episode_returns", batch_ep_returns_);
-  out.put_int("reinforce.batch_episodes", batch_episodes_);
-  out.put_int("reinforce.n_updates", n_updates_);
+  visit_trajectories(v);
+  v.value("reinforce.batch_episodes", batch_episodes_);
+  v.value("reinforce.n_updates", n_updates_);
+  if (v.loading()) has_pending_ = false;
 }
 
-void Reinforce::load(const TensorStore& in) {
-  offp::load_mlp(in, "actor", actor_);
-  in.get_f32("actor.log_std", log_std_.data(), static_cast<std::size_t>(log_std_.size()));
-  load_adam(in, "adam.actor", opt_actor_);
-  load_adam(in, "adam.log_std", opt_log_std_);
-  if (cfg_.baseline == ReinforceBaseline::kValue) {
-    offp::load_mlp(in, "critic", critic_);
-    load_adam(in, "adam.critic", opt_critic_);
-  }
+// The unfinished episodes and the finished ones waiting for the update, as flat vectors
+// whose lengths are checked against each other on load.
+void Reinforce::visit_trajectories(StateVisitor& v) {
   const auto od = static_cast<std::size_t>(cfg_.obs_dim),
              ad = static_cast<std::size_t>(cfg_.act_dim);
   for (std::size_t e = 0; e < traj_.size(); ++e) {
     const std::string p = "reinforce.env" + std::to_string(e);
-    Trajectory t{in.get_vector_f32(p + ".obs"), in.get_vector_f32(p + ".u"),
-                 in.get_vector_f32(p + ".reward")};
+    Trajectory t = traj_[e];
+    v.vector(p + ".obs", t.obs);
+    v.vector(p + ".u", t.u);
+    v.vector(p + ".reward", t.reward);
     const auto len = t.reward.size();
     if (t.obs.size() != len * od || t.u.size() != len * ad)
       throw std::runtime_error("checkpoint tensors '" + p + ".*' have inconsistent sizes");
-    traj_[e] = std::move(t);
+    if (v.loading()) traj_[e] = std::move(t);
   }
-  const std::vector<double> ep = in.get_vector_f64("reinforce.ep_return");
+  std::vector<double> ep = ep_return_;
+  v.vector("reinforce.ep_return", ep);
   if (ep.size() != ep_return_.size())
     throw std::runtime_error("checkpoint tensor 'reinforce.ep_return' has the wrong size");
   ep_return_ = ep;
-  batch_obs_ = in.get_vector_f32("reinforce.batch.obs");
-  batch_u_ = in.get_vector_f32("reinforce.batch.u");
-  batch_ret_ = in.get_vector_f32("reinforce.batch.return");
-  batch_ep_returns_ = in.get_vector_f64("reinforce.batch.episode_returns");
+  v.vector("reinforce.batch.obs", batch_obs_);
+  v.vector("reinforce.batch.u", batch_u_);
+  v.vector("reinforce.batch.return", batch_ret_);
+  v.vector("reinforce.batch.episode_returns", batch_ep_returns_);
   if (batch_obs_.size() != batch_ret_.size() * od || batch_u_.size() != batch_ret_.size() * ad)
     throw std::runtime_error("checkpoint tensors 'reinforce.batch.*' have inconsistent sizes");
-  batch_episodes_ = in.get_int("reinforce.batch_episodes");
-  n_updates_ = in.get_int("reinforce.n_updates");
-  has_pending_ = false;
 }
 
-// ===== spec and factory =====================================================================
+// ===== schema and factory ===================================================================
 
 namespace {
 
 std::unique_ptr<Learner> make_reinforce(const LearnerConfig& cfg, const LearnerContext& ctx,
                                         Rng& rng) {
-  const LearnerSpec spec = reinforce_spec();
-  const HyperParams hp(cfg, spec);
+  ReinforceConfig c = reinforce_schema().read(cfg.values, "learner");
   offp::check_context("reinforce", ctx);
-  ReinforceConfig c;
   c.obs_dim = ctx.obs_dim;
   c.act_dim = ctx.act_dim;
   c.n_envs = ctx.n_envs;
-  c.hidden = hp.int_list("hidden");
-  c.activation =
-      keyed("activation", [&] { return nn::activation_from_name(hp.text("activation")); });
-  c.init = hp.text("init");
-  if (c.init != "orthogonal") keyed("init", [&] { return nn::init_from_name(c.init); });
-  c.learning_rate = hp.number("learning_rate");
-  const double vf_lr = hp.number("vf_learning_rate");
-  c.vf_learning_rate = vf_lr > 0 ? vf_lr : c.learning_rate;
-  c.gamma = hp.number("gamma");
-  const std::string baseline = hp.text("baseline");
-  if (baseline == "value")
-    c.baseline = ReinforceBaseline::kValue;
-  else if (baseline == "mean")
-    c.baseline = ReinforceBaseline::kMean;
-  else if (baseline == "none")
-    c.baseline = ReinforceBaseline::kNone;
-  else
-    throw ConfigError("learner.baseline",
-                      "'" + baseline + "' is not a baseline; valid: mean, none, value");
-  c.episodes_per_update = static_cast<int>(hp.integer("episodes_per_update"));
-  c.vf_steps = static_cast<int>(hp.integer("vf_steps"));
-  c.log_std_init = static_cast<float>(hp.number("log_std_init"));
-  c.learn_log_std = hp.boolean("learn_log_std");
-  const std::string squash = hp.text("squash");
-  if (squash != "clip" && squash != "tanh")
-    throw ConfigError("learner.squash", "'" + squash + "' is not a squashing; valid: clip, tanh");
-  c.squash_tanh = squash == "tanh";
-  c.normalize_advantage = hp.boolean("normalize_advantage");
+  if (!(c.vf_learning_rate > 0)) c.vf_learning_rate = c.learning_rate;
   return std::make_unique<Reinforce>(c, rng);
 }
 
 }  // namespace
 
+const Schema<ReinforceConfig>& reinforce_schema() {
+  static const Schema<ReinforceConfig> s = [] {
+    using C = ReinforceConfig;
+    Schema<C> t("learner reinforce");
+    t.number("learning_rate", &C::learning_rate, "",
+             "Adam step size of the policy (mean and log_std)", 0, 10);
+    t.number("vf_learning_rate", &C::vf_learning_rate, "",
+             "Adam step size of the value baseline; 0 = learning_rate", 0, 10);
+    t.number("gamma", &C::gamma, "", "discount factor of the returns G_k", 0, 1);
+    t.choice("baseline", &C::baseline,
+             {{"value", ReinforceBaseline::kValue},
+              {"mean", ReinforceBaseline::kMean},
+              {"none", ReinforceBaseline::kNone}},
+             "b(s_k) of eq. 2.44: value (a value network fitted to G_k), mean (the mean G_k of "
+             "the update's steps), none (eq. 2.43)");
+    t.integer("episodes_per_update", &C::episodes_per_update,
+              "finished episodes per gradient step (001: the latest trajectory)", 1, 1e6);
+    t.integer("vf_steps", &C::vf_steps,
+              "value baseline: Adam steps on mean (V - G)^2 per update (full batch)", 1, 1e6);
+    t.number("log_std_init", &C::log_std_init, "", "initial log standard deviation of the Gaussian",
+             -20, 5);
+    t.boolean("learn_log_std", &C::learn_log_std,
+              "true: log_std is learned by the policy gradient; false: held at log_std_init");
+    t.choice("squash", &C::squash,
+             {{"clip", ReinforceSquash::kClip}, {"tanh", ReinforceSquash::kTanh}},
+             "clip: a = clip(u, -1, 1) (SB3); tanh: a = tanh(u); the log-prob is that of u");
+    t.boolean("normalize_advantage", &C::normalize_advantage,
+              "standardise G_k - b(s_k) over each update's steps");
+    t.int_list("hidden", &C::hidden, "hidden layer sizes of the policy and value networks", 1, 1e6);
+    t.choice("activation", &C::activation, activation_choices(), "hidden activation");
+    t.choice("init", &C::init, on_policy_init_choices(),
+             "orthogonal (SB3 gains: hidden sqrt 2, policy output 0.01, value output 1, zero "
+             "biases) or an nn initialiser");
+    return t;
+  }();
+  return s;
+}
+
 LearnerSpec reinforce_spec() {
-  using K = HyperParam::Kind;
   LearnerSpec s;
   s.name = "reinforce";
   s.summary =
@@ -294,34 +288,7 @@ LearnerSpec reinforce_spec() {
   s.source = "Williams 1992 (Machine Learning 8); seed 001 section 2.3.2, eqs. 2.42-2.44";
   s.continuous_actions = true;
   s.on_policy = true;
-  s.params = {
-      {"learning_rate", K::number, "1e-3", "Adam step size of the policy (mean and log_std)", 0,
-       10},
-      {"vf_learning_rate", K::number, "0",
-       "Adam step size of the value baseline; 0 = learning_rate", 0, 10},
-      {"gamma", K::number, "0.99", "discount factor of the returns G_k", 0, 1},
-      {"baseline", K::text, "value",
-       "b(s_k) of eq. 2.44: value (a value network fitted to G_k), mean (the mean G_k of the "
-       "update's steps), none (eq. 2.43)"},
-      {"episodes_per_update", K::integer, "1",
-       "finished episodes per gradient step (001: the latest trajectory)", 1, 1e6},
-      {"vf_steps", K::integer, "5",
-       "value baseline: Adam steps on mean (V - G)^2 per update (full batch)", 1, 1e6},
-      {"log_std_init", K::number, "0", "initial log standard deviation of the Gaussian", -20, 5},
-      {"learn_log_std", K::boolean, "true",
-       "true: log_std is learned by the policy gradient; false: held at log_std_init"},
-      {"squash", K::text, "clip",
-       "clip: a = clip(u, -1, 1) (SB3); tanh: a = tanh(u); the log-prob is that of u"},
-      {"normalize_advantage", K::boolean, "false",
-       "standardise G_k - b(s_k) over each update's steps"},
-      {"hidden", K::int_list, "[64, 64]", "hidden layer sizes of the policy and value networks", 1,
-       1e6},
-      {"activation", K::text, "tanh", "hidden activation: " + nn::activation_names()},
-      {"init", K::text, "orthogonal",
-       "orthogonal (SB3 gains: hidden sqrt 2, policy output 0.01, value output 1, zero biases) "
-       "or an nn initialiser: " +
-           nn::init_names()},
-  };
+  s.params = reinforce_schema().describe();
   s.make = &make_reinforce;
   return s;
 }

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
 #include "core/nn/mlp.hpp"
 #include "core/nn/optim.hpp"
@@ -28,22 +29,27 @@
 namespace rlx {
 
 enum class ReinforceBaseline { kNone, kMean, kValue };
+enum class ReinforceSquash { kClip, kTanh };
 
+// The options of `learner: {type: reinforce}`; reinforce_schema() lists them.
 struct ReinforceConfig {
-  int obs_dim = 0, act_dim = 0, n_envs = 1;
-  std::vector<int> hidden{64, 64};
-  nn::Activation activation = nn::Activation::kTanh;
-  std::string init = "orthogonal";  // SB3 ortho_init gains (0.01 policy output, 1 value)
-  double learning_rate = 1e-3, vf_learning_rate = 1e-3;
+  double learning_rate = 1e-3;
+  double vf_learning_rate = 0.0;  // 0 = learning_rate (resolved by the factory)
   double gamma = 0.99;
   ReinforceBaseline baseline = ReinforceBaseline::kValue;
   int episodes_per_update = 1;
   int vf_steps = 5;
-  float log_std_init = 0.0f;
+  double log_std_init = 0.0;
   bool learn_log_std = true;
-  bool squash_tanh = false;  // false: clip to [-1, 1]
+  ReinforceSquash squash = ReinforceSquash::kClip;  // clip to [-1, 1] or tanh
   bool normalize_advantage = false;
+  std::vector<int> hidden{64, 64};
+  nn::Activation activation = nn::Activation::kTanh;
+  std::string init = "orthogonal";  // SB3 ortho_init gains (0.01 policy output, 1 value)
+  // From the LearnerContext (set by the factory).
+  int obs_dim = 0, act_dim = 0, n_envs = 1;
 };
+const Schema<ReinforceConfig>& reinforce_schema();
 
 class Reinforce final : public Learner {
  public:
@@ -53,8 +59,7 @@ class Reinforce final : public Learner {
   void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override;
   void observe(const TransitionBatch& batch) override;
   bool update(Rng& rng, LearnerMetrics& metrics) override;
-  void save(TensorStore& out) const override;
-  void load(const TensorStore& in) override;
+  void visit_state(StateVisitor& v) override;
   std::string name() const override { return "reinforce"; }
 
   const nn::Mlp<float>& actor() const { return actor_; }
@@ -71,6 +76,7 @@ class Reinforce final : public Learner {
   };
   void finish_episode(int env, bool bootstrap, const Eigen::Ref<const Eigen::VectorXf>& last_obs);
   float squash(float u) const;
+  void visit_trajectories(StateVisitor& v);
 
   ReinforceConfig cfg_;
   nn::Mlp<float> actor_, critic_;

@@ -25,4 +25,9 @@ void RmsProp::step(nn::VectorRef<float> params, const nn::ConstVectorRef<float>&
   params.array() -= lr * grad.array() / (v.sqrt() + eps);
 }
 
+void RmsProp::visit_state(StateVisitor& v, const std::string& prefix) {
+  v.f32(prefix + ".square_avg", square_avg.data(), {square_avg.size()});
+  v.value(prefix + ".step", steps);
+}
+
 }  // namespace rlx

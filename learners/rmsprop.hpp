@@ -5,7 +5,9 @@
 //   p -= lr g / (sqrt(v) + eps)          (eps OUTSIDE the square root, as PyTorch)
 // core/nn has Adam and SGD only, so it lives beside its one user.
 #include <cstdint>
+#include <string>
 
+#include "core/learn/state_visitor.hpp"
 #include "core/nn/types.hpp"
 
 namespace rlx {
@@ -26,6 +28,8 @@ class RmsProp {
 
   const RmsPropConfig& config() const { return config_; }
   void set_lr(double lr) { config_.lr = lr; }
+  // `<prefix>.square_avg` (f32 [n]) and `<prefix>.step`.
+  void visit_state(StateVisitor& v, const std::string& prefix);
   // State for checkpoints.
   nn::Vector<float> square_avg;
   std::int64_t steps = 0;

@@ -29,7 +29,7 @@ class Sarsa final : public Learner {
  public:
   Sarsa(const TabularConfig& cfg, const LearnerContext& ctx)
       : cfg_(cfg),
-        disc_(cfg.bins, cfg.low, cfg.high),
+        disc_(cfg.bins, cfg.low_values, cfg.high_values),
         q_(tabular::QTable::Constant(disc_.n_cells(), ctx.n_actions, cfg.q_init)),
         plan_action_(static_cast<std::size_t>(ctx.n_envs), 0),
         plan_row_(static_cast<std::size_t>(ctx.n_envs), -1) {
@@ -91,26 +91,19 @@ class Sarsa final : public Learner {
     return true;
   }
 
-  void save(TensorStore& out) const override {
-    tabular::save_table(out, "q_table", q_);
-    tabular::save_transitions(out, "pending", pending_);
-    out.put_int("counters.num_timesteps", num_timesteps_);
-    out.put_int("counters.episodes", episodes_);
+  void visit_state(StateVisitor& v) override {
+    tabular::visit_table(v, "q_table", q_);
+    tabular::visit_transitions(v, "pending", pending_);
+    v.value("counters.num_timesteps", num_timesteps_);
+    v.value("counters.episodes", episodes_);
+    // Per env: [row of s', a'] of the planned next action.
     std::vector<std::int64_t> plan;
     for (std::size_t k = 0; k < plan_row_.size(); ++k) {
       plan.push_back(plan_row_[k]);
       plan.push_back(plan_action_[k]);
     }
-    out.put_i64("plan", plan.data(), {static_cast<std::int64_t>(plan_row_.size()), 2});
-  }
-
-  void load(const TensorStore& in) override {
-    tabular::load_table(in, "q_table", q_);
-    tabular::load_transitions(in, "pending", pending_);
-    num_timesteps_ = in.get_int("counters.num_timesteps");
-    episodes_ = in.get_int("counters.episodes");
-    std::vector<std::int64_t> plan(2 * plan_row_.size());
-    in.get_i64("plan", plan.data(), plan.size());
+    v.i64("plan", plan.data(), {static_cast<std::int64_t>(plan_row_.size()), 2});
+    if (!v.loading()) return;
     for (std::size_t k = 0; k < plan_row_.size(); ++k) {
       plan_row_[k] = static_cast<long>(plan[2 * k]);
       plan_action_[k] = static_cast<int>(plan[2 * k + 1]);
@@ -131,12 +124,15 @@ class Sarsa final : public Learner {
 };
 
 std::unique_ptr<Learner> make_sarsa(const LearnerConfig& cfg, const LearnerContext& ctx, Rng&) {
-  const LearnerSpec spec = sarsa_spec();
-  HyperParams hp(cfg, spec);
-  return std::make_unique<Sarsa>(tabular::read_tabular("sarsa", hp, ctx), ctx);
+  return std::make_unique<Sarsa>(tabular::read_tabular(sarsa_schema(), cfg.values, ctx), ctx);
 }
 
 }  // namespace
+
+const Schema<tabular::TabularConfig>& sarsa_schema() {
+  static const Schema<tabular::TabularConfig> s = tabular::tabular_schema("learner sarsa");
+  return s;
+}
 
 LearnerSpec sarsa_spec() {
   LearnerSpec s;
@@ -147,7 +143,7 @@ LearnerSpec sarsa_spec() {
   s.source = "Rummery & Niranjan 1994; Sutton & Barto 2018 sec. 6.4 eq. (6.7)";
   s.continuous_actions = false;
   s.on_policy = true;  // any number of lockstep envs: the planned a' is kept per env
-  s.params = tabular::tabular_params();
+  s.params = sarsa_schema().describe();
   s.make = &make_sarsa;
   return s;
 }

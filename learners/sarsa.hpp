@@ -8,6 +8,9 @@
 
 namespace rlx {
 
+// The options of `learner: {type: sarsa}`.
+const Schema<tabular::TabularConfig>& sarsa_schema();
+
 // The on-policy TD target r + gamma (1 - terminated) Q(s', a').
 double sarsa_target(const tabular::QTable& q, long next_row, int next_action, double reward,
                     double gamma, bool terminated);

@@ -5,6 +5,7 @@
 namespace rlx {
 
 LearnerSpec a2c_spec();
+LearnerSpec a2c_meur_spec();
 LearnerSpec ddpg_spec();
 LearnerSpec dqn_spec();
 LearnerSpec dqn_continuous_spec();

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
-#include "core/random/distribution.hpp"
+#include "learners/number_list.hpp"
 
 namespace rlx::tabular {
 
@@ -47,6 +47,31 @@ std::vector<HyperParam> epsilon_params(const std::string& schedule, const std::s
   };
 }
 
+Schema<EpsilonSchedule> epsilon_schema() {
+  using E = EpsilonSchedule;
+  Schema<E> s("epsilon schedule");
+  s.choice("exploration_schedule", &E::kind,
+           {{"linear", EpsilonKind::kLinear},
+            {"exponential_per_episode", EpsilonKind::kExponentialPerEpisode}},
+           "epsilon schedule: linear (SB3, over exploration_fraction of the budget) or "
+           "exponential_per_episode (eps = max(final, initial * decay^episodes))");
+  s.number("exploration_initial_eps", &E::initial, "", "epsilon at the start", 0, 1);
+  s.number("exploration_final_eps", &E::final_eps, "",
+           "epsilon at the end of the linear schedule / floor of the exponential one", 0, 1);
+  s.number("exploration_fraction", &E::fraction, "",
+           "linear: share of the training budget over which epsilon falls", 1e-12, 1);
+  s.number("exploration_decay", &E::decay, "",
+           "exponential_per_episode: factor applied per finished training episode", 0, 1);
+  return s;
+}
+
+void finish_epsilon(EpsilonSchedule& e, const LearnerContext& ctx) {
+  e.total_steps = ctx.total_steps;
+  if (e.kind == EpsilonKind::kLinear && ctx.total_steps <= 0)
+    throw ConfigError("learner.exploration_schedule",
+                      "the linear schedule needs the training budget (train.steps > 0)");
+}
+
 EpsilonSchedule read_epsilon(const HyperParams& hp, const LearnerContext& ctx) {
   EpsilonSchedule e;
   e.kind = epsilon_kind_from_name(hp.text("exploration_schedule"), "learner.exploration_schedule");
@@ -54,36 +79,8 @@ EpsilonSchedule read_epsilon(const HyperParams& hp, const LearnerContext& ctx) {
   e.final_eps = hp.number("exploration_final_eps");
   e.fraction = hp.number("exploration_fraction");
   e.decay = hp.number("exploration_decay");
-  e.total_steps = ctx.total_steps;
-  if (e.kind == EpsilonKind::kLinear && ctx.total_steps <= 0)
-    throw ConfigError("learner.exploration_schedule",
-                      "the linear schedule needs the training budget (train.steps > 0)");
+  finish_epsilon(e, ctx);
   return e;
-}
-
-std::vector<double> number_list(const HyperParams& hp, const std::string& name) {
-  std::string v = hp.text(name);
-  if (v.size() < 2 || v.front() != '[' || v.back() != ']')
-    throw ConfigError("learner." + name, "'" + v + "' is not a list; expected e.g. [-2.4, 2.4]");
-  v = v.substr(1, v.size() - 2);
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= v.size()) {
-    const auto comma = v.find(',', start);
-    const std::string item =
-        v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (item.find_first_not_of(" \t") != std::string::npos) {
-      try {
-        out.push_back(parse_constant(item));
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError("learner." + name,
-                          "'" + item + "' in " + hp.text(name) + " is not a number: " + e.what());
-      }
-    }
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 Discretiser::Discretiser(std::vector<int> bins, std::vector<double> low, std::vector<double> high)
@@ -132,16 +129,8 @@ int epsilon_greedy(const QTable& q, long row, double eps, Rng& rng) {
   return greedy(q, row);
 }
 
-void save_table(TensorStore& store, const std::string& name, const QTable& q) {
-  store.put_f64(name, q.data(), {q.rows(), q.cols()});
-}
-
-void load_table(const TensorStore& store, const std::string& name, QTable& q) {
-  const Tensor& t = store.at(name);
-  if (t.shape != std::vector<std::int64_t>{q.rows(), q.cols()})
-    throw std::runtime_error(fmt::format("checkpoint tensor '{}' has shape [{}], expected [{}, {}]",
-                                         name, fmt::join(t.shape, ", "), q.rows(), q.cols()));
-  store.get_f64(name, q.data(), static_cast<std::size_t>(q.size()));
+void visit_table(StateVisitor& v, const std::string& name, QTable& q) {
+  v.f64(name, q.data(), {q.rows(), q.cols()});
 }
 
 void record(const TransitionBatch& b, const Discretiser& d, std::vector<Transition>& out) {
@@ -159,70 +148,69 @@ void record(const TransitionBatch& b, const Discretiser& d, std::vector<Transiti
   }
 }
 
-void save_transitions(TensorStore& store, const std::string& name,
-                      const std::vector<Transition>& t) {
+void visit_transitions(StateVisitor& v, const std::string& name, std::vector<Transition>& t) {
   std::vector<double> flat;
+  if (v.loading()) {
+    v.vector(name, flat);  // [k, 7]: k is whatever was saved
+    if (flat.size() % 7 != 0)
+      throw std::runtime_error("checkpoint tensor '" + name + "' must have shape [k, 7]");
+    t.clear();
+    for (std::size_t i = 0; i < flat.size(); i += 7) {
+      Transition x;
+      x.row = static_cast<long>(flat[i]);
+      x.next_row = static_cast<long>(flat[i + 1]);
+      x.action = static_cast<int>(flat[i + 2]);
+      x.env = static_cast<int>(flat[i + 3]);
+      x.reward = flat[i + 4];
+      x.terminated = flat[i + 5] != 0.0;
+      x.truncated = flat[i + 6] != 0.0;
+      t.push_back(x);
+    }
+    return;
+  }
   for (const Transition& x : t)
     flat.insert(flat.end(), {static_cast<double>(x.row), static_cast<double>(x.next_row),
                              static_cast<double>(x.action), static_cast<double>(x.env), x.reward,
                              x.terminated ? 1.0 : 0.0, x.truncated ? 1.0 : 0.0});
-  const double none = 0.0;  // a valid pointer for an empty list
-  store.put_f64(name, flat.empty() ? &none : flat.data(), {static_cast<std::int64_t>(t.size()), 7});
+  double none = 0.0;  // a valid pointer for an empty list
+  v.f64(name, flat.empty() ? &none : flat.data(), {static_cast<std::int64_t>(t.size()), 7});
 }
 
-void load_transitions(const TensorStore& store, const std::string& name,
-                      std::vector<Transition>& t) {
-  const Tensor& ten = store.at(name);
-  if (ten.shape.size() != 2 || ten.shape[1] != 7)
-    throw std::runtime_error("checkpoint tensor '" + name + "' must have shape [k, 7]");
-  std::vector<double> flat(static_cast<std::size_t>(ten.shape[0] * 7));
-  store.get_f64(name, flat.data(), flat.size());
-  t.clear();
-  for (std::size_t i = 0; i < flat.size(); i += 7) {
-    Transition x;
-    x.row = static_cast<long>(flat[i]);
-    x.next_row = static_cast<long>(flat[i + 1]);
-    x.action = static_cast<int>(flat[i + 2]);
-    x.env = static_cast<int>(flat[i + 3]);
-    x.reward = flat[i + 4];
-    x.terminated = flat[i + 5] != 0.0;
-    x.truncated = flat[i + 6] != 0.0;
-    t.push_back(x);
-  }
+Schema<TabularConfig> tabular_schema(const std::string& owner) {
+  using C = TabularConfig;
+  Schema<C> s(owner);
+  s.int_list("bins", &C::bins,
+             "cells per observation dimension (one entry per observation; 1 = ignore it)", 1, 1e6);
+  s.text("low", &C::low,
+         "lower edge of the discretised range per observation dimension, e.g. [-2.4, -3, -0.21, "
+         "-3.5] (constant expressions allowed); values below fall in the first cell");
+  s.text("high", &C::high,
+         "upper edge per observation dimension; values above fall in the last cell");
+  s.number("learning_rate", &C::learning_rate, "", "step size alpha of the TD update", 0, 1);
+  s.number("learning_rate_final", &C::learning_rate_final, "", "floor of the decaying step size", 0,
+           1);
+  s.number("learning_rate_decay", &C::learning_rate_decay, "",
+           "step size factor per finished episode: alpha = max(final, alpha0 decay^episodes)", 0,
+           1);
+  s.number("gamma", &C::gamma, "", "discount factor", 0, 1);
+  s.number("q_init", &C::q_init, "", "initial value of every table entry", -1e12, 1e12);
+  s.include(epsilon_schema(), &C::epsilon);
+  // 002 sec. 4's per-episode decay rather than DQN's linear schedule.
+  s.default_for("exploration_schedule", "exponential_per_episode");
+  s.default_for("exploration_final_eps", "0.01");
+  return s;
 }
 
-std::vector<HyperParam> tabular_params() {
-  using K = HyperParam::Kind;
-  std::vector<HyperParam> p = {
-      {"bins", K::int_list, "[]",
-       "cells per observation dimension (one entry per observation; 1 = ignore it)", 1, 1e6},
-      {"low", K::text, "[]",
-       "lower edge of the discretised range per observation dimension, e.g. [-2.4, -3, "
-       "-0.21, -3.5] (constant expressions allowed); values below fall in the first cell"},
-      {"high", K::text, "[]",
-       "upper edge per observation dimension; values above fall in the last cell"},
-      {"learning_rate", K::number, "0.1", "step size alpha of the TD update", 0, 1},
-      {"learning_rate_final", K::number, "0", "floor of the decaying step size", 0, 1},
-      {"learning_rate_decay", K::number, "1",
-       "step size factor per finished episode: alpha = max(final, alpha0 decay^episodes)", 0, 1},
-      {"gamma", K::number, "0.99", "discount factor", 0, 1},
-      {"q_init", K::number, "0", "initial value of every table entry", -1e12, 1e12},
-  };
-  for (auto& e : epsilon_params("exponential_per_episode", "1", "0.01", "0.1", "0.97"))
-    p.push_back(e);
-  return p;
-}
-
-TabularConfig read_tabular(const std::string& learner, const HyperParams& hp,
+TabularConfig read_tabular(const Schema<TabularConfig>& schema, const OptionValues& values,
                            const LearnerContext& ctx) {
+  const std::string learner = schema.owner();
   if (ctx.n_actions < 1)
     throw ConfigError("learner.type", learner + " needs a discrete action set (env.actions)");
   if (ctx.n_envs < 1 || ctx.obs_dim < 1)
     throw std::invalid_argument(learner + ": obs_dim and n_envs must be >= 1");
-  TabularConfig c;
-  c.bins = hp.int_list("bins");
-  c.low = number_list(hp, "low");
-  c.high = number_list(hp, "high");
+  TabularConfig c = schema.read(values, "learner");
+  c.low_values = parse_number_list(c.low, "learner.low");
+  c.high_values = parse_number_list(c.high, "learner.high");
   const auto n = static_cast<std::size_t>(ctx.obs_dim);
   const auto want = [&](const std::string& key, std::size_t got) {
     if (got != n)
@@ -232,18 +220,13 @@ TabularConfig read_tabular(const std::string& learner, const HyperParams& hp,
                                     key, got, n));
   };
   want("bins", c.bins.size());
-  want("low", c.low.size());
-  want("high", c.high.size());
+  want("low", c.low_values.size());
+  want("high", c.high_values.size());
   for (std::size_t i = 0; i < n; ++i)
-    if (!(c.low[i] < c.high[i]))
+    if (!(c.low_values[i] < c.high_values[i]))
       throw ConfigError("learner.high", fmt::format("entry {}: high {} must exceed low {}", i,
-                                                    c.high[i], c.low[i]));
-  c.learning_rate = hp.number("learning_rate");
-  c.learning_rate_final = hp.number("learning_rate_final");
-  c.learning_rate_decay = hp.number("learning_rate_decay");
-  c.gamma = hp.number("gamma");
-  c.q_init = hp.number("q_init");
-  c.epsilon = read_epsilon(hp, ctx);
+                                                    c.high_values[i], c.low_values[i]));
+  finish_epsilon(c.epsilon, ctx);
   return c;
 }
 

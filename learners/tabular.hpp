@@ -1,6 +1,6 @@
 #pragma once
 // What the value-based learners for a discrete action set share (DQN, Q-learning, SARSA), as
-// free functions and value types (DESIGN principle 5): epsilon schedules, the uniform
+// free functions and value types: epsilon schedules, the uniform
 // discretisation of an observation into a table row, number lists written as text, and
 // Q-table helpers.
 #include <Eigen/Core>
@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/io/tensor_store.hpp"
+#include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
+#include "core/learn/state_visitor.hpp"
 #include "core/random/rng.hpp"
 #include "learners/registry.hpp"
 
@@ -35,16 +36,19 @@ struct EpsilonSchedule {
 };
 
 // exploration_schedule, exploration_initial_eps, exploration_final_eps, exploration_fraction,
-// exploration_decay with the given defaults.
+// exploration_decay, with EpsilonSchedule's defaults (SB3 DQN's); a learner that includes it
+// sets its own with default_for().
+Schema<EpsilonSchedule> epsilon_schema();
+// Sets total_steps from the context; a linear schedule needs ctx.total_steps > 0
+// (ConfigError otherwise).
+void finish_epsilon(EpsilonSchedule& e, const LearnerContext& ctx);
+
+// TRANSITION (issue 9): the HyperParams form of the epsilon options, for dqn until it reads
+// epsilon_schema(); goes with HyperParams.
 std::vector<HyperParam> epsilon_params(const std::string& schedule, const std::string& initial,
                                        const std::string& final_eps, const std::string& fraction,
                                        const std::string& decay);
-// Reads them; a linear schedule needs ctx.total_steps > 0 (ConfigError otherwise).
 EpsilonSchedule read_epsilon(const HyperParams& hp, const LearnerContext& ctx);
-
-// ---- Number lists written as text: "[-2.4, -3, -pi/15]" -------------------------------------
-// Items are constant expressions (parse_constant). Throws ConfigError("learner.<name>").
-std::vector<double> number_list(const HyperParams& hp, const std::string& name);
 
 // ---- Uniform discretisation of an observation -----------------------------------------------
 // Dimension i is cut into bins[i] equal cells over [low[i], high[i]]; values outside fall into
@@ -74,10 +78,8 @@ int greedy(const QTable& q, long row);
 // With probability eps a uniform action, else greedy (one uniform01 draw, plus one index draw
 // when exploring).
 int epsilon_greedy(const QTable& q, long row, double eps, Rng& rng);
-// `<name>` as [n_cells, n_actions] f64; load checks the shape and throws std::runtime_error
-// naming the tensor.
-void save_table(TensorStore& store, const std::string& name, const QTable& q);
-void load_table(const TensorStore& store, const std::string& name, QTable& q);
+// `<name>` as [n_cells, n_actions] f64 (a load checks the shape).
+void visit_table(StateVisitor& v, const std::string& name, QTable& q);
 
 // ---- Transitions waiting for update() ------------------------------------------------------
 struct Transition {
@@ -91,27 +93,27 @@ struct Transition {
 // Appends one Transition per env of the batch (the caller reserves `out`).
 void record(const TransitionBatch& b, const Discretiser& d, std::vector<Transition>& out);
 // `<name>` as [k, 7] f64 rows (row, next_row, action, env, reward, terminated, truncated).
-void save_transitions(TensorStore& store, const std::string& name,
-                      const std::vector<Transition>& t);
-void load_transitions(const TensorStore& store, const std::string& name,
-                      std::vector<Transition>& t);
+void visit_transitions(StateVisitor& v, const std::string& name, std::vector<Transition>& t);
 
-// ---- The hyperparameters and settings Q-learning and SARSA share ----------------------------
+// ---- The options Q-learning and SARSA share ------------------------------------------------
 struct TabularConfig {
   std::vector<int> bins;
-  std::vector<double> low, high;
+  std::string low = "[]", high = "[]";  // number lists, read by read_tabular()
   double learning_rate = 0.1;
-  double learning_rate_final = 0.1;
+  double learning_rate_final = 0.0;
   double learning_rate_decay = 1.0;  // per finished episode: max(final, lr decay^episodes)
   double gamma = 0.99;
   double q_init = 0.0;
   EpsilonSchedule epsilon;
+  // low and high as numbers, resolved by read_tabular().
+  std::vector<double> low_values, high_values;
 };
 // bins, low, high, learning_rate, learning_rate_final, learning_rate_decay, gamma, q_init and
-// epsilon_params() (exponential_per_episode by default).
-std::vector<HyperParam> tabular_params();
-// Reads them and checks them against the context (obs_dim entries, a discrete action set).
-TabularConfig read_tabular(const std::string& learner, const HyperParams& hp,
+// epsilon_schema() (exponential_per_episode from 1 to 0.01 by default).
+Schema<TabularConfig> tabular_schema(const std::string& owner);
+// Reads the learner's options and checks them against the context (obs_dim entries, a
+// discrete action set).
+TabularConfig read_tabular(const Schema<TabularConfig>& schema, const OptionValues& values,
                            const LearnerContext& ctx);
 // The step size after `episodes` finished episodes.
 double step_size(const TabularConfig& cfg, std::int64_t episodes);

@@ -148,58 +148,36 @@ class TdRbf final : public Learner {
     return true;
   }
 
-  void save(TensorStore& out) const override {
+  void visit_state(StateVisitor& v) override {
     const std::int64_t nf = rbf_.size(), na = ctx_.act_dim, ne = ctx_.n_envs;
     // Eigen is column-major: theta_ (na x nf) is stored transposed to keep [out, in] rows.
-    const Mat theta_rm = theta_.transpose();
-    out.put_f64("actor.weight", theta_rm.data(), {na, nf});
-    out.put_f64("critic.weight", w_.data(), {1, nf});
-    out.put_f64("trace.critic", trace_c_.data(), {ne, nf});
-    out.put_f64("trace.actor", trace_a_.data(), {ne, na * nf});
-    out.put_f64("noise.state", noise_.data(), {ne, na});
-    out.put_f64("noise.eps", eps_.data(), {ne, na});
+    Mat theta_rm = theta_.transpose();
+    v.f64("actor.weight", theta_rm.data(), {na, nf});
+    if (v.loading()) theta_ = theta_rm.transpose();
+    v.f64("critic.weight", w_.data(), {1, nf});
+    v.f64("trace.critic", trace_c_.data(), {ne, nf});
+    v.f64("trace.actor", trace_a_.data(), {ne, na * nf});
+    v.f64("noise.state", noise_.data(), {ne, na});
+    v.f64("noise.eps", eps_.data(), {ne, na});
     std::vector<std::int64_t> fresh(fresh_.begin(), fresh_.end());
-    out.put_i64("noise.fresh", fresh.data(), {ne});
-    out.put_int("counters.n_updates", n_updates_);
-    out.put_int("counters.episodes", episodes_);
+    v.i64("noise.fresh", fresh.data(), {ne});
+    v.value("counters.n_updates", n_updates_);
+    v.value("counters.episodes", episodes_);
     // A transition observed but not yet learned from (a checkpoint between observe and
     // update): kept so the continuation is exact.
-    out.put_int("pending.flag", pending_ ? 1 : 0);
-    out.put_f32("pending.obs", obs_.data(), {ne, ctx_.obs_dim});
-    out.put_f32("pending.next_obs", next_obs_.data(), {ne, ctx_.obs_dim});
-    out.put_f32("pending.rewards", rewards_.data(), {ne});
+    v.value("pending.flag", pending_);
+    v.f32("pending.obs", obs_.data(), {ne, ctx_.obs_dim});
+    v.f32("pending.next_obs", next_obs_.data(), {ne, ctx_.obs_dim});
+    v.f32("pending.rewards", rewards_.data(), {ne});
     std::vector<std::int64_t> flags;
     for (std::size_t k = 0; k < terminated_.size(); ++k)
       flags.push_back(terminated_[k] + 2 * truncated_[k]);
-    out.put_i64("pending.flags", flags.data(), {ne});
-  }
-
-  void load(const TensorStore& in) override {
-    const auto nf = static_cast<std::size_t>(rbf_.size());
-    const auto na = static_cast<std::size_t>(ctx_.act_dim);
-    const auto ne = static_cast<std::size_t>(ctx_.n_envs);
-    Mat theta_rm(nf, na);
-    in.get_f64("actor.weight", theta_rm.data(), na * nf);
-    theta_ = theta_rm.transpose();
-    in.get_f64("critic.weight", w_.data(), nf);
-    in.get_f64("trace.critic", trace_c_.data(), ne * nf);
-    in.get_f64("trace.actor", trace_a_.data(), ne * na * nf);
-    in.get_f64("noise.state", noise_.data(), ne * na);
-    in.get_f64("noise.eps", eps_.data(), ne * na);
-    std::vector<std::int64_t> v(ne);
-    in.get_i64("noise.fresh", v.data(), ne);
-    for (std::size_t k = 0; k < ne; ++k) fresh_[k] = static_cast<std::uint8_t>(v[k]);
-    n_updates_ = in.get_int("counters.n_updates");
-    episodes_ = in.get_int("counters.episodes");
-    pending_ = in.get_int("pending.flag") != 0;
-    const auto no = static_cast<std::size_t>(ctx_.obs_dim);
-    in.get_f32("pending.obs", obs_.data(), ne * no);
-    in.get_f32("pending.next_obs", next_obs_.data(), ne * no);
-    in.get_f32("pending.rewards", rewards_.data(), ne);
-    in.get_i64("pending.flags", v.data(), ne);
-    for (std::size_t k = 0; k < ne; ++k) {
-      terminated_[k] = static_cast<std::uint8_t>(v[k] & 1);
-      truncated_[k] = static_cast<std::uint8_t>((v[k] >> 1) & 1);
+    v.i64("pending.flags", flags.data(), {ne});
+    if (!v.loading()) return;
+    for (std::size_t k = 0; k < fresh_.size(); ++k) {
+      fresh_[k] = static_cast<std::uint8_t>(fresh[k]);
+      terminated_[k] = static_cast<std::uint8_t>(flags[k] & 1);
+      truncated_[k] = static_cast<std::uint8_t>((flags[k] >> 1) & 1);
     }
   }
 
@@ -213,7 +191,8 @@ class TdRbf final : public Learner {
     return cfg_.noise_sigma * std::min(1.0, std::max(0.0, x));
   }
   double squash(double x) const {
-    if (cfg_.squash_atan) return 2.0 / std::numbers::pi * std::atan(std::numbers::pi / 2.0 * x);
+    if (cfg_.squash == TdRbfSquash::kAtan)
+      return 2.0 / std::numbers::pi * std::atan(std::numbers::pi / 2.0 * x);
     return std::tanh(x);
   }
 
@@ -240,28 +219,12 @@ class TdRbf final : public Learner {
 
 std::unique_ptr<Learner> make_td_rbf(const LearnerConfig& cfg, const LearnerContext& ctx,
                                      Rng& /*rng*/) {
-  const LearnerSpec spec = td_rbf_spec();
-  HyperParams hp(cfg, spec);
+  TdRbfConfig c = td_rbf_schema().read(cfg.values, "learner");
   if (ctx.n_actions > 0)
     throw ConfigError("env.actions", "td_rbf has a continuous actor; remove env.actions");
-  TdRbfConfig c;
-  c.rbf = read_rbf(hp, ctx.obs_dim);
-  c.tau = hp.number("tau");
-  c.lambda = hp.number("lambda");
-  c.critic_lr = hp.number("critic_learning_rate");
-  c.actor_lr = hp.number("actor_learning_rate");
-  c.actor_trace = hp.boolean("actor_trace");
-  c.noise_sigma = hp.number("noise_sigma");
-  c.noise_tau = hp.number("noise_tau");
-  c.noise_value_scaled = hp.boolean("noise_value_scaled");
-  c.noise_v0 = hp.number("noise_v0");
-  c.noise_v1 = hp.number("noise_v1");
+  c.rbf = rbf_config(c.grid, ctx.obs_dim);
   if (c.noise_value_scaled && !(c.noise_v1 > c.noise_v0))
     throw ConfigError("learner.noise_v1", "noise_v1 must exceed noise_v0");
-  const std::string sq = hp.text("squash");
-  if (sq != "tanh" && sq != "atan")
-    throw ConfigError("learner.squash", "'" + sq + "' is not a squashing; expected tanh or atan");
-  c.squash_atan = sq == "atan";
   return make_td_rbf_learner(c, ctx);
 }
 
@@ -271,8 +234,38 @@ std::unique_ptr<Learner> make_td_rbf_learner(const TdRbfConfig& cfg, const Learn
   return std::make_unique<TdRbf>(cfg, ctx);
 }
 
+const Schema<TdRbfConfig>& td_rbf_schema() {
+  static const Schema<TdRbfConfig> s = [] {
+    using C = TdRbfConfig;
+    Schema<C> t("learner td_rbf");
+    t.include(rbf_schema(), &C::grid);
+    t.default_for("rbf_normalize", "true");
+    t.number("tau", &C::tau, "s", "discount time constant; gamma = 1 - dt / tau (Doya 2000)", 1e-9,
+             1e9);
+    t.number("lambda", &C::lambda, "",
+             "eligibility trace decay per step, 0 = TD(0) (Doya's kappa: gamma lambda = 1 - dt / "
+             "kappa)",
+             0, 1);
+    t.number("critic_learning_rate", &C::critic_lr, "", "alpha_c: w += alpha_c delta e", 0, 1e6);
+    t.number("actor_learning_rate", &C::actor_lr, "",
+             "alpha_a: theta += alpha_a delta (sigma n) phi", 0, 1e6);
+    t.boolean("actor_trace", &C::actor_trace, "use an eligibility trace for the actor update too");
+    t.number("noise_sigma", &C::noise_sigma, "",
+             "sigma_0: std of the exploration noise before the squashing", 0, 1e6);
+    t.number("noise_tau", &C::noise_tau, "s",
+             "time constant of Doya's low-pass filtered noise; 0 = white Gaussian", 0, 1e6);
+    t.boolean("noise_value_scaled", &C::noise_value_scaled,
+              "Doya eq. 40: sigma = sigma_0 min(1, max(0, (V1 - V) / (V1 - V0)))");
+    t.number("noise_v0", &C::noise_v0, "", "V0 of the value-scaled noise");
+    t.number("noise_v1", &C::noise_v1, "", "V1 of the value-scaled noise");
+    t.choice("squash", &C::squash, {{"tanh", TdRbfSquash::kTanh}, {"atan", TdRbfSquash::kAtan}},
+             "actor squashing f: tanh or atan (Doya: (2/pi) atan(pi x/2))");
+    return t;
+  }();
+  return s;
+}
+
 LearnerSpec td_rbf_spec() {
-  using K = HyperParam::Kind;
   LearnerSpec s;
   s.name = "td_rbf";
   s.summary =
@@ -281,30 +274,7 @@ LearnerSpec td_rbf_spec() {
   s.source = "Doya 2000, Neural Computation 12(1) (seed 000 slides 6-7, 12)";
   s.continuous_actions = true;
   s.on_policy = true;  // learns online from the current policy; n_envs > 1 shares the weights
-  s.params = rbf_params(true);
-  s.params.push_back({"tau", K::number, "1",
-                      "discount time constant [s]; gamma = 1 - dt / tau (Doya 2000)", 1e-9, 1e9});
-  s.params.push_back({"lambda", K::number, "0.8",
-                      "eligibility trace decay per step, 0 = TD(0) (Doya's kappa: gamma lambda = "
-                      "1 - dt / kappa)",
-                      0, 1});
-  s.params.push_back(
-      {"critic_learning_rate", K::number, "0.1", "alpha_c: w += alpha_c delta e", 0, 1e6});
-  s.params.push_back({"actor_learning_rate", K::number, "0.5",
-                      "alpha_a: theta += alpha_a delta (sigma n) phi", 0, 1e6});
-  s.params.push_back(
-      {"actor_trace", K::boolean, "false", "use an eligibility trace for the actor update too"});
-  s.params.push_back({"noise_sigma", K::number, "0.5",
-                      "sigma_0: std of the exploration noise before the squashing", 0, 1e6});
-  s.params.push_back({"noise_tau", K::number, "0",
-                      "time constant [s] of Doya's low-pass filtered noise; 0 = white Gaussian", 0,
-                      1e6});
-  s.params.push_back({"noise_value_scaled", K::boolean, "false",
-                      "Doya eq. 40: sigma = sigma_0 min(1, max(0, (V1 - V) / (V1 - V0)))"});
-  s.params.push_back({"noise_v0", K::number, "0", "V0 of the value-scaled noise"});
-  s.params.push_back({"noise_v1", K::number, "1", "V1 of the value-scaled noise"});
-  s.params.push_back(
-      {"squash", K::text, "tanh", "actor squashing f: tanh or atan (Doya: (2/pi) atan(pi x/2))"});
+  s.params = td_rbf_schema().describe();
   s.make = &make_td_rbf;
   return s;
 }

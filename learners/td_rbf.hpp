@@ -11,8 +11,11 @@
 
 namespace rlx {
 
+enum class TdRbfSquash { kTanh, kAtan };
+
+// The options of `learner: {type: td_rbf}`; td_rbf_schema() lists them.
 struct TdRbfConfig {
-  RbfConfig rbf;
+  RbfOptions grid;
   double tau = 1.0;                 // discount time constant [s]: gamma = 1 - dt / tau
   double lambda = 0.8;              // eligibility trace decay per step (0 = TD(0))
   double critic_lr = 0.1;           // alpha_c
@@ -22,8 +25,10 @@ struct TdRbfConfig {
   double noise_tau = 0.0;           // low-pass filter time constant [s] of the noise (0 = white)
   bool noise_value_scaled = false;  // Doya eq. (40): sigma = sigma_0 clip((V1 - V) / (V1 - V0))
   double noise_v0 = 0.0, noise_v1 = 1.0;
-  bool squash_atan = false;  // f = tanh, or Doya's f(x) = (2 / pi) atan(pi x / 2)
+  TdRbfSquash squash = TdRbfSquash::kTanh;  // f = tanh, or Doya's f(x) = (2 / pi) atan(pi x / 2)
+  RbfConfig rbf;  // the grid for the env's observation, resolved by the factory
 };
+const Schema<TdRbfConfig>& td_rbf_schema();
 
 std::unique_ptr<Learner> make_td_rbf_learner(const TdRbfConfig& cfg, const LearnerContext& ctx);
 

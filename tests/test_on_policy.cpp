@@ -1,4 +1,4 @@
-// On-policy learners (PPO, A2C in variants sb3 and meur) and their value types: GAE against
+// On-policy learners (PPO, A2C, seed 002's A2C a2c_meur) and their value types: GAE against
 // an independent sum, VecNormalize statistics against pooled moments, RMSprop and orthogonal
 // init against their definitions, the time-limit bootstrap, the Gaussian log-prob gradient
 // against finite differences, determinism, bit-exact checkpoint resume, and learning on the
@@ -303,9 +303,8 @@ const std::vector<Case>& cases() {
        3},
       {"a2c", {}, 2},
       {"a2c", {{"use_rms_prop", "false"}, {"normalize_obs", "true"}}, 1},
-      {"a2c",
-       {{"variant", "meur"},
-        {"n_epochs", "2"},
+      {"a2c_meur",
+       {{"n_epochs", "2"},
         {"train_samples", "200"},
         {"batch_size", "50"},
         {"target_update_interval", "2"}},

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/config_error.hpp"
+#include "learners/number_list.hpp"
 #include "learners/q_learning.hpp"
 #include "learners/registry.hpp"
 #include "learners/sarsa.hpp"
@@ -94,7 +95,8 @@ tabular::QTable table_of(const Learner& l, long rows, long cols) {
   TensorStore s;
   l.save(s);
   tabular::QTable q(rows, cols);
-  tabular::load_table(s, "q_table", q);
+  LoadVisitor v(s);
+  tabular::visit_table(v, "q_table", q);
   return q;
 }
 
@@ -156,19 +158,14 @@ TEST_CASE("Epsilon schedules: SB3's linear fraction and per-episode exponential 
 }
 
 TEST_CASE("Number lists are read from text with constant expressions", "[unit][tabular]") {
-  LearnerConfig cfg{"q_learning", {{"low", "[-2.4, -pi/15, 3e-1,  7 ]"}, {"high", "2"}}};
-  const LearnerSpec spec = q_learning_spec();
-  HyperParams hp(cfg, spec);
-  const auto v = tabular::number_list(hp, "low");
+  const auto v = parse_number_list("[-2.4, -pi/15, 3e-1,  7 ]", "learner.low");
   REQUIRE(v.size() == 4);
   CHECK(v[0] == -2.4);
   CHECK(v[1] == Approx(-M_PI / 15));
   CHECK(v[2] == 0.3);
   CHECK(v[3] == 7.0);
-  CHECK_THROWS_AS(tabular::number_list(hp, "high"), ConfigError);
-  LearnerConfig bad{"q_learning", {{"low", "[1, x]"}}};
-  HyperParams hb(bad, spec);
-  CHECK_THROWS_WITH(tabular::number_list(hb, "low"), Catch::Contains("'x'"));
+  CHECK_THROWS_AS(parse_number_list("2", "learner.high"), ConfigError);
+  CHECK_THROWS_WITH(parse_number_list("[1, x]", "learner.low"), Catch::Contains("'x'"));
 }
 
 TEST_CASE("Tabular learners check bins, low and high against the observation", "[unit][tabular]") {

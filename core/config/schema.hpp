@@ -150,7 +150,7 @@ class Schema {
   // learners' shared CommonConfig inside each learner's config).
   template <class S>
   Schema& include(const Schema<S>& inner, S T::*m) {
-    for (const Field<S>& f : inner.fields_) {
+    for (const auto& f : inner.fields_) {  // Schema<S>::Field<S>
       fields_.push_back(Field<T>{f.info,
                                  [m, read = f.read](T& t, const std::string& s, const OptionInfo& o) { read(t.*m, s, o); },
                                  [m, write = f.write](const T& t) { return write(t.*m); }});

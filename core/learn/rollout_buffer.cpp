@@ -34,36 +34,23 @@ void compute_gae(RolloutBuffer& buf, const Eigen::Ref<const Eigen::VectorXf>& la
   }
 }
 
-void RolloutBuffer::save(TensorStore& out, const std::string& p) const {
+void RolloutBuffer::visit_state(StateVisitor& v, const std::string& p) {
   const auto n = static_cast<std::int64_t>(size());
-  out.put_int(p + ".pos", pos);
-  out.put_f32(p + ".obs", obs.data(), {n, obs_dim});
-  out.put_f32(p + ".actions", actions.data(), {n, act_dim});
-  out.put_f32(p + ".rewards", rewards.data(), {n});
-  out.put_f32(p + ".values", values.data(), {n});
-  out.put_f32(p + ".log_probs", log_probs.data(), {n});
-  out.put_f32(p + ".advantages", advantages.data(), {n});
-  out.put_f32(p + ".returns", returns.data(), {n});
-  std::vector<std::int64_t> ends(episode_end.begin(), episode_end.end());
-  out.put_i64(p + ".episode_end", ends.data(), {n});
-}
-
-void RolloutBuffer::load(const TensorStore& in, const std::string& p) {
-  const auto n = static_cast<std::size_t>(size());
-  const auto stored_pos = in.get_int(p + ".pos");
-  if (stored_pos < 0 || stored_pos > n_steps)
+  v.value(p + ".pos", pos);
+  if (v.loading() && (pos < 0 || pos > n_steps))
     throw std::runtime_error("checkpoint tensor '" + p + ".pos' is out of range");
-  pos = static_cast<int>(stored_pos);
-  in.get_f32(p + ".obs", obs.data(), n * static_cast<std::size_t>(obs_dim));
-  in.get_f32(p + ".actions", actions.data(), n * static_cast<std::size_t>(act_dim));
-  in.get_f32(p + ".rewards", rewards.data(), n);
-  in.get_f32(p + ".values", values.data(), n);
-  in.get_f32(p + ".log_probs", log_probs.data(), n);
-  in.get_f32(p + ".advantages", advantages.data(), n);
-  in.get_f32(p + ".returns", returns.data(), n);
-  std::vector<std::int64_t> ends(n);
-  in.get_i64(p + ".episode_end", ends.data(), n);
-  for (std::size_t i = 0; i < n; ++i) episode_end[i] = static_cast<std::uint8_t>(ends[i] != 0);
+  v.f32(p + ".obs", obs.data(), {n, obs_dim});
+  v.f32(p + ".actions", actions.data(), {n, act_dim});
+  v.f32(p + ".rewards", rewards.data(), {n});
+  v.f32(p + ".values", values.data(), {n});
+  v.f32(p + ".log_probs", log_probs.data(), {n});
+  v.f32(p + ".advantages", advantages.data(), {n});
+  v.f32(p + ".returns", returns.data(), {n});
+  std::vector<std::int64_t> ends(episode_end.begin(), episode_end.end());
+  v.i64(p + ".episode_end", ends.data(), {n});
+  if (v.loading())
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      episode_end[i] = static_cast<std::uint8_t>(ends[i] != 0);
 }
 
 }  // namespace rlx

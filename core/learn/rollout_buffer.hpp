@@ -1,6 +1,6 @@
 #pragma once
 // The on-policy rollout of PPO and A2C (SB3 RolloutBuffer) as a value type, and GAE as a free
-// function (DESIGN principle 5).
+// function.
 //
 // Layout: step t of env e is column / entry t * n_envs + e. `episode_end[t*E+e]` is 1 when
 // the episode of env e ended at step t, by termination OR truncation: SB3 folds the
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/tensor_store.hpp"
+#include "core/learn/state_visitor.hpp"
 
 namespace rlx {
 
@@ -31,8 +31,9 @@ struct RolloutBuffer {
   bool full() const { return pos == n_steps; }
   void reset() { pos = 0; }
 
-  void save(TensorStore& out, const std::string& prefix) const;
-  void load(const TensorStore& in, const std::string& prefix);
+  // `<prefix>.pos`, `.obs` [n, obs_dim], `.actions`, `.rewards`, ... (n = n_steps n_envs);
+  // loading checks pos against n_steps.
+  void visit_state(StateVisitor& v, const std::string& prefix);
 };
 
 // Generalised advantage estimation (Schulman et al. 2016, eq. 16), as SB3

@@ -59,16 +59,10 @@ void RunningMeanStd::update(const Eigen::Ref<const Eigen::VectorXd>& samples) {
   combine(mean, var, count, 1, bm, bv, static_cast<double>(n));
 }
 
-void RunningMeanStd::save(TensorStore& out, const std::string& prefix) const {
-  out.put_f64(prefix + ".mean", mean.data(), {mean.size()});
-  out.put_f64(prefix + ".var", var.data(), {var.size()});
-  out.put_scalar(prefix + ".count", count);
-}
-
-void RunningMeanStd::load(const TensorStore& in, const std::string& prefix) {
-  in.get_f64(prefix + ".mean", mean.data(), static_cast<std::size_t>(mean.size()));
-  in.get_f64(prefix + ".var", var.data(), static_cast<std::size_t>(var.size()));
-  count = in.get_scalar(prefix + ".count");
+void RunningMeanStd::visit_state(StateVisitor& v, const std::string& prefix) {
+  v.f64(prefix + ".mean", mean.data(), {mean.size()});
+  v.f64(prefix + ".var", var.data(), {var.size()});
+  v.value(prefix + ".count", count);
 }
 
 void normalize_obs(const RunningMeanStd& rms, const Eigen::Ref<const Eigen::MatrixXf>& x,
@@ -92,14 +86,9 @@ void RewardNormalizer::apply(Eigen::Ref<Eigen::VectorXf> rewards,
   }
 }
 
-void RewardNormalizer::save(TensorStore& out, const std::string& prefix) const {
-  ret_rms.save(out, prefix + ".ret_rms");
-  out.put_f64(prefix + ".returns", returns.data(), {returns.size()});
-}
-
-void RewardNormalizer::load(const TensorStore& in, const std::string& prefix) {
-  ret_rms.load(in, prefix + ".ret_rms");
-  in.get_f64(prefix + ".returns", returns.data(), static_cast<std::size_t>(returns.size()));
+void RewardNormalizer::visit_state(StateVisitor& v, const std::string& prefix) {
+  ret_rms.visit_state(v, prefix + ".ret_rms");
+  v.f64(prefix + ".returns", returns.data(), {returns.size()});
 }
 
 }  // namespace rlx

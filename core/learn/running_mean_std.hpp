@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/tensor_store.hpp"
+#include "core/learn/state_visitor.hpp"
 
 namespace rlx {
 
@@ -30,8 +30,8 @@ struct RunningMeanStd {
   // Scalar samples (the reward normaliser): dim must be 1.
   void update(const Eigen::Ref<const Eigen::VectorXd>& samples);
 
-  void save(TensorStore& out, const std::string& prefix) const;
-  void load(const TensorStore& in, const std::string& prefix);
+  // `<prefix>.mean`, `<prefix>.var` (f64 [dim]) and `<prefix>.count`.
+  void visit_state(StateVisitor& v, const std::string& prefix);
 };
 
 // VecNormalize's observation half: out = clip((x - mean) / sqrt(var + eps), -clip, clip).
@@ -54,8 +54,8 @@ struct RewardNormalizer {
   // rewards in, normalised rewards out (n_envs); `done` per env.
   void apply(Eigen::Ref<Eigen::VectorXf> rewards, const std::vector<std::uint8_t>& done);
 
-  void save(TensorStore& out, const std::string& prefix) const;
-  void load(const TensorStore& in, const std::string& prefix);
+  // `<prefix>.ret_rms.*` and `<prefix>.returns` (f64 [n_envs]).
+  void visit_state(StateVisitor& v, const std::string& prefix);
 };
 
 }  // namespace rlx

@@ -1,0 +1,88 @@
+#pragma once
+// a2c_meur: Algorithm 3 of seed 002 (MEUR thesis, section 3.2): one-step TD actor-critic from
+// a replay memory with a Gaussian policy network that outputs mean and standard deviation, a
+// value network V and a TARGET value network V' (copied from V every target_update_interval
+// training steps), tanh-bounded action.
+//
+// Per env step: u ~ N(mu(s), sigma(s)), a = clip(u, -1, 1); (s, u, r, s', terminal) goes to the
+// replay memory D (line 8). After every finished episode (line 11), one TRAINING STEP:
+//   select train_samples experiences of D at random (002 section 4.3: "1000 experiences"),
+//   then n_epochs passes over them in shuffled minibatches of batch_size (Keras fit), each:
+//     V*(s)  = r + gamma V'(s')          (line 13; r alone when s' is terminal, the
+//                                          time-limit end bootstraps)
+//     delta  = V*(s) - V(s)              (line 14)
+//     critic: minimise mean(delta^2)     (line 14, mse as Keras)
+//     actor:  minimise mean(-log pi(u | mu(s), sigma(s)) delta), delta held fixed (line 15)
+//   both with Adam(learning_rate).
+// Every target_update_interval training steps, V' <- V (lines 17-18).
+// Choices the thesis leaves open (documented in `rlx list learners a2c_meur`): the actor's
+// outputs are [mu_raw; sigma_raw], mu = tanh(mu_raw) ("the policy network's output is bound
+// to the maximum torque", 002 section 4.3), sigma = min_std + (max_std - min_std)
+// sigmoid(sigma_raw); the sample u is clipped to the torque limit and its log-prob is that of the
+// unclipped u (as SB3). Bounding mu and sigma is what keeps -log pi(u) delta bounded on replayed
+// actions: with an unbounded mean or sigma the actor loss of line 15 diverges over 100 epochs.
+// Keras' 0.3 validation split is not reproduced (every selected sample trains).
+// Greedy action: mu.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/config/schema.hpp"
+#include "core/learn/learner.hpp"
+#include "core/learn/replay_buffer.hpp"
+#include "core/nn/mlp.hpp"
+#include "core/nn/optim.hpp"
+#include "learners/gaussian_policy.hpp"
+
+namespace rlx {
+
+// The options of `learner: {type: a2c_meur}`; a2c_meur_schema() lists them.
+struct A2cMeurConfig {
+  NetShape net;
+  double learning_rate = 7e-4, gamma = 0.99;
+  int buffer_size = 100000, train_samples = 1000, batch_size = 100, n_epochs = 100;
+  int target_update_interval = 1;
+  double min_std = 0.05, max_std = 1.0;
+  // From the LearnerContext (set by the factory).
+  int obs_dim = 0, act_dim = 0, n_envs = 1;
+};
+const Schema<A2cMeurConfig>& a2c_meur_schema();
+
+class A2cMeur final : public Learner {
+ public:
+  A2cMeur(const A2cMeurConfig& cfg, Rng& rng);
+
+  void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override;
+  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override;
+  void observe(const TransitionBatch& batch) override;
+  bool update(Rng& rng, LearnerMetrics& metrics) override;
+  void visit_state(StateVisitor& v) override;
+  std::string name() const override { return "a2c_meur"; }
+
+ private:
+  struct Losses {
+    double critic = 0, actor = 0, mean_std = 0;
+  };
+  void train_step(Rng& rng, Losses& out);
+  // One minibatch (the gathered columns of batch_): critic step then actor step.
+  void train_minibatch(Losses& sum);
+  void visit_memory(StateVisitor& v);
+
+  A2cMeurConfig cfg_;
+  nn::Mlp<float> actor_, critic_, target_;
+  nn::Adam<float> opt_actor_, opt_critic_;
+  ReplayBuffer memory_;  // D: a ring of buffer_size transitions (actions = the samples u)
+  std::int64_t pending_episodes_ = 0, train_steps_ = 0;
+  // Per-step scratch.
+  Eigen::MatrixXf pending_u_;
+  bool has_pending_ = false;
+  nn::Mlp<float>::Workspace ws_;
+  nn::Mlp<float>::Tape tape_actor_, tape_critic_;
+  std::vector<int> selected_, order_;
+  std::vector<long> indices_;
+  ReplaySample batch_;
+  Eigen::MatrixXf dout_actor_, dv_;
+  Eigen::VectorXf delta_;
+};
+
+}  // namespace rlx
