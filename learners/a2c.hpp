@@ -28,6 +28,14 @@ struct A2cConfig {
   bool use_rms_prop = true;
   double rms_prop_eps = 1e-5;
   bool normalize_advantage = false;
+  // The former variant meur's options, which a2c lists in the resolved config of checkpoints
+  // of earlier versions at these defaults: accepted at them so those checkpoints load, and
+  // rejected (pointing at a2c_meur) at any other value, never silently ignored.
+  struct FormerMeurOptions {
+    int buffer_size = 100000, train_samples = 1000, batch_size = 100, n_epochs = 100;
+    int target_update_interval = 1;
+    double min_std = 0.05, max_std = 1.0;
+  } former_meur;
   NetworkOptions net;
 };
 const Schema<A2cConfig>& a2c_schema();

@@ -182,7 +182,14 @@ TEST_CASE("Tabular learners check bins, low and high against the observation", "
     CHECK_THROWS_AS(make(type, cartpole_table(), 1, continuous), ConfigError);
     Values s = cartpole_table();
     s.push_back({"exploration_schedule", "cosine"});
-    CHECK_THROWS_WITH(make(type, s, 1), Catch::Contains("exploration schedule"));
+    // The error names the option and its valid schedules.
+    try {
+      make(type, s, 1);
+      FAIL("an unknown exploration schedule was accepted");
+    } catch (const ConfigError& e) {
+      CHECK(e.key() == "learner.exploration_schedule");
+      CHECK_THAT(e.what(), Catch::Contains("cosine") && Catch::Contains("exponential_per_episode"));
+    }
   }
 }
 
