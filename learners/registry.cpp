@@ -1,4 +1,4 @@
-// The learner registry: sorted by name (DESIGN principle 4). Each learner's file pair
+// The learner registry, sorted by name. Each learner's file pair
 // defines its `*_spec()`; learners/specs.hpp declares them.
 #include "learners/registry.hpp"
 
