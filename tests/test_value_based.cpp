@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/config_error.hpp"
+#include "learners/number_list.hpp"
 #include "learners/q_learning.hpp"
 #include "learners/registry.hpp"
 #include "learners/sarsa.hpp"
@@ -94,7 +95,8 @@ tabular::QTable table_of(const Learner& l, long rows, long cols) {
   TensorStore s;
   l.save(s);
   tabular::QTable q(rows, cols);
-  tabular::load_table(s, "q_table", q);
+  LoadVisitor v(s);
+  tabular::visit_table(v, "q_table", q);
   return q;
 }
 
@@ -156,19 +158,14 @@ TEST_CASE("Epsilon schedules: SB3's linear fraction and per-episode exponential 
 }
 
 TEST_CASE("Number lists are read from text with constant expressions", "[unit][tabular]") {
-  LearnerConfig cfg{"q_learning", {{"low", "[-2.4, -pi/15, 3e-1,  7 ]"}, {"high", "2"}}};
-  const LearnerSpec spec = q_learning_spec();
-  HyperParams hp(cfg, spec);
-  const auto v = tabular::number_list(hp, "low");
+  const auto v = parse_number_list("[-2.4, -pi/15, 3e-1,  7 ]", "learner.low");
   REQUIRE(v.size() == 4);
   CHECK(v[0] == -2.4);
   CHECK(v[1] == Approx(-M_PI / 15));
   CHECK(v[2] == 0.3);
   CHECK(v[3] == 7.0);
-  CHECK_THROWS_AS(tabular::number_list(hp, "high"), ConfigError);
-  LearnerConfig bad{"q_learning", {{"low", "[1, x]"}}};
-  HyperParams hb(bad, spec);
-  CHECK_THROWS_WITH(tabular::number_list(hb, "low"), Catch::Contains("'x'"));
+  CHECK_THROWS_AS(parse_number_list("2", "learner.high"), ConfigError);
+  CHECK_THROWS_WITH(parse_number_list("[1, x]", "learner.low"), Catch::Contains("'x'"));
 }
 
 TEST_CASE("Tabular learners check bins, low and high against the observation", "[unit][tabular]") {
@@ -185,7 +182,14 @@ TEST_CASE("Tabular learners check bins, low and high against the observation", "
     CHECK_THROWS_AS(make(type, cartpole_table(), 1, continuous), ConfigError);
     Values s = cartpole_table();
     s.push_back({"exploration_schedule", "cosine"});
-    CHECK_THROWS_WITH(make(type, s, 1), Catch::Contains("exploration schedule"));
+    // The error names the option and its valid schedules.
+    try {
+      make(type, s, 1);
+      FAIL("an unknown exploration schedule was accepted");
+    } catch (const ConfigError& e) {
+      CHECK(e.key() == "learner.exploration_schedule");
+      CHECK_THAT(e.what(), Catch::Contains("cosine") && Catch::Contains("exponential_per_episode"));
+    }
   }
 }
 
