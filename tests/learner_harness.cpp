@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/learn/trainer.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx::test {
@@ -169,27 +170,8 @@ void EnvLoop::copy_state_from(const EnvLoop& other) {
 // ---- Greedy evaluation ----------------------------------------------------------------------
 
 double mean_greedy_return(Learner& learner, Env& env, Rng& rng, int episodes) {
-  const bool discrete = env.n_discrete_actions() > 0;
-  std::vector<double> o(static_cast<std::size_t>(env.obs_dim()));
-  std::vector<double> u(static_cast<std::size_t>(env.act_dim()));
-  Eigen::MatrixXf obs(env.obs_dim(), 1), act;
   double total = 0.0;
-  for (int ep = 0; ep < episodes; ++ep) {
-    env.reset(rng, o.data());
-    for (;;) {
-      to_column(o, obs, 0);
-      learner.act_greedy(obs, act);
-      StepResult r;
-      if (discrete) {
-        r = env.step_discrete(static_cast<int>(act(0, 0)), rng, o.data());
-      } else {
-        for (std::size_t j = 0; j < u.size(); ++j) u[j] = act(static_cast<Eigen::Index>(j), 0);
-        r = env.step(u.data(), rng, o.data());
-      }
-      total += r.reward;
-      if (r.done()) break;
-    }
-  }
+  for (const GreedyEpisode& ep : run_greedy_episodes(env, learner, episodes, rng)) total += ep.ret;
   return total / episodes;
 }
 

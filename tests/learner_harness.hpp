@@ -4,7 +4,8 @@
 // the way the loader validates it, a test-local env loop in the trainer's order (the runner
 // itself is not used, so a test sees every transition), greedy evaluation, checkpoint
 // comparison and the "save mid-run, reload into a fresh learner, continue in lockstep" resume
-// check. Running the rlx binary is tests/cli_helpers.hpp's job.
+// check. Running the rlx binary is tests/cli_helpers.hpp's job; what every learner must do
+// through the real trial runner (results/train_run) is tests/test_learner_conformance.cpp's.
 #include <Eigen/Dense>
 #include <chrono>
 #include <cstdint>
@@ -106,8 +107,8 @@ struct EnvLoop {
 
 // ---- Greedy evaluation ----------------------------------------------------------------------
 
-// Mean return of `episodes` greedy episodes on `env`, each from env.reset(rng), summed in one
-// running total (the order the tests always summed in).
+// Mean return of `episodes` greedy episodes on `env`, each from env.reset(rng): the
+// trainer's own run_greedy_episodes (core/learn/trainer.hpp), as an evaluation runs them.
 double mean_greedy_return(Learner& learner, Env& env, Rng& rng, int episodes);
 // The same on a fresh env of `sc` with Rng(seed) (no reset before the first episode's).
 double mean_greedy_return(Learner& learner, const Scenario& sc, int episodes, std::uint64_t seed);
