@@ -263,16 +263,16 @@ void check_action_shape(const Eigen::MatrixXf& a, const Eigen::MatrixXf& obs, co
   for (Eigen::Index j = 0; j < a.cols(); ++j)
     for (Eigen::Index i = 0; i < a.rows(); ++i) {
       const float x = a(i, j);
-      INFO("action (" << i << ", " << j << ") = " << x);
-      if (n_actions > 0) {
-        CHECK(x == std::floor(x));
-        CHECK(x >= 0);
-        CHECK(x < static_cast<float>(n_actions));
-      } else {
-        CHECK(x >= -1.0f);
-        CHECK(x <= 1.0f);
+      const bool ok = n_actions > 0
+                          ? x == std::floor(x) && x >= 0 && x < static_cast<float>(n_actions)
+                          : x >= -1.0f && x <= 1.0f;
+      if (!ok) {  // the first offending entry only, with the observation it answered
+        FAIL_CHECK("action (" << i << ", " << j << ") = " << x << " for the observation ["
+                              << obs.col(j).transpose() << "]");
+        return;
       }
     }
+  SUCCEED();
 }
 
 // (a) on exploratory actions (one column per env, as the trainer calls act) and on greedy
