@@ -102,29 +102,6 @@ namespace {
 
 std::unique_ptr<Learner> make_a2c(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
   const A2cConfig c = a2c_schema().read(cfg.values, "learner");
-  if (c.variant == "meur")
-    throw ConfigError("learner.variant",
-                      "variant meur (seed 002's Algorithm 3) is now its own learner: write "
-                      "`type: a2c_meur` without `variant` (a checkpoint of a2c variant meur "
-                      "cannot be loaded by this version)");
-  if (c.variant != "sb3")
-    throw ConfigError("learner.variant", "'" + c.variant + "' is not a variant; valid: sb3");
-  const A2cConfig::FormerMeurOptions d;
-  const auto& m = c.former_meur;
-  const std::pair<const char*, bool> former[] = {
-      {"buffer_size", m.buffer_size != d.buffer_size},
-      {"train_samples", m.train_samples != d.train_samples},
-      {"batch_size", m.batch_size != d.batch_size},
-      {"n_epochs", m.n_epochs != d.n_epochs},
-      {"target_update_interval", m.target_update_interval != d.target_update_interval},
-      {"min_std", m.min_std != d.min_std},
-      {"max_std", m.max_std != d.max_std}};
-  for (const auto& [name, changed] : former)
-    if (changed)
-      throw ConfigError(std::string("learner.") + name,
-                        std::string(name) +
-                            " is an option of seed 002's A2C, now the learner a2c_meur; SB3 A2C "
-                            "(type: a2c) does one gradient step per n_steps rollout");
   OnPolicyConfig net = on_policy_config(c.net, ctx);
   net.n_steps = c.n_steps;
   net.gamma = static_cast<float>(c.gamma);
@@ -138,8 +115,6 @@ const Schema<A2cConfig>& a2c_schema() {
   static const Schema<A2cConfig> s = [] {
     using C = A2cConfig;
     Schema<C> t("learner a2c");
-    t.text("variant", &C::variant,
-           "sb3 (the only one): SB3 A2C; seed 002's Algorithm 3 is the learner a2c_meur");
     t.number("learning_rate", &C::learning_rate, "", "optimiser step size", 0, 10);
     t.integer("n_steps", &C::n_steps, "steps per env per update", 1, 1e8);
     t.number("gamma", &C::gamma, "", "discount factor", 0, 1);
@@ -151,17 +126,6 @@ const Schema<A2cConfig>& a2c_schema() {
               "RMSprop (PyTorch, alpha 0.99) instead of Adam (eps 1e-5)");
     t.number("rms_prop_eps", &C::rms_prop_eps, "", "RMSprop epsilon (outside the sqrt)", 0, 1);
     t.boolean("normalize_advantage", &C::normalize_advantage, "normalise advantages per update");
-    using M = A2cConfig::FormerMeurOptions;
-    Schema<M> m("former meur");
-    const std::string former = "an option of a2c_meur (formerly variant meur), accepted only at ";
-    m.integer("buffer_size", &M::buffer_size, former + "100000", 1, 1e9);
-    m.integer("train_samples", &M::train_samples, former + "1000", 1, 1e9);
-    m.integer("batch_size", &M::batch_size, former + "100", 1, 1e8);
-    m.integer("n_epochs", &M::n_epochs, former + "100", 1, 1e6);
-    m.integer("target_update_interval", &M::target_update_interval, former + "1", 1, 1e9);
-    m.number("min_std", &M::min_std, "", former + "0.05", 1e-6, 10);
-    m.number("max_std", &M::max_std, "", former + "1", 1e-6, 100);
-    t.include(m, &C::former_meur);
     t.include(network_schema(), &C::net);
     return t;
   }();

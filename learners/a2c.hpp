@@ -2,8 +2,7 @@
 // Synchronous advantage actor-critic (Mnih et al. 2016) as Stable-Baselines3 A2C: n_steps x
 // n_envs rollouts, GAE(lambda = 1), one gradient step per rollout on
 // pg + ent_coef (-H) + vf_coef mse, RMSprop (PyTorch semantics).
-// Seed 002's Algorithm 3 (once `variant: meur` here) is the learner a2c_meur
-// (learners/a2c_meur.hpp).
+// Seed 002's Algorithm 3 is the learner a2c_meur (learners/a2c_meur.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,9 +17,6 @@ namespace rlx {
 
 // The options of `learner: {type: a2c}` (SB3 A2C's defaults); a2c_schema() lists them.
 struct A2cConfig {
-  // Only sb3; kept so that a scenario (or a checkpoint's stored scenario) of the former
-  // variant meur fails with a message naming the learner a2c_meur.
-  std::string variant = "sb3";
   double learning_rate = 7e-4;
   int n_steps = 5;
   double gamma = 0.99, gae_lambda = 1.0;
@@ -28,14 +24,6 @@ struct A2cConfig {
   bool use_rms_prop = true;
   double rms_prop_eps = 1e-5;
   bool normalize_advantage = false;
-  // The former variant meur's options, which a2c lists in the resolved config of checkpoints
-  // of earlier versions at these defaults: accepted at them so those checkpoints load, and
-  // rejected (pointing at a2c_meur) at any other value, never silently ignored.
-  struct FormerMeurOptions {
-    int buffer_size = 100000, train_samples = 1000, batch_size = 100, n_epochs = 100;
-    int target_update_interval = 1;
-    double min_std = 0.05, max_std = 1.0;
-  } former_meur;
   NetworkOptions net;
 };
 const Schema<A2cConfig>& a2c_schema();

@@ -188,32 +188,9 @@ class Dqn final : public Learner {
   Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1> action_;
 };
 
-// SB3 DQN's exploration options on the linear schedule; the exponential per-episode one is
-// 002's (learners/tabular.hpp).
-Schema<tabular::EpsilonSchedule> epsilon_schema() {
-  using E = tabular::EpsilonSchedule;
-  Schema<E> s("epsilon schedule");
-  s.choice("exploration_schedule", &E::kind,
-           {{"linear", tabular::EpsilonKind::kLinear},
-            {"exponential_per_episode", tabular::EpsilonKind::kExponentialPerEpisode}},
-           "epsilon schedule: linear (SB3, over exploration_fraction of the budget) or "
-           "exponential_per_episode (eps = max(final, initial * decay^episodes))")
-      .number("exploration_initial_eps", &E::initial, "", "epsilon at the start", 0, 1)
-      .number("exploration_final_eps", &E::final_eps, "",
-              "epsilon at the end of the linear schedule / floor of the exponential one", 0, 1)
-      .number("exploration_fraction", &E::fraction, "",
-              "linear: share of the training budget over which epsilon falls", 1e-12, 1)
-      .number("exploration_decay", &E::decay, "",
-              "exponential_per_episode: factor applied per finished training episode", 0, 1);
-  return s;
-}
-
 std::unique_ptr<Learner> make_dqn(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
   DqnConfig c = dqn_schema().read(cfg.values, "learner");
-  c.epsilon.total_steps = ctx.total_steps;
-  if (c.epsilon.kind == tabular::EpsilonKind::kLinear && ctx.total_steps <= 0)
-    throw ConfigError("learner.exploration_schedule",
-                      "the linear schedule needs the training budget (train.steps > 0)");
+  tabular::finish_epsilon(c.epsilon, ctx);
   return make_dqn_learner(c, ctx, rng);
 }
 
@@ -257,7 +234,7 @@ Schema<DqnConfig> dqn_schema() {
               "TD regression loss (SB3: smooth_l1 = huber at delta 1): " + nn::loss_names())
       .boolean("double_q", &C::double_q,
                "double DQN: the online net chooses a', the target net evaluates it")
-      .include(epsilon_schema(), &C::epsilon)
+      .include(tabular::epsilon_schema(), &C::epsilon)
       // The defaults as rlx has always written them, so resolved configs (and the checkpoints
       // that embed them) of earlier runs stay byte-identical and resumable.
       .default_for("learning_rate", "1e-4")

@@ -14,4 +14,19 @@ const std::vector<LearnerSpec>& learner_registry() {
   return registry;
 }
 
+const LearnerSpec& find_learner(const std::string& name) {
+  return find_registered(learner_registry(), name, "learner",
+                         [](const LearnerSpec& s) { return s.name; });
+}
+
+void validate_learner_config(const LearnerConfig& cfg) {
+  const LearnerSpec* spec = nullptr;
+  try {
+    spec = &find_learner(cfg.type);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("learner.type", e.what());
+  }
+  check_option_values(spec->params, cfg.values, "learner", "learner " + cfg.type);
+}
+
 }  // namespace rlx

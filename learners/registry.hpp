@@ -13,9 +13,6 @@
 
 namespace rlx {
 
-// TRANSITION (issue 9): the old name of a schema option; goes once every learner's spec is
-// its Schema's describe().
-using HyperParam = OptionInfo;
 
 // The `learner:` section as written: type plus name -> value text (lists as "[64, 64]").
 struct LearnerConfig {
@@ -33,31 +30,13 @@ struct LearnerSpec {
   std::string source;              // paper / reference implementation followed
   bool continuous_actions = true;  // false: needs a discrete action set
   bool on_policy = false;          // true: may use n_envs > 1
-  std::vector<HyperParam> params;
+  std::vector<OptionInfo> params;  // the learner's Schema::describe()
   LearnerFactory make = nullptr;
 };
 
 const std::vector<LearnerSpec>& learner_registry();
 // Throws std::invalid_argument naming the nearest valid learner.
 const LearnerSpec& find_learner(const std::string& name);
-
-// Typed access to a learner's hyperparameters: the written value or the spec default.
-// Throws ConfigError("learner.<name>", ...) for a value of the wrong type or out of range.
-class HyperParams {
- public:
-  HyperParams(const LearnerConfig& cfg, const LearnerSpec& spec) : cfg_(cfg), spec_(spec) {}
-  double number(const std::string& name) const;
-  long integer(const std::string& name) const;
-  bool boolean(const std::string& name) const;
-  std::string text(const std::string& name) const;
-  std::vector<int> int_list(const std::string& name) const;
-
- private:
-  const HyperParam& param(const std::string& name) const;
-  std::string raw(const std::string& name) const;
-  const LearnerConfig& cfg_;
-  const LearnerSpec& spec_;
-};
 
 // Runs `fn` (e.g. an initialiser or activation lookup by name) and turns the
 // std::invalid_argument it throws into ConfigError("learner.<key>", ...), so the CLI can

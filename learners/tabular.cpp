@@ -11,14 +11,6 @@
 
 namespace rlx::tabular {
 
-EpsilonKind epsilon_kind_from_name(const std::string& name, const std::string& key) {
-  if (name == "linear") return EpsilonKind::kLinear;
-  if (name == "exponential_per_episode") return EpsilonKind::kExponentialPerEpisode;
-  throw ConfigError(key, "'" + name +
-                             "' is not an exploration schedule; expected linear, "
-                             "exponential_per_episode");
-}
-
 double EpsilonSchedule::value(std::int64_t num_timesteps, std::int64_t episodes) const {
   if (kind == EpsilonKind::kExponentialPerEpisode)
     return std::max(final_eps, initial * std::pow(decay, static_cast<double>(episodes)));
@@ -27,24 +19,6 @@ double EpsilonSchedule::value(std::int64_t num_timesteps, std::int64_t episodes)
   const double progress = static_cast<double>(num_timesteps) / static_cast<double>(total_steps);
   if (progress > fraction) return final_eps;
   return initial + progress * (final_eps - initial) / fraction;
-}
-
-std::vector<HyperParam> epsilon_params(const std::string& schedule, const std::string& initial,
-                                       const std::string& final_eps, const std::string& fraction,
-                                       const std::string& decay) {
-  using K = HyperParam::Kind;
-  return {
-      {"exploration_schedule", K::text, schedule,
-       "epsilon schedule: linear (SB3, over exploration_fraction of the budget) or "
-       "exponential_per_episode (eps = max(final, initial * decay^episodes))"},
-      {"exploration_initial_eps", K::number, initial, "epsilon at the start", 0, 1},
-      {"exploration_final_eps", K::number, final_eps,
-       "epsilon at the end of the linear schedule / floor of the exponential one", 0, 1},
-      {"exploration_fraction", K::number, fraction,
-       "linear: share of the training budget over which epsilon falls", 1e-12, 1},
-      {"exploration_decay", K::number, decay,
-       "exponential_per_episode: factor applied per finished training episode", 0, 1},
-  };
 }
 
 Schema<EpsilonSchedule> epsilon_schema() {
@@ -70,17 +44,6 @@ void finish_epsilon(EpsilonSchedule& e, const LearnerContext& ctx) {
   if (e.kind == EpsilonKind::kLinear && ctx.total_steps <= 0)
     throw ConfigError("learner.exploration_schedule",
                       "the linear schedule needs the training budget (train.steps > 0)");
-}
-
-EpsilonSchedule read_epsilon(const HyperParams& hp, const LearnerContext& ctx) {
-  EpsilonSchedule e;
-  e.kind = epsilon_kind_from_name(hp.text("exploration_schedule"), "learner.exploration_schedule");
-  e.initial = hp.number("exploration_initial_eps");
-  e.final_eps = hp.number("exploration_final_eps");
-  e.fraction = hp.number("exploration_fraction");
-  e.decay = hp.number("exploration_decay");
-  finish_epsilon(e, ctx);
-  return e;
 }
 
 Discretiser::Discretiser(std::vector<int> bins, std::vector<double> low, std::vector<double> high)

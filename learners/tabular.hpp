@@ -22,8 +22,6 @@ namespace rlx::tabular {
 //   exponential_per_episode (002 sec. 4: start 1, decay 0.97 or 0.98, floor 0.01):
 //       eps = max(final, initial decay^episodes), episodes = finished training episodes.
 enum class EpsilonKind { kLinear, kExponentialPerEpisode };
-// "linear", "exponential_per_episode"; anything else throws ConfigError(key).
-EpsilonKind epsilon_kind_from_name(const std::string& name, const std::string& key);
 
 struct EpsilonSchedule {
   EpsilonKind kind = EpsilonKind::kLinear;
@@ -43,12 +41,6 @@ Schema<EpsilonSchedule> epsilon_schema();
 // (ConfigError otherwise).
 void finish_epsilon(EpsilonSchedule& e, const LearnerContext& ctx);
 
-// TRANSITION (issue 9): the HyperParams form of the epsilon options, for dqn until it reads
-// epsilon_schema(); goes with HyperParams.
-std::vector<HyperParam> epsilon_params(const std::string& schedule, const std::string& initial,
-                                       const std::string& final_eps, const std::string& fraction,
-                                       const std::string& decay);
-EpsilonSchedule read_epsilon(const HyperParams& hp, const LearnerContext& ctx);
 
 // ---- Uniform discretisation of an observation -----------------------------------------------
 // Dimension i is cut into bins[i] equal cells over [low[i], high[i]]; values outside fall into

@@ -40,11 +40,8 @@ class NoisyLinearLearner final : public Learner {
     m.set("w00", w_(0, 0));
     return true;
   }
-  void save(TensorStore& out) const override {
-    out.put_f32("policy.w", w_.data(), {w_.rows(), w_.cols()});
-  }
-  void load(const TensorStore& in) override {
-    in.get_f32("policy.w", w_.data(), static_cast<std::size_t>(w_.size()));
+  void visit_state(StateVisitor& v) override {
+    v.f32("policy.w", w_.data(), {w_.rows(), w_.cols()});
   }
   std::string name() const override { return "noisy_linear"; }
 

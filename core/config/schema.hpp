@@ -73,6 +73,22 @@ OptionValues resolve_option_values(const std::vector<OptionInfo>& options,
                                    const OptionValues& values, const std::string& prefix,
                                    const std::string& owner);
 
+// An OptionInfo with the fields a schema line gives (every member named, so -Wextra has
+// nothing to say about the ones left at their defaults).
+inline OptionInfo option_info(std::string name, OptionKind kind, std::string doc,
+                              double lo = -std::numeric_limits<double>::infinity(),
+                              double hi = std::numeric_limits<double>::infinity(),
+                              std::string unit = "") {
+  OptionInfo i;
+  i.name = std::move(name);
+  i.kind = kind;
+  i.doc = std::move(doc);
+  i.lo = lo;
+  i.hi = hi;
+  i.unit = std::move(unit);
+  return i;
+}
+
 // The table of one component's options bound to the members of its config struct T.
 template <class T>
 class Schema {
@@ -82,7 +98,7 @@ class Schema {
   Schema& number(std::string name, double T::*m, std::string unit, std::string doc,
                  double lo = -std::numeric_limits<double>::infinity(),
                  double hi = std::numeric_limits<double>::infinity()) {
-    OptionInfo i{std::move(name), OptionKind::number, {}, std::move(doc), lo, hi, std::move(unit)};
+    OptionInfo i = option_info(std::move(name), OptionKind::number, std::move(doc), lo, hi, std::move(unit));
     return add(i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_number_text(s, o); },
                [m](const T& t) { return format_number(t.*m); });
   }
@@ -90,24 +106,24 @@ class Schema {
     requires std::is_integral_v<I> && (!std::is_same_v<I, bool>)
   Schema& integer(std::string name, I T::*m, std::string doc, double lo, double hi,
                   std::string unit = "") {
-    OptionInfo i{std::move(name), OptionKind::integer, {}, std::move(doc), lo, hi, std::move(unit)};
+    OptionInfo i = option_info(std::move(name), OptionKind::integer, std::move(doc), lo, hi, std::move(unit));
     return add(
         i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = static_cast<I>(parse_integer_text(s, o)); },
         [m](const T& t) { return std::to_string(t.*m); });
   }
   Schema& boolean(std::string name, bool T::*m, std::string doc) {
-    OptionInfo i{std::move(name), OptionKind::boolean, {}, std::move(doc)};
+    OptionInfo i = option_info(std::move(name), OptionKind::boolean, std::move(doc));
     return add(i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = parse_boolean_text(s); },
                [m](const T& t) { return std::string(t.*m ? "true" : "false"); });
   }
   Schema& text(std::string name, std::string T::*m, std::string doc) {
-    OptionInfo i{std::move(name), OptionKind::text, {}, std::move(doc)};
+    OptionInfo i = option_info(std::move(name), OptionKind::text, std::move(doc));
     return add(i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = trim(s); },
                [m](const T& t) { return t.*m; });
   }
   // A formula over the env's variables; `required` when it has no sensible default.
   Schema& expression(std::string name, std::string T::*m, std::string doc, bool required = false) {
-    OptionInfo i{std::move(name), OptionKind::expression, {}, std::move(doc)};
+    OptionInfo i = option_info(std::move(name), OptionKind::expression, std::move(doc));
     i.required = required;
     return add(i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = trim(s); },
                [m](const T& t) { return t.*m; });
@@ -115,7 +131,7 @@ class Schema {
   // One word of `choices`, stored as the word.
   Schema& choice(std::string name, std::string T::*m, std::vector<std::string> choices,
                  std::string doc) {
-    OptionInfo i{std::move(name), OptionKind::choice, {}, std::move(doc)};
+    OptionInfo i = option_info(std::move(name), OptionKind::choice, std::move(doc));
     i.choices = std::move(choices);
     return add(i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_choice_text(s, o); },
                [m](const T& t) { return t.*m; });
@@ -125,7 +141,7 @@ class Schema {
     requires std::is_enum_v<E>
   Schema& choice(std::string name, E T::*m, std::vector<std::pair<std::string, E>> words,
                  std::string doc) {
-    OptionInfo i{std::move(name), OptionKind::choice, {}, std::move(doc)};
+    OptionInfo i = option_info(std::move(name), OptionKind::choice, std::move(doc));
     for (const auto& w : words) i.choices.push_back(w.first);
     return add(
         i,
@@ -142,7 +158,7 @@ class Schema {
   }
   Schema& int_list(std::string name, std::vector<int> T::*m, std::string doc, double lo,
                    double hi) {
-    OptionInfo i{std::move(name), OptionKind::int_list, {}, std::move(doc), lo, hi};
+    OptionInfo i = option_info(std::move(name), OptionKind::int_list, std::move(doc), lo, hi);
     return add(i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_int_list_text(s, o); },
                [m](const T& t) { return format_int_list(t.*m); });
   }

@@ -66,14 +66,13 @@ class Learner {
   virtual bool update(Rng& rng, LearnerMetrics& metrics) = 0;
   // Everything needed to continue training bit for bit (weights, optimiser state, replay or
   // rollout buffers, counters, noise processes), named once: the visitor saves or loads it.
-  // TRANSITION (issue 9): save/load become non-virtual and visit_state pure once every
-  // learner implements visit_state.
-  virtual void visit_state(StateVisitor&) { throw std::logic_error(name() + ": no visit_state"); }
-  virtual void save(TensorStore& out) const {
+  virtual void visit_state(StateVisitor& v) = 0;
+  // Save and load are the same list walked in two directions.
+  void save(TensorStore& out) const {
     SaveVisitor s(out);
     const_cast<Learner*>(this)->visit_state(s);  // a SaveVisitor only reads
   }
-  virtual void load(const TensorStore& in) {
+  void load(const TensorStore& in) {
     LoadVisitor l(in);
     visit_state(l);
   }
