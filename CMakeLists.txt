@@ -8,7 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -O3 without -ffast-math: results must not depend on reassociation (DESIGN: determinism).
+# -O3 without -ffast-math: results must not depend on reassociation (determinism).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(RLX_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(RLX_BUILD_TESTS "Build the Catch2 test suite" ON)
@@ -23,6 +23,7 @@ find_package(fmt REQUIRED)
 find_package(muparser REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Boost REQUIRED)  # header-only parts (Boost.Math's distributions)
 find_package(Threads REQUIRED)
 
 # GCC 12 raises false -Wmaybe-uninitialized warnings inside its own AVX-512 headers (GCC bug
@@ -45,7 +46,8 @@ target_include_directories(rlx_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rlx_lib PUBLIC
   Eigen3::Eigen yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
-  SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
+  SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json ZLIB::ZLIB
+  Boost::headers Threads::Threads)
 
 file(GLOB RLX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(rlx ${RLX_CLI_SOURCES})
@@ -60,10 +62,12 @@ if(RLX_BUILD_TESTS)
   target_compile_definitions(rlx_tests PRIVATE
     RLX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" RLX_BINARY="$<TARGET_FILE:rlx>")
   add_dependencies(rlx_tests rlx)
-  # Default suite: everything except [slow]; `ctest -L slow` or `rlx_tests [slow]` runs the rest.
-  add_test(NAME rlx_tests COMMAND rlx_tests "~[slow]")
-  add_test(NAME rlx_tests_slow COMMAND rlx_tests "[slow]")
-  set_tests_properties(rlx_tests_slow PROPERTIES LABELS slow)
+  # One CTest test per Catch2 test case, so `ctest -j N` runs them in parallel. Default
+  # suite: everything except [slow] (`ctest -LE slow`); `ctest -L slow` or `rlx_tests [slow]`
+  # runs the rest.
+  include(Catch)
+  catch_discover_tests(rlx_tests TEST_SPEC "~[slow]")
+  catch_discover_tests(rlx_tests TEST_SPEC "[slow]" PROPERTIES LABELS slow)
 endif()
 
 if(RLX_BUILD_BENCH)

@@ -44,7 +44,6 @@ void CsvWriter::end_row() {
   if (cell_ != columns_) throw std::logic_error("CSV row has fewer cells than the header");
   text_ += '\n';
   cell_ = 0;
-  ++rows_;
 }
 
 CsvTable parse_csv(const std::string& text, const std::string& what) {

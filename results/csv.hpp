@@ -14,12 +14,11 @@ class CsvWriter {
   CsvWriter& add(const std::string& v);
   void end_row();
   const std::string& text() const { return text_; }
-  std::size_t rows() const { return rows_; }
 
  private:
   void separator();
   std::string text_;
-  std::size_t columns_ = 0, cell_ = 0, rows_ = 0;
+  std::size_t columns_ = 0, cell_ = 0;
 };
 
 std::string csv_escape(const std::string& v);

@@ -1,9 +1,9 @@
 #include "results/statistics.hpp"
 
 #include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -13,45 +13,6 @@ namespace rlx {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// A(t | dof) = P(|T| <= t) for integer dof, by the finite series of Abramowitz & Stegun
-// 26.7.3 (odd dof) and 26.7.4 (even dof), theta = atan(t / sqrt(dof)). It is exact up to
-// rounding (no special-function approximation); all terms are positive, so no cancellation.
-double t_two_sided_cdf(double t, int dof) {
-  const double nu = dof;
-  const double r = std::sqrt(nu + t * t);
-  const double sin_t = t / r, cos_t = std::sqrt(nu) / r, c2 = cos_t * cos_t;
-  if (dof % 2 == 0) {
-    // sin(theta) [1 + 1/2 cos^2 + (1 3)/(2 4) cos^4 + ... + cos^(dof-2) term]
-    double term = 1.0, sum = 1.0;
-    for (int k = 1; 2 * k <= dof - 2; ++k) {
-      term *= c2 * (2.0 * k - 1.0) / (2.0 * k);
-      sum += term;
-    }
-    return sin_t * sum;
-  }
-  // 2/pi [theta + sin(theta) (cos + 2/3 cos^3 + ... + cos^(dof-2) term)]; dof = 1: 2 theta/pi.
-  double sum = 0.0;
-  if (dof > 1) {
-    double term = cos_t;
-    sum = term;
-    for (int k = 1; 2 * k + 1 <= dof - 2; ++k) {
-      term *= c2 * (2.0 * k) / (2.0 * k + 1.0);
-      sum += term;
-    }
-  }
-  const double theta = std::atan2(t, std::sqrt(nu));
-  return 2.0 / std::numbers::pi * (theta + sin_t * sum);
-}
-
-// Cornish-Fisher expansion of the t quantile around the normal quantile z (A&S 26.7.5),
-// truncated after the dof^-3 term; the first omitted term is about 1.6 / dof^4.
-double t975_cornish_fisher(int dof) {
-  const double z = 1.959963984540054, nu = dof;
-  const double z2 = z * z, z3 = z2 * z, z5 = z3 * z2, z7 = z5 * z2;
-  return z + (z3 + z) / (4.0 * nu) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * nu * nu) +
-         (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * nu * nu * nu);
-}
 
 double mean_of_range(const double* p, std::size_t n) {
   double sum = 0.0;
@@ -87,19 +48,8 @@ double sample_std(const std::vector<double>& v) {
 double student_t975(int dof) {
   if (dof < 1)
     throw std::invalid_argument("student_t975: dof must be >= 1, got " + std::to_string(dof));
-  // Past 1000 dof the series needs > 500 terms per evaluation, while the expansion's error
-  // (< 2e-12) is far below anything a confidence interval over seeds can show.
-  if (dof > 1000) return t975_cornish_fisher(dof);
-  // Bisection of A(t) = 0.95 on [1.9, 13], which brackets t975 for every dof (12.706 at
-  // dof 1, decreasing to 1.96). It halves until the bracket cannot shrink: about 55 steps
-  // and deterministic, unlike a tolerance-based Newton iteration.
-  double lo = 1.9, hi = 13.0;
-  for (;;) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;
-    (t_two_sided_cdf(mid, dof) < 0.95 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  // Boost's quantile inverts the incomplete beta function to full double precision.
+  return boost::math::quantile(boost::math::students_t_distribution<double>(dof), 0.975);
 }
 
 double ci95_half_width(const std::vector<double>& v) {

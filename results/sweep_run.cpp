@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/io/atomic_file.hpp"
+#include "results/progress_line.hpp"
 #include "results/sweep_manifest.hpp"
 #include "results/sweep_outputs.hpp"
 #include "results/sweep_trial.hpp"
@@ -32,7 +33,13 @@ double now_s() {
 class Progress {
  public:
   Progress(const SweepOptions& opt, int total, int done, int failed)
-      : opt_(opt), total_(total), done_(done), failed_(failed), start_done_(done), t0_(now_s()) {}
+      : opt_(opt),
+        line_(opt.log, opt.tty),
+        total_(total),
+        done_(done),
+        failed_(failed),
+        start_done_(done),
+        t0_(now_s()) {}
 
   void started() {
     std::lock_guard lock(mu_);
@@ -55,7 +62,6 @@ class Progress {
 
  private:
   void print(bool final_line) {
-    if (!opt_.log) return;
     const double elapsed = now_s() - t0_;
     const int fresh = done_ - start_done_;
     std::string eta = "ETA -";
@@ -63,19 +69,17 @@ class Progress {
     const std::string line =
         fmt::format("sweep: trials {}/{} done ({} failed), {} running, {:.0f} s, {}", done_, total_,
                     failed_, running_, elapsed, eta);
-    if (opt_.tty) {
-      *opt_.log << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
-    } else if (!final_line && line != last_) {
-      *opt_.log << line << "\n" << std::flush;
-    }
-    last_ = line;
+    if (final_line)
+      line_.finish(line);
+    else
+      line_.update(line);
   }
 
   const SweepOptions& opt_;
+  ProgressLine line_;
   std::mutex mu_;
   int total_, done_, failed_, start_done_, running_ = 0;
   double t0_;
-  std::string last_;
 };
 
 void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
@@ -121,48 +125,45 @@ void check_grid_builds(const Grid& g) {
   }
 }
 
-SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
-  if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
-    throw ScenarioError(fmt::format("--shard {}/{}: expected K/N with 1 <= K <= N", opt.shard_index,
-                                    opt.shard_count));
-  const SweepManifest m = make_manifest(g, opt.shard_index, opt.shard_count);
-  check_grid_builds(g);
-  prepare_directory(m, opt);
+namespace {
 
-  std::vector<std::size_t> mine;
+// This shard's trials, the results already on disk (--resume) and the positions still to run.
+struct ShardTrials {
+  std::vector<std::size_t> mine;                    // trial indices of this shard
+  std::vector<std::optional<TrialResult>> results;  // per position in `mine`
+  std::vector<std::size_t> todo;                    // positions in `mine` without a result
+};
+
+ShardTrials read_shard(const Grid& g, const SweepManifest& m, const SweepOptions& opt,
+                       SweepSummary& sum) {
+  ShardTrials t;
   for (std::size_t i = 0; i < m.trial_count(); ++i)
-    if (m.in_shard(i)) mine.push_back(i);
-  std::vector<std::optional<TrialResult>> results(mine.size());
-  SweepSummary sum;
-  sum.trials = static_cast<int>(mine.size());
-  sum.out_dir = opt.out_dir;
-  std::vector<std::size_t> todo;  // positions in `mine`
-  for (std::size_t k = 0; k < mine.size(); ++k) {
-    const std::size_t s = m.setting_of(mine[k]);
+    if (m.in_shard(i)) t.mine.push_back(i);
+  t.results.resize(t.mine.size());
+  sum.trials = static_cast<int>(t.mine.size());
+  for (std::size_t k = 0; k < t.mine.size(); ++k) {
+    const std::size_t s = m.setting_of(t.mine[k]);
     const std::string path =
-        trial_result_path(opt.out_dir + "/" + m.setting_dir(s), m.seed_of(mine[k]));
+        trial_result_path(opt.out_dir + "/" + m.setting_dir(s), m.seed_of(t.mine[k]));
     try {
-      results[k] = read_trial_result(path, g.metrics);
+      t.results[k] = read_trial_result(path, g.metrics);
     } catch (const std::runtime_error& e) {
       throw ScenarioError(e.what());
     }
-    if (results[k]) {
+    if (t.results[k]) {
       ++sum.skipped;
-      sum.failed += results[k]->status != "ok";
+      sum.failed += t.results[k]->status != "ok";
     } else {
-      todo.push_back(k);
+      t.todo.push_back(k);
     }
   }
+  return t;
+}
 
-  unsigned jobs = opt.jobs > 0 ? static_cast<unsigned>(opt.jobs)
-                               : std::max(1u, std::thread::hardware_concurrency());
-  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, todo.size())));
-  if (opt.log)
-    *opt.log << fmt::format(
-        "sweep {}: {} trials{}, {} to run on {} worker{} -> {}\n", m.name, sum.trials,
-        m.shard_count > 1 ? fmt::format(" (shard {}/{})", m.shard_index, m.shard_count) : "",
-        todo.size(), jobs, jobs == 1 ? "" : "s", opt.out_dir);
-  Progress progress(opt, sum.trials, sum.skipped, sum.failed);
+// Runs the trials of `t.todo` on `jobs` threads, each result written as it is done. Returns
+// whether a trial was interrupted (Ctrl-C).
+bool run_pool(const Grid& g, const SweepManifest& m, const SweepOptions& opt, unsigned jobs,
+              ShardTrials& t, Progress& progress) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> interrupted{false};
   // A trial's own failures are results; what escapes run_sweep_trial is an I/O error of the
@@ -174,9 +175,9 @@ SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
     for (;;) {
       if ((opt.stop_requested && *opt.stop_requested) || aborted) return;
       const std::size_t q = next.fetch_add(1);
-      if (q >= todo.size()) return;
-      const std::size_t k = todo[q];
-      const std::size_t trial = mine[k];
+      if (q >= t.todo.size()) return;
+      const std::size_t k = t.todo[q];
+      const std::size_t trial = t.mine[k];
       const std::string dir = opt.out_dir + "/" + m.setting_dir(m.setting_of(trial));
       progress.started();
       std::optional<TrialResult> r = run_sweep_trial(g, trial, dir, opt.stop_requested);
@@ -186,7 +187,7 @@ SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
         interrupted = true;
       }
       progress.finished(r && r->status != "ok", !r);
-      results[k] = std::move(r);
+      t.results[k] = std::move(r);
     }
   };
   auto worker = [&]() {
@@ -200,19 +201,45 @@ SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
   };
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  for (auto& th : pool) th.join();
   progress.close();
   if (error) std::rethrow_exception(error);
+  return interrupted;
+}
+
+}  // namespace
+
+SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
+  if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count)
+    throw ScenarioError(fmt::format("--shard {}/{}: expected K/N with 1 <= K <= N", opt.shard_index,
+                                    opt.shard_count));
+  const SweepManifest m = make_manifest(g, opt.shard_index, opt.shard_count);
+  check_grid_builds(g);
+  prepare_directory(m, opt);
+
+  SweepSummary sum;
+  sum.out_dir = opt.out_dir;
+  ShardTrials t = read_shard(g, m, opt, sum);
+  unsigned jobs = opt.jobs > 0 ? static_cast<unsigned>(opt.jobs)
+                               : std::max(1u, std::thread::hardware_concurrency());
+  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, t.todo.size())));
+  if (opt.log)
+    *opt.log << fmt::format(
+        "sweep {}: {} trials{}, {} to run on {} worker{} -> {}\n", m.name, sum.trials,
+        m.shard_count > 1 ? fmt::format(" (shard {}/{})", m.shard_index, m.shard_count) : "",
+        t.todo.size(), jobs, jobs == 1 ? "" : "s", opt.out_dir);
+  Progress progress(opt, sum.trials, sum.skipped, sum.failed);
+  const bool interrupted = run_pool(g, m, opt, jobs, t, progress);
 
   std::vector<TrialResult> done;
-  for (const auto& r : results) {
+  for (const auto& r : t.results) {
     if (!r) continue;
     done.push_back(*r);
   }
   sum.ran = static_cast<int>(done.size()) - sum.skipped;
   sum.failed = 0;
   for (const auto& r : done) sum.failed += r.status != "ok";
-  if (interrupted || done.size() != mine.size()) {
+  if (interrupted || done.size() != t.mine.size()) {
     sum.interrupted = true;
     return sum;
   }

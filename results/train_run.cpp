@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,6 +15,7 @@
 #include "core/io/safetensors.hpp"
 #include "learners/registry.hpp"
 #include "results/csv.hpp"
+#include "results/progress_line.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {
@@ -59,16 +62,15 @@ nlohmann::json eval_json(const EvalRecord& e) {
   return j;
 }
 
-// Reads timing.csv back (resume): wall seconds per episode, and the last one.
+// Reads timing.csv back (resume): wall seconds per episode (none when the file is missing).
 std::vector<double> read_timing(const std::string& path) {
   std::vector<double> out;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const auto c = line.find_last_of(',');
-    if (c != std::string::npos) out.push_back(std::atof(line.c_str() + c + 1));
-  }
+  if (!fs::exists(path)) return out;
+  const CsvTable t = read_csv_file(path);
+  const auto col = std::find(t.header.begin(), t.header.end(), "wall_s");
+  if (col == t.header.end()) throw std::runtime_error(path + ": no wall_s column");
+  const auto i = static_cast<std::size_t>(col - t.header.begin());
+  for (const auto& row : t.rows) out.push_back(std::strtod(row[i].c_str(), nullptr));
   return out;
 }
 
@@ -121,9 +123,8 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
 }
 
-void progress(const TrainOptions& opt, std::uint64_t seed, const Trainer& t, long budget,
-              bool final_line) {
-  if (!opt.log) return;
+// "seed 0: step 2000/10000 (20%), 5321 steps/s, eval -12.3 +- 4.5, ETA 2 s"
+std::string progress_text(std::uint64_t seed, const Trainer& t, long budget) {
   const double wall = t.wall_seconds();
   const double rate = t.step() / std::max(1e-9, wall);
   std::string eval = "no eval yet";
@@ -131,13 +132,8 @@ void progress(const TrainOptions& opt, std::uint64_t seed, const Trainer& t, lon
     eval = fmt::format("eval {:.1f} +- {:.1f}", t.evals().back().mean_return,
                        t.evals().back().std_return);
   const double eta = rate > 0 ? (budget - t.step()) / rate : 0.0;
-  const std::string line =
-      fmt::format("seed {}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed, t.step(),
-                  budget, 100.0 * t.step() / budget, rate, eval, eta);
-  if (opt.tty)
-    *opt.log << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
-  else
-    *opt.log << line << "\n" << std::flush;
+  return fmt::format("seed {}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed,
+                     t.step(), budget, 100.0 * t.step() / budget, rate, eval, eta);
 }
 
 }  // namespace
@@ -219,6 +215,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   fs::create_directories(out.dir);
   write_file_atomic(out.dir + "/config.yaml", scenario_yaml);
 
+  ProgressLine progress(opt.log, opt.tty);
   const long chunk = std::max(1L, std::min(s.train.steps / 100, 20000L));
   long last_logged_decile = trainer.step() * 10 / s.train.steps;
   try {
@@ -229,33 +226,26 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
       // A terminal gets a live line; a log file a line per 10 % of the budget.
       const long decile = trainer.step() * 10 / s.train.steps;
       if (opt.tty || decile > last_logged_decile)
-        progress(opt, seed, trainer, s.train.steps, false);
+        progress.update(progress_text(seed, trainer, s.train.steps));
       last_logged_decile = decile;
       if (opt.stop_requested && *opt.stop_requested && !trainer.finished()) {
         out.status = "interrupted";
-        if (opt.log)
-          *opt.log << (opt.tty ? "\n" : "") << "seed " << seed << ": interrupted at step "
-                   << trainer.step() << "; continue with --resume\n";
+        progress.message(fmt::format("seed {}: interrupted at step {}; continue with --resume",
+                                     seed, trainer.step()));
         break;
       }
     }
-    if (opt.tty) progress(opt, seed, trainer, s.train.steps, true);
+    progress.finish(progress_text(seed, trainer, s.train.steps));
   } catch (const std::exception& e) {
     // A diverging trial (solver failure, NaN) is recorded as failed; the rest go on.
     out.status = std::string("failed: ") + e.what();
-    if (opt.log) *opt.log << (opt.tty ? "\n" : "") << "seed " << seed << ": " << out.status << "\n";
+    progress.message(fmt::format("seed {}: {}", seed, out.status));
   }
   write_outputs(s, out.dir, trainer, *learner, seed, out.status, scenario_yaml);
   out.steps = trainer.step();
   out.wall_s = trainer.wall_seconds();
   if (!trainer.evals().empty()) out.final_eval = trainer.evals().back();
   return out;
-}
-
-std::vector<TrialOutcome> train_scenario(const Scenario& s, const TrainOptions& opt) {
-  std::vector<TrialOutcome> outs;
-  for (auto seed : s.train.seeds) outs.push_back(train_trial(s, seed, opt));
-  return outs;
 }
 
 }  // namespace rlx

@@ -37,7 +37,6 @@ struct TrialOutcome {
 };
 
 TrialOutcome train_trial(const Scenario& s, std::uint64_t seed, const TrainOptions& opt);
-std::vector<TrialOutcome> train_scenario(const Scenario& s, const TrainOptions& opt);
 
 // Builds the learner a scenario describes for an env (throws ScenarioError on a bad
 // hyperparameter, with the file:line:col of the key).

@@ -5,13 +5,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "core/expr/expression.hpp"
 #include "scenarios/grid.hpp"
 #include "scenarios/yaml_reader.hpp"
 
@@ -132,8 +127,6 @@ MetricSpec read_metric_name(Reader& r, const YAML::Node& n, const std::string& p
   for (const auto& f : kEvalFields) all.push_back("eval." + f);
   for (const auto& f : kEvalFields) all.push_back("best_eval." + f);
   for (const auto& f : kTrainFields) all.push_back("train." + f);
-  const std::string expected =
-      "one of " + join_names(all) + ", or {name: ..., evaluate: {...}, value: ...}";
   const std::vector<std::string>* fields = nullptr;
   if (group == "eval") {
     m.source = MetricSpec::Source::final_eval;
@@ -146,7 +139,8 @@ MetricSpec read_metric_name(Reader& r, const YAML::Node& n, const std::string& p
     fields = &kTrainFields;
   }
   if (!fields || !contains(*fields, field))
-    r.fail(n, path, "unknown metric '" + t + "'", expected, nearest_name(t, all));
+    r.fail_unknown(n, path, "unknown metric", t, all,
+                   ", or {name: ..., evaluate: {...}, value: ...}");
   m.field = field;
   return m;
 }
@@ -212,6 +206,152 @@ void read_table(Reader& r, const Entry& e, Grid& g) {
   }
 }
 
+// The grid's own keys: name, description and the base scenario (resolved from the grid's
+// folder).
+void read_header(Reader& r, const std::string& path, const YAML::Node& root,
+                 const std::vector<Entry>& es, Grid& g) {
+  if (const Entry* e = find_entry(es, "name")) g.name = r.text(e->value, e->path);
+  if (const Entry* e = find_entry(es, "description")) g.description = r.text(e->value, e->path);
+  const Entry* base = find_entry(es, "base");
+  if (!base) r.fail(root, "", "missing required key 'base'", "base: the scenario file to vary");
+  const std::filesystem::path base_rel = r.text(base->value, base->path);
+  g.base_file = (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
+  if (!std::filesystem::exists(g.base_file))
+    r.fail(base->value, base->path, "no such file '" + g.base_file + "'",
+           "a scenario path relative to the grid file's folder");
+  if (g.name.empty()) g.name = std::filesystem::path(path).stem().string();
+}
+
+// The axes of grid: then zip:, their keys into g.keys (each key varied once, and not also
+// fixed by set: or --set).
+std::vector<Axis> read_axes(Reader& r, const std::string& path, const std::vector<Entry>& es,
+                            const std::vector<std::string>& fixed, Grid& g) {
+  std::vector<Axis> axes;
+  if (const Entry* e = find_entry(es, "grid"))
+    for (const auto& a : r.named_entries(e->value, e->path)) axes.push_back(read_grid_axis(r, a));
+  if (const Entry* e = find_entry(es, "zip")) {
+    const auto groups = r.elements(e->value, e->path);
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      axes.push_back(read_zip_group(r, groups[i], scenario_detail::index_path(e->path, i)));
+  }
+  for (const auto& a : axes)
+    for (const auto& k : a.keys) {
+      if (contains(g.keys, k))
+        throw ScenarioError(path + ": '" + k +
+                            "' is varied twice (in grid: and a zip group, or two groups); "
+                            "expected each key once");
+      g.keys.push_back(k);
+    }
+  for (const auto& f : fixed) {
+    const std::string key = f.substr(0, f.find('='));
+    if (contains(g.keys, key))
+      throw ScenarioError(path + ": --set " + key +
+                          ": the grid varies this key; expected a key the grid does not vary");
+  }
+  return axes;
+}
+
+// seeds: and metrics: (both required); a metric must not share a name with a results.csv
+// column.
+const Entry* read_seeds_and_metrics(Reader& r, const YAML::Node& root, const std::vector<Entry>& es,
+                                    Grid& g) {
+  const Entry* seeds = find_entry(es, "seeds");
+  if (!seeds) r.fail(root, "", "missing required key 'seeds'", "seeds: 5 or seeds: [0, 1, 2]");
+  g.seeds = read_seeds(r, *seeds);
+  const Entry* metrics = find_entry(es, "metrics");
+  if (!metrics)
+    r.fail(root, "", "missing required key 'metrics'", "metrics: [eval.mean_return, ...]");
+  g.metrics = read_metrics(r, *metrics);
+  // results.csv and timing.csv hold these columns beside the metrics.
+  for (const auto& m : g.metrics)
+    if (contains({"trial", "seed", "status", "wall_s", "trials", "failed"}, m.name) ||
+        contains(g.keys, m.name))
+      r.fail(metrics->value, metrics->path,
+             "metric name '" + m.name + "' is also a column of results.csv",
+             "a name other than trial, seed, status, wall_s, trials, failed and the varied keys");
+  return metrics;
+}
+
+// Setting `i` of the cartesian product, the first axis slowest (like nested loops in written
+// order), with its scenario loaded and validated.
+GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
+                         const std::vector<Axis>& axes, const std::vector<std::string>& fixed,
+                         std::size_t i) {
+  GridSetting s;
+  s.overrides = fixed;
+  std::size_t rest = i;
+  std::vector<std::size_t> step(axes.size());
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    step[a] = rest % axes[a].values.size();
+    rest /= axes[a].values.size();
+  }
+  std::string label;
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    for (std::size_t k = 0; k < axes[a].keys.size(); ++k) {
+      const std::string& v = axes[a].values[step[a]][k];
+      s.values.push_back(v);
+      s.overrides.push_back(axes[a].keys[k] + "=" + v);
+      label += (label.empty() ? "" : ", ") + axes[a].keys[k] + " = " + v;
+    }
+  try {
+    s.scenario = load_scenario(g.base_file, s.overrides);
+  } catch (const ScenarioError& e) {
+    // Point at the grid value the scenario loader blamed ("--set KEY: ..."), else at the
+    // first varied value of the setting.
+    const std::string what = e.what();
+    std::string where = path;
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      for (const auto& k : axes[a].keys)
+        if (where == path && what.find("--set " + k) != std::string::npos)
+          where = r.locate(axes[a].nodes[step[a]], "");
+    if (where == path && !axes.empty()) where = r.locate(axes[0].nodes[step[0]], "");
+    throw ScenarioError(where + ": setting " + (label.empty() ? "(base)" : label) + ": " +
+                        e.what());
+  }
+  s.scenario.train.seeds = {0};  // a trial trains one seed; the grid lists them
+  return s;
+}
+
+// Every setting must have a baseline to compare with: the setting with the baseline's
+// values on its keys and the same values elsewhere.
+void check_baselines(Reader& r, const Grid& g, const std::vector<Entry>& es) {
+  if (g.baseline.empty()) return;
+  for (const auto& s : g.settings) {
+    bool found = false;
+    for (const auto& t : g.settings) {
+      bool match = true;
+      for (std::size_t k = 0; k < g.keys.size() && match; ++k) {
+        std::string want = s.values[k];
+        for (const auto& [bk, bv] : g.baseline)
+          if (bk == g.keys[k]) want = bv;
+        match = t.values[k] == want;
+      }
+      found = found || match;
+    }
+    if (!found) {
+      std::string listed;
+      for (const auto& [bk, bv] : g.baseline)
+        listed += (listed.empty() ? "" : ", ") + bk + " = " + bv;
+      const Entry* table = find_entry(es, "table");
+      r.fail(table->value, table->path, "baseline " + listed + " is not a setting of the grid",
+             "values listed under grid: or zip: for those keys");
+    }
+  }
+}
+
+// An evaluation's overrides apply to the trained scenario: check them once, here.
+void check_evaluation_overrides(const Reader& r, const Grid& g, const Entry& metrics) {
+  for (const auto& m : g.metrics) {
+    if (m.overrides.empty()) continue;
+    try {
+      load_scenario_text(scenario_to_yaml(g.settings.front().scenario), g.base_file, m.overrides);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(r.locate(metrics.value, metrics.path) + ": metrics: " + m.name +
+                          ": evaluate.set: " + e.what());
+    }
+  }
+}
+
 // FNV-1a 64: small, stable across platforms and library versions (unlike std::hash).
 std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -220,6 +360,21 @@ std::string fnv1a_hex(const std::string& text) {
     h *= 0x100000001b3ULL;
   }
   return fmt::format("{:016x}", h);
+}
+
+// What a grid's results depend on: every setting's resolved scenario, the seeds and the
+// metric definitions.
+std::string grid_hash(const Grid& g) {
+  std::string hashed = "rlx-grid-v1\n";
+  for (const auto& s : g.settings) hashed += scenario_to_yaml(s.scenario) + "\n";
+  for (auto seed : g.seeds) hashed += fmt::format("seed {}\n", seed);
+  for (const auto& m : g.metrics) {
+    hashed += fmt::format("metric {} {} {} {} {}", m.name, static_cast<int>(m.source), m.field,
+                          m.episodes, m.eval_seed);
+    for (const auto& o : m.overrides) hashed += " " + o;
+    hashed += "\n";
+  }
+  return fnv1a_hex(hashed);
 }
 
 }  // namespace
@@ -243,143 +398,22 @@ Grid load_grid(const std::string& path, const std::vector<std::string>& override
     r.fail(root, "", "the grid is " + scenario_detail::describe(root),
            "a mapping with base:, grid: and metrics:");
   const auto es = r.entries(root, "", kGridKeys);
-  if (const Entry* e = find_entry(es, "name")) g.name = r.text(e->value, e->path);
-  if (const Entry* e = find_entry(es, "description")) g.description = r.text(e->value, e->path);
-  const Entry* base = find_entry(es, "base");
-  if (!base) r.fail(root, "", "missing required key 'base'", "base: the scenario file to vary");
-  const std::filesystem::path base_rel = r.text(base->value, base->path);
-  g.base_file = (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
-  if (!std::filesystem::exists(g.base_file))
-    r.fail(base->value, base->path, "no such file '" + g.base_file + "'",
-           "a scenario path relative to the grid file's folder");
-  if (g.name.empty()) g.name = std::filesystem::path(path).stem().string();
+  read_header(r, path, root, es, g);
 
   std::vector<std::string> fixed;
   if (const Entry* e = find_entry(es, "set")) fixed = read_overrides(r, *e);
   fixed.insert(fixed.end(), overrides.begin(), overrides.end());
-
-  std::vector<Axis> axes;
-  if (const Entry* e = find_entry(es, "grid"))
-    for (const auto& a : r.named_entries(e->value, e->path)) axes.push_back(read_grid_axis(r, a));
-  if (const Entry* e = find_entry(es, "zip")) {
-    const auto groups = r.elements(e->value, e->path);
-    for (std::size_t i = 0; i < groups.size(); ++i)
-      axes.push_back(read_zip_group(r, groups[i], scenario_detail::index_path(e->path, i)));
-  }
-  for (const auto& a : axes)
-    for (const auto& k : a.keys) {
-      if (contains(g.keys, k))
-        throw ScenarioError(path + ": '" + k +
-                            "' is varied twice (in grid: and a zip group, or two groups); "
-                            "expected each key once");
-      g.keys.push_back(k);
-    }
-  for (const auto& f : fixed) {
-    const std::string key = f.substr(0, f.find('='));
-    if (contains(g.keys, key))
-      throw ScenarioError(path + ": --set " + key +
-                          ": the grid varies this key; expected a key the grid does not vary");
-  }
-
-  const Entry* seeds = find_entry(es, "seeds");
-  if (!seeds) r.fail(root, "", "missing required key 'seeds'", "seeds: 5 or seeds: [0, 1, 2]");
-  g.seeds = read_seeds(r, *seeds);
-  const Entry* metrics = find_entry(es, "metrics");
-  if (!metrics)
-    r.fail(root, "", "missing required key 'metrics'", "metrics: [eval.mean_return, ...]");
-  g.metrics = read_metrics(r, *metrics);
-  // results.csv and timing.csv hold these columns beside the metrics.
-  for (const auto& m : g.metrics)
-    if (contains({"trial", "seed", "status", "wall_s", "trials", "failed"}, m.name) ||
-        contains(g.keys, m.name))
-      r.fail(metrics->value, metrics->path,
-             "metric name '" + m.name + "' is also a column of results.csv",
-             "a name other than trial, seed, status, wall_s, trials, failed and the varied keys");
+  const std::vector<Axis> axes = read_axes(r, path, es, fixed, g);
+  const Entry* metrics = read_seeds_and_metrics(r, root, es, g);
   if (const Entry* e = find_entry(es, "table")) read_table(r, *e, g);
 
-  // The cartesian product, the first axis slowest (like nested loops in written order).
   std::size_t total = 1;
   for (const auto& a : axes) total *= a.values.size();
-  std::string hashed = "rlx-grid-v1\n";
-  for (std::size_t i = 0; i < total; ++i) {
-    GridSetting s;
-    s.overrides = fixed;
-    std::size_t rest = i;
-    std::vector<std::size_t> step(axes.size());
-    for (std::size_t a = axes.size(); a-- > 0;) {
-      step[a] = rest % axes[a].values.size();
-      rest /= axes[a].values.size();
-    }
-    std::string label;
-    for (std::size_t a = 0; a < axes.size(); ++a)
-      for (std::size_t k = 0; k < axes[a].keys.size(); ++k) {
-        const std::string& v = axes[a].values[step[a]][k];
-        s.values.push_back(v);
-        s.overrides.push_back(axes[a].keys[k] + "=" + v);
-        label += (label.empty() ? "" : ", ") + axes[a].keys[k] + " = " + v;
-      }
-    try {
-      s.scenario = load_scenario(g.base_file, s.overrides);
-    } catch (const ScenarioError& e) {
-      // Point at the grid value the scenario loader blamed ("--set KEY: ..."), else at the
-      // first varied value of the setting.
-      const std::string what = e.what();
-      std::string where = path;
-      for (std::size_t a = 0; a < axes.size(); ++a)
-        for (const auto& k : axes[a].keys)
-          if (where == path && what.find("--set " + k) != std::string::npos)
-            where = r.locate(axes[a].nodes[step[a]], "");
-      if (where == path && !axes.empty()) where = r.locate(axes[0].nodes[step[0]], "");
-      throw ScenarioError(where + ": setting " + (label.empty() ? "(base)" : label) + ": " +
-                          e.what());
-    }
-    s.scenario.train.seeds = {0};  // a trial trains one seed; the grid lists them
-    hashed += scenario_to_yaml(s.scenario) + "\n";
-    g.settings.push_back(std::move(s));
-  }
-  // Every setting must have a baseline to compare with: the setting with the baseline's
-  // values on its keys and the same values elsewhere.
-  if (!g.baseline.empty()) {
-    for (const auto& s : g.settings) {
-      bool found = false;
-      for (const auto& t : g.settings) {
-        bool match = true;
-        for (std::size_t k = 0; k < g.keys.size() && match; ++k) {
-          std::string want = s.values[k];
-          for (const auto& [bk, bv] : g.baseline)
-            if (bk == g.keys[k]) want = bv;
-          match = t.values[k] == want;
-        }
-        found = found || match;
-      }
-      if (!found) {
-        std::string listed;
-        for (const auto& [bk, bv] : g.baseline)
-          listed += (listed.empty() ? "" : ", ") + bk + " = " + bv;
-        const Entry* table = find_entry(es, "table");
-        r.fail(table->value, table->path, "baseline " + listed + " is not a setting of the grid",
-               "values listed under grid: or zip: for those keys");
-      }
-    }
-  }
-  // An evaluation's overrides apply to the trained scenario: check them once, here.
-  for (const auto& m : g.metrics) {
-    if (m.overrides.empty()) continue;
-    try {
-      load_scenario_text(scenario_to_yaml(g.settings.front().scenario), g.base_file, m.overrides);
-    } catch (const ScenarioError& e) {
-      throw ScenarioError(r.locate(metrics->value, metrics->path) + ": metrics: " + m.name +
-                          ": evaluate.set: " + e.what());
-    }
-  }
-  for (auto seed : g.seeds) hashed += fmt::format("seed {}\n", seed);
-  for (const auto& m : g.metrics) {
-    hashed += fmt::format("metric {} {} {} {} {}", m.name, static_cast<int>(m.source), m.field,
-                          m.episodes, m.eval_seed);
-    for (const auto& o : m.overrides) hashed += " " + o;
-    hashed += "\n";
-  }
-  g.hash = fnv1a_hex(hashed);
+  for (std::size_t i = 0; i < total; ++i)
+    g.settings.push_back(load_setting(r, path, g, axes, fixed, i));
+  check_baselines(r, g, es);
+  check_evaluation_overrides(r, g, *metrics);
+  g.hash = grid_hash(g);
   return g;
 }
 

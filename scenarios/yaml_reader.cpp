@@ -13,18 +13,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/expr/expression.hpp"
+#include "core/config/names.hpp"
 #include "core/random/distribution.hpp"
 
 namespace rlx::scenario_detail {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 bool starts_below(const std::string& path, const std::string& prefix) {
   if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) return false;
@@ -55,11 +48,9 @@ std::string index_path(const std::string& parent, std::size_t i) {
 }
 
 std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  const std::size_t n = std::min(names.size(), kMaxListed);
-  for (std::size_t i = 0; i < n; ++i) out += (i ? ", " : "") + names[i];
-  if (names.size() > n) out += fmt::format(", ... ({} in all)", names.size());
-  return out;
+  if (names.size() <= kMaxListed) return rlx::join_names(names);
+  const std::vector<std::string> head(names.begin(), names.begin() + kMaxListed);
+  return fmt::format("{}, ... ({} in all)", rlx::join_names(head), names.size());
 }
 
 std::string read_text_file(const std::string& path) {
@@ -125,20 +116,20 @@ std::string Reader::locate(const YAML::Node& node, const std::string& path) cons
 }
 
 void Reader::fail(const YAML::Node& node, const std::string& path, const std::string& what,
-                  const std::string& expected, const std::string& near) const {
+                  const std::string& expected) const {
   std::string msg = locate(node, path) + ": ";
   if (!path.empty()) msg += path + ": ";
   msg += what;
-  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
   if (!expected.empty()) msg += "; expected " + expected;
   throw ScenarioError(msg);
 }
 
 void Reader::fail_unknown(const YAML::Node& node, const std::string& path, const std::string& what,
-                          const std::string& name, const std::vector<std::string>& choices) const {
-  const std::string near = nearest_name(name, choices);
-  const std::string expected = choices.empty() ? "" : "one of " + join_names(choices);
-  fail(node, path, what + " '" + name + "'", expected, near);
+                          const std::string& name, const std::vector<std::string>& choices,
+                          const std::string& alternatives) const {
+  const std::string expected =
+      choices.empty() ? "" : "one of " + join_names(choices) + alternatives;
+  fail(node, path, what + " '" + name + "'" + did_you_mean(name, choices), expected);
 }
 
 void Reader::record(const YAML::Node& node, const std::string& path) {
@@ -192,7 +183,7 @@ std::string Reader::text(const YAML::Node& n, const std::string& path) const {
 }
 
 std::string Reader::formula(const YAML::Node& n, const std::string& path) const {
-  const std::string t = trim(text(n, path));
+  const std::string t = rlx::trim(text(n, path));
   if (t.empty()) fail(n, path, "is empty", "a formula");
   if (!parens_balanced(t))
     fail(n, path, "'" + t + "' has unbalanced parentheses",
@@ -203,7 +194,7 @@ std::string Reader::formula(const YAML::Node& n, const std::string& path) const 
 
 double Reader::number(const YAML::Node& n, const std::string& path) const {
   if (!n.IsScalar()) fail(n, path, "is " + describe(n), "a number (or a constant such as pi/2)");
-  const std::string t = trim(n.Scalar());
+  const std::string t = rlx::trim(n.Scalar());
   // Plain decimals go through from_chars, which rounds correctly, so values written back by
   // scenario_to_yaml re-load bit for bit; anything else is a constant expression.
   double v = 0.0;
@@ -246,7 +237,7 @@ int Reader::integer(const YAML::Node& n, const std::string& path, int lo) const 
 
 bool Reader::boolean(const YAML::Node& n, const std::string& path) const {
   if (n.IsScalar()) {
-    const std::string t = trim(n.Scalar());
+    const std::string t = rlx::trim(n.Scalar());
     if (t == "true" || t == "True" || t == "TRUE") return true;
     if (t == "false" || t == "False" || t == "FALSE") return false;
   }

@@ -17,7 +17,8 @@ namespace rlx::scenario_detail {
 std::string child_path(const std::string& parent, const std::string& key);
 // "a.b" + 2 -> "a.b[2]".
 std::string index_path(const std::string& parent, std::size_t i);
-// "a, b, c" (or "a or b" for two); used in "expected one of ..." lists.
+// "a, b, c", abbreviated past 24 names ("..., (N in all)"); used in "expected one of ..."
+// lists.
 std::string join_names(const std::vector<std::string>& names);
 
 // One key: value pair of a mapping, with its dotted path.
@@ -38,13 +39,15 @@ class Reader {
   std::string locate(const YAML::Node& node, const std::string& path) const;
   SourceLocation location_of(const YAML::Node& node, const std::string& path) const;
 
-  // Throws "LOC: PATH: what[ (did you mean 'near'?)][; expected expected]".
+  // Throws "LOC: PATH: what[; expected expected]".
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& what,
-                         const std::string& expected = "", const std::string& near = "") const;
-  // Unknown name `name` at `path`: suggests the nearest of `choices`, lists them when short.
+                         const std::string& expected = "") const;
+  // Unknown name `name` at `path`: "LOC: PATH: what 'name' (did you mean 'near'?); expected
+  // one of CHOICES[alternatives]" (the suggestion as names.hpp words it).
   [[noreturn]] void fail_unknown(const YAML::Node& node, const std::string& path,
                                  const std::string& what, const std::string& name,
-                                 const std::vector<std::string>& choices) const;
+                                 const std::vector<std::string>& choices,
+                                 const std::string& alternatives = "") const;
 
   void record(const YAML::Node& node, const std::string& path);
 

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   libeigen3-dev libyaml-cpp-dev libcli11-dev libsundials-dev libspdlog-dev libfmt-dev
-  catch2 libmuparser-dev nlohmann-json3-dev zlib1g-dev libbenchmark-dev
+  catch2 libmuparser-dev nlohmann-json3-dev zlib1g-dev libbenchmark-dev libboost-dev
 )
 missing=()
 for p in "${packages[@]}"; do

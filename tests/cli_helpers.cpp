@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -50,6 +52,19 @@ int signal_and_wait(pid_t pid, int signal) {
   int status = 0;
   waitpid(pid, &status, 0);
   return status;
+}
+
+TempDir::TempDir(const std::string& stem) {
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / ("rlx_" + stem + "_XXXXXX")).string();
+  if (!mkdtemp(pattern.data()))
+    throw std::runtime_error("mkdtemp " + pattern + ": " + std::strerror(errno));
+  path_ = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;  // a destructor must not throw; a leftover directory is harmless
+  std::filesystem::remove_all(path_, ec);
 }
 
 }  // namespace rlx::test

@@ -1,8 +1,10 @@
 #pragma once
-// Running the rlx binary from tests: a command's exit code and output, a file's text, and
-// a background process to interrupt (SIGINT) or kill (SIGKILL) mid-run.
+// Running the rlx binary from tests: a command's exit code and output, a file's text, a
+// background process to interrupt (SIGINT) or kill (SIGKILL) mid-run, and a private
+// temporary directory.
 #include <sys/types.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,5 +19,25 @@ std::string read_file(const std::string& path);
 pid_t spawn_rlx(const std::vector<std::string>& args);
 // Sends `signal` to `pid` and waits for it; returns the raw wait status.
 int signal_and_wait(pid_t pid, int signal);
+
+// A new empty directory <system temp>/rlx_<stem>_XXXXXX (mkdtemp), so tests that ctest runs
+// in parallel, or two checkouts testing at once, never share one; removed with everything in
+// it when the TempDir goes out of scope.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& stem);
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::string& str() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const {
+    return std::filesystem::path(path_) / name;
+  }
+  operator std::filesystem::path() const { return path_; }
+
+ private:
+  std::string path_;
+};
 
 }  // namespace rlx::test

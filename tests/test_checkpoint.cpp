@@ -11,6 +11,7 @@
 #include "core/io/safetensors.hpp"
 #include "core/learn/trainer.hpp"
 #include "scenarios/build_env.hpp"
+#include "tests/cli_helpers.hpp"
 
 using namespace rlx;
 
@@ -180,8 +181,7 @@ std::string slurp(const std::string& path) {
 TEST_CASE("rlx train killed mid-run and resumed ends byte for byte like an uninterrupted run",
           "[unit][checkpoint][cli]") {
   namespace fs = std::filesystem;
-  const fs::path root = fs::temp_directory_path() / "rlx_resume_test";
-  fs::remove_all(root);
+  const test::TempDir root("resume_test");
   const std::string train = std::string(RLX_BINARY) + " train " + RLX_SOURCE_DIR +
                             "/scenarios/pendulum/gym_sac.yaml --seed 0 --set train.steps=6000"
                             " --set train.checkpoint_every=1000 --set train.eval.every=2000"
@@ -220,5 +220,4 @@ TEST_CASE("rlx train killed mid-run and resumed ends byte for byte like an unint
   }
   CHECK(sh(std::string(RLX_BINARY) + " eval " + ck.string() + " >/dev/null 2>&1") == 2);
   CHECK(sh(train + " --out " + (root / "killed").string() + " --resume >/dev/null 2>&1") == 2);
-  fs::remove_all(root);
 }

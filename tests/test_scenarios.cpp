@@ -112,7 +112,7 @@ TEST_CASE("simulate writes time, state, input, reward and observation columns",
 }
 
 TEST_CASE("rlx exits 2 on bad input and writes nothing", "[unit][cli]") {
-  const auto dir = std::filesystem::temp_directory_path() / "rlx_cli_test";
+  const rlx::test::TempDir dir("cli_test");
   std::filesystem::create_directories(dir);
   const auto bad = dir / "bad.yaml";
   {

@@ -24,14 +24,6 @@ namespace {
 const std::string kBase = std::string(RLX_SOURCE_DIR) + "/scenarios/cartpole/gym_q_learning.yaml";
 const std::string kGolden = std::string(RLX_SOURCE_DIR) + "/scenarios/ci/golden_grid.yaml";
 
-// A fresh directory under the system temp dir, removed first if a previous run left it.
-std::string fresh_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("rlx_test_sweep_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
-}
-
 std::string write_grid(const std::string& dir, const std::string& body) {
   const std::string path = dir + "/grid.yaml";
   std::ofstream(path) << "name: test-grid\nbase: " << kBase << "\n" << body;
@@ -70,7 +62,8 @@ int interrupt_sweep(const std::string& out, const std::string& jobs, int trials,
 }  // namespace
 
 TEST_CASE("a grid is the cartesian product of its keys times zip groups", "[unit][sweep]") {
-  const std::string dir = fresh_dir("product");
+  const test::TempDir tmp("test_sweep_product");
+  const std::string& dir = tmp.str();
   const Grid g = load_grid(write_grid(dir,
                                       "set: {train.steps: 1000}\n"
                                       "grid:\n"
@@ -104,7 +97,8 @@ TEST_CASE("a grid is the cartesian product of its keys times zip groups", "[unit
 }
 
 TEST_CASE("grid errors name the file, line, key and the nearest valid choice", "[unit][sweep]") {
-  const std::string dir = fresh_dir("errors");
+  const test::TempDir tmp("test_sweep_errors");
+  const std::string& dir = tmp.str();
   auto error_of = [&](const std::string& body) { return load_error(write_grid(dir, body)); };
   std::string e = error_of("seeds: 2\nmetrics: [eval.mean_retrun]\n");
   CHECK_THAT(e, Catch::Contains("grid.yaml:4:") && Catch::Contains("eval.mean_return"));
@@ -140,7 +134,8 @@ TEST_CASE("grid errors name the file, line, key and the nearest valid choice", "
 }
 
 TEST_CASE("bad grids exit 2 and write nothing", "[unit][sweep][cli]") {
-  const std::string dir = fresh_dir("bad_cli");
+  const test::TempDir tmp("test_sweep_bad_cli");
+  const std::string& dir = tmp.str();
   const std::string grid = write_grid(dir,
                                       "grid: {learner.bins: [[1, 1, 6, 12], [0, 1, 6, 12]]}\n"
                                       "seeds: 1\nmetrics: eval.mean_return\n");
@@ -155,7 +150,8 @@ TEST_CASE("bad grids exit 2 and write nothing", "[unit][sweep][cli]") {
 }
 
 TEST_CASE("results.csv is byte-identical for --jobs 1 and --jobs 2", "[unit][sweep][cli]") {
-  const std::string dir = fresh_dir("jobs");
+  const test::TempDir tmp("test_sweep_jobs");
+  const std::string& dir = tmp.str();
   std::string out;
   REQUIRE(run_rlx("sweep " + kGolden + " --jobs 1 --out " + dir + "/j1", out) == 0);
   REQUIRE(run_rlx("sweep " + kGolden + " --jobs 2 --out " + dir + "/j2", out) == 0);
@@ -174,7 +170,8 @@ TEST_CASE("results.csv is byte-identical for --jobs 1 and --jobs 2", "[unit][swe
 }
 
 TEST_CASE("merged shards equal a single-machine run byte for byte", "[unit][sweep][cli]") {
-  const std::string dir = fresh_dir("shards");
+  const test::TempDir tmp("test_sweep_shards");
+  const std::string& dir = tmp.str();
   std::string out;
   REQUIRE(run_rlx("sweep " + kGolden + " --out " + dir + "/all", out) == 0);
   REQUIRE(run_rlx("sweep " + kGolden + " --shard 1/2 --out " + dir + "/s1", out) == 0);
@@ -197,7 +194,8 @@ TEST_CASE("merged shards equal a single-machine run byte for byte", "[unit][swee
 
 TEST_CASE("--resume after a real kill runs only what is missing, with the same results",
           "[unit][sweep][cli]") {
-  const std::string dir = fresh_dir("kill");
+  const test::TempDir tmp("test_sweep_kill");
+  const std::string& dir = tmp.str();
   // Longer trials than the golden grid's so that the kill lands mid-sweep.
   const std::string set = " --set train.steps=150000 --jobs 1";
   std::string out;
@@ -225,7 +223,8 @@ TEST_CASE("--resume after a real kill runs only what is missing, with the same r
 
 TEST_CASE("Ctrl-C checkpoints the running trials and exits 130; --resume completes the sweep",
           "[unit][sweep][cli]") {
-  const std::string dir = fresh_dir("sigint");
+  const test::TempDir tmp("test_sweep_sigint");
+  const std::string& dir = tmp.str();
   std::string out;
   REQUIRE(run_rlx("sweep " + kGolden + " --set train.steps=150000 --out " + dir + "/ref", out) ==
           0);
@@ -240,7 +239,8 @@ TEST_CASE("Ctrl-C checkpoints the running trials and exits 130; --resume complet
 }
 
 TEST_CASE("a diverging trial is recorded as failed and the sweep goes on", "[unit][sweep][cli]") {
-  const std::string dir = fresh_dir("failed");
+  const test::TempDir tmp("test_sweep_failed");
+  const std::string& dir = tmp.str();
   const std::string grid = write_grid(dir,
                                       "set: {train.steps: 2000}\n"
                                       "grid:\n"
@@ -261,7 +261,8 @@ TEST_CASE("a diverging trial is recorded as failed and the sweep goes on", "[uni
 }
 
 TEST_CASE("train.episodes budgets episodes; steps stay a cap", "[unit][sweep]") {
-  const std::string dir = fresh_dir("episodes");
+  const test::TempDir tmp("test_sweep_episodes");
+  const std::string& dir = tmp.str();
   std::string out;
   REQUIRE(
       run_rlx("train " + kBase + " --set train.episodes=7 --set train.steps=100000 --out " + dir,
@@ -277,7 +278,8 @@ TEST_CASE("train.episodes budgets episodes; steps stay a cap", "[unit][sweep]") 
 }
 
 TEST_CASE("the golden grid's table matches results/golden", "[unit][sweep][golden]") {
-  const std::string dir = fresh_dir("golden");
+  const test::TempDir tmp("test_sweep_golden");
+  const std::string& dir = tmp.str();
   std::string out;
   REQUIRE(run_rlx("sweep " + kGolden + " --out " + dir + "/out", out) == 0);
   // rlx diff is what CI uses; tolerances absorb last-bit differences between CPUs.

@@ -38,6 +38,11 @@ std::string nearest_name(const std::string& name, const std::vector<std::string>
   return best_d <= limit ? best : "";
 }
 
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& valid) {
+  const std::string near = nearest_name(name, valid);
+  return near.empty() ? "" : " (did you mean '" + near + "'?)";
+}
+
 std::string join_names(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
@@ -46,10 +51,8 @@ std::string join_names(const std::vector<std::string>& names) {
 
 std::string unknown_name_message(const std::string& what, const std::string& name,
                                  const std::vector<std::string>& valid) {
-  std::string msg = "unknown " + what + " '" + name + "'";
-  const std::string near = nearest_name(name, valid);
-  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-  return msg + "; valid: " + join_names(valid);
+  return "unknown " + what + " '" + name + "'" + did_you_mean(name, valid) +
+         "; valid: " + join_names(valid);
 }
 
 }  // namespace rlx

@@ -13,6 +13,10 @@ std::string trim(const std::string& s);
 // within a third of the longer name's length (at least 2 edits).
 std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates);
 
+// " (did you mean '<near>'?)" with the nearest of `valid`, or "" when none is near: the one
+// wording of a suggestion, for messages that end differently from unknown_name_message.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& valid);
+
 // "a, b, c"
 std::string join_names(const std::vector<std::string>& names);
 

@@ -12,20 +12,6 @@
 namespace rlx {
 namespace {
 
-const char* dtype_name(Tensor::DType d) {
-  switch (d) {
-    case Tensor::DType::F32:
-      return "F32";
-    case Tensor::DType::F64:
-      return "F64";
-    case Tensor::DType::I64:
-      return "I64";
-    case Tensor::DType::U8:
-      return "U8";
-  }
-  return "U8";
-}
-
 std::size_t dtype_size(Tensor::DType d) {
   switch (d) {
     case Tensor::DType::F32:

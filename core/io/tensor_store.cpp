@@ -22,20 +22,6 @@ Tensor make_tensor(Tensor::DType dt, const T* data, std::vector<std::int64_t> sh
   return t;
 }
 
-const char* dtype_name(Tensor::DType d) {
-  switch (d) {
-    case Tensor::DType::F32:
-      return "F32";
-    case Tensor::DType::F64:
-      return "F64";
-    case Tensor::DType::I64:
-      return "I64";
-    case Tensor::DType::U8:
-      return "U8";
-  }
-  return "?";
-}
-
 template <class T>
 void read_tensor(const TensorStore& s, const std::string& name, Tensor::DType dt, T* out,
                  std::size_t count) {
@@ -52,6 +38,20 @@ void read_tensor(const TensorStore& s, const std::string& name, Tensor::DType dt
 }
 
 }  // namespace
+
+const char* dtype_name(Tensor::DType d) {
+  switch (d) {
+    case Tensor::DType::F32:
+      return "F32";
+    case Tensor::DType::F64:
+      return "F64";
+    case Tensor::DType::I64:
+      return "I64";
+    case Tensor::DType::U8:
+      return "U8";
+  }
+  return "?";
+}
 
 void TensorStore::put_f32(const std::string& name, const float* data,
                           std::vector<std::int64_t> shape) {

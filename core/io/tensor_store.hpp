@@ -17,6 +17,9 @@ struct Tensor {
   std::vector<std::uint8_t> bytes;  // little-endian, row-major (C order) as safetensors has it
 };
 
+// "F32", "F64", "I64", "U8": the safetensors spelling, also used in error messages.
+const char* dtype_name(Tensor::DType d);
+
 class TensorStore {
  public:
   // Writers: `data` holds the product of `shape` elements.

@@ -5,15 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/config/names.hpp"
+
 namespace rlx {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
 
 // Splits "a, b, c" at top-level commas (commas inside parentheses stay).
 std::vector<std::string> split_args(const std::string& s) {

@@ -52,7 +52,7 @@ struct IntegratorEntry {
   std::string options;  // which IntegratorConfig fields apply
 };
 
-// Sorted registry of methods (DESIGN principle 4).
+// Sorted registry of methods.
 const std::vector<IntegratorEntry>& integrator_registry();
 
 // Throws std::invalid_argument listing the valid names for an unknown method.

@@ -1,11 +1,11 @@
-// The integrator registry (DESIGN principle 4) and the factory that checks a config
-// against the plant before building anything.
+// The integrator registry and the factory that checks a config against the plant before
+// building anything.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/expr/expression.hpp"
+#include "core/config/registry.hpp"
 #include "core/sim/cvode_integrator.hpp"
 #include "core/sim/dp45_integrator.hpp"
 #include "core/sim/fixed_step_integrator.hpp"
@@ -39,11 +39,7 @@ const std::vector<IntegratorEntry>& integrator_registry() {
 
 namespace {
 
-std::string valid_names() {
-  std::string s;
-  for (const auto& e : integrator_registry()) s += (s.empty() ? "" : ", ") + e.name;
-  return s;
-}
+std::string integrator_name(const IntegratorEntry& e) { return e.name; }
 
 void require_tolerances(const std::string& method, const IntegratorConfig& cfg) {
   if (!(cfg.rtol > 0.0 && std::isfinite(cfg.rtol)))
@@ -62,21 +58,16 @@ void require_tolerances(const std::string& method, const IntegratorConfig& cfg) 
 std::unique_ptr<Integrator> make_integrator(const IntegratorConfig& cfg, const PlantInfo& plant) {
   const std::string method = cfg.method.empty() ? plant.default_integrator : cfg.method;
   const auto& reg = integrator_registry();
-  const bool known = std::any_of(reg.begin(), reg.end(),
-                                 [&](const IntegratorEntry& e) { return e.name == method; });
-  if (!known) {
-    if (cfg.method.empty())
+  if (cfg.method.empty()) {
+    const bool known = std::any_of(reg.begin(), reg.end(),
+                                   [&](const IntegratorEntry& e) { return e.name == method; });
+    if (!known)
       throw std::invalid_argument(fmt::format(
           "plant '{}' names no valid default integrator ('{}'); set plant.integrator.method to "
           "one of: {}",
-          plant.name, method, valid_names()));
-    std::vector<std::string> names;
-    for (const auto& e : reg) names.push_back(e.name);
-    const std::string near = nearest_name(method, names);
-    std::string msg = fmt::format("unknown integrator method '{}'", method);
-    if (!near.empty()) msg += fmt::format(" (did you mean '{}'?)", near);
-    throw std::invalid_argument(msg + "; valid methods: " + valid_names());
+          plant.name, method, join_names(registry_names(reg, integrator_name))));
   }
+  find_registered(reg, method, "integrator method", integrator_name);
 
   if (plant.discrete && method != "discrete")
     throw std::invalid_argument(fmt::format(
