@@ -64,10 +64,19 @@ if(RLX_BUILD_TESTS)
   add_dependencies(rlx_tests rlx)
   # One CTest test per Catch2 test case, so `ctest -j N` runs them in parallel. Default
   # suite: everything except [slow] (`ctest -LE slow`); `ctest -L slow` or `rlx_tests [slow]`
-  # runs the rest.
-  include(Catch)
-  catch_discover_tests(rlx_tests TEST_SPEC "~[slow]")
-  catch_discover_tests(rlx_tests TEST_SPEC "[slow]" PROPERTIES LABELS slow)
+  # runs the rest. The list is written after each build of rlx_tests.
+  set(RLX_CTEST_FILE "${CMAKE_CURRENT_BINARY_DIR}/rlx_tests_list.cmake")
+  add_custom_command(TARGET rlx_tests POST_BUILD
+    BYPRODUCTS "${RLX_CTEST_FILE}"
+    COMMAND "${CMAKE_COMMAND}" -D "TEST_EXECUTABLE=$<TARGET_FILE:rlx_tests>"
+            -D "CTEST_FILE=${RLX_CTEST_FILE}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/scripts/discover_catch_tests.cmake"
+    VERBATIM)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rlx_tests_include.cmake"
+    "if(EXISTS \"${RLX_CTEST_FILE}\")\n  include(\"${RLX_CTEST_FILE}\")\nelse()\n"
+    "  add_test(rlx_tests_NOT_BUILT rlx_tests_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    "${CMAKE_CURRENT_BINARY_DIR}/rlx_tests_include.cmake")
 endif()
 
 if(RLX_BUILD_BENCH)

@@ -90,11 +90,11 @@ TEST_CASE("table.csv: exact text, empty cells where undefined", "[unit][sweep]")
   in.trials = {4, 2};
   in.failed = {0, 1};
   const SweepTables t = build_sweep_tables(in);
-  // ci95 is a few ulp from the mpmath value 2.0542602567605220 (checked above to 1e-13); the
-  // text pins this implementation's bytes.
+  // ci95 is within an ulp of the mpmath value 2.05426025676052193 (t975 checked above to
+  // 1e-13); the text pins this implementation's bytes.
   CHECK(t.csv ==
         "lr,trials,failed,return.mean,return.std,return.ci95,return.n,return.min,return.max\n"
-        "0.1,4,0,2.5,1.2909944487358056,2.05426025676052,4,1,4\n"
+        "0.1,4,0,2.5,1.2909944487358056,2.0542602567605215,4,1,4\n"
         "0.01,2,1,5,,,1,5,5\n");
   CHECK(t.md ==
         "# lr sweep\n\n"
