@@ -4,6 +4,7 @@
 
 #include "core/io/safetensors.hpp"
 #include "core/learn/trainer.hpp"
+#include "results/checkpoint_format.hpp"
 #include "results/csv.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
@@ -12,12 +13,7 @@ namespace rlx {
 
 EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions& opt) {
   const TensorStore store = load_safetensors(checkpoint);
-  const auto it = store.metadata().find("rlx.scenario");
-  if (it == store.metadata().end())
-    throw CheckpointError("'" + checkpoint +
-                          "' has no rlx.scenario metadata: not an rlx checkpoint");
-  const Scenario s =
-      load_scenario_text(it->second, checkpoint + " (stored scenario)", opt.overrides);
+  const Scenario s = stored_scenario(store, checkpoint, opt.overrides);
   auto env = make_env(s);
   Rng init_rng(0);
   auto learner = make_learner(s, *env, s.train.n_envs, init_rng);

@@ -14,6 +14,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/safetensors.hpp"
 #include "learners/registry.hpp"
+#include "results/checkpoint_format.hpp"
 #include "results/csv.hpp"
 #include "results/progress_line.hpp"
 #include "scenarios/build_env.hpp"
@@ -84,6 +85,7 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   TensorStore store;
   learner.save(store);
   trainer.save(store);
+  stamp_checkpoint_format(store);
   store.metadata()["rlx.version"] = RLX_VERSION;
   store.metadata()["rlx.scenario"] = scenario_yaml;
   store.metadata()["rlx.learner"] = s.learner.type;
@@ -189,8 +191,8 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
 
   if (opt.resume && fs::exists(ckpt_path)) {
     const TensorStore store = load_safetensors(ckpt_path);
-    const auto it = store.metadata().find("rlx.scenario");
-    if (it == store.metadata().end() || it->second != scenario_yaml)
+    checkpoint_format(store, ckpt_path);
+    if (!stores_scenario(store, scenario_yaml))
       throw ScenarioError(ckpt_path +
                           ": --resume: the checkpoint was written by a different scenario "
                           "(or other --set values); refusing to mix them. Use another --out.");

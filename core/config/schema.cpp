@@ -116,6 +116,26 @@ void check_option_values(const std::vector<OptionInfo>& options, const OptionVal
   }
 }
 
+OptionValues canonical_option_values(const std::vector<OptionInfo>& options,
+                                     const OptionValues& values) {
+  OptionValues out;
+  for (const auto& [name, text] : values) {
+    std::string v = trim(text);
+    for (const auto& o : options) {
+      if (o.name != name) continue;
+      try {
+        if (o.kind == OptionKind::number) v = format_number(parse_number_text(text, o));
+        if (o.kind == OptionKind::integer) v = std::to_string(parse_integer_text(text, o));
+        if (o.kind == OptionKind::boolean) v = parse_boolean_text(text) ? "true" : "false";
+        if (o.kind == OptionKind::int_list) v = format_int_list(parse_int_list_text(text, o));
+      } catch (const std::invalid_argument&) {
+      }
+    }
+    out.emplace_back(name, v);
+  }
+  return out;
+}
+
 OptionValues resolve_option_values(const std::vector<OptionInfo>& options,
                                    const OptionValues& values, const std::string& prefix,
                                    const std::string& owner) {

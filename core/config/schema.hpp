@@ -89,6 +89,12 @@ inline OptionInfo option_info(std::string name, OptionKind kind, std::string doc
   return i;
 }
 
+// `values` with every number, integer, boolean and list in one spelling ("3e-4" and "0.0003"
+// both become "0.0003", "pi" becomes "3.141592653589793"); other kinds are trimmed. Values that
+// do not parse, and names not in `options`, are left as written.
+OptionValues canonical_option_values(const std::vector<OptionInfo>& options,
+                                     const OptionValues& values);
+
 // The table of one component's options bound to the members of its config struct T.
 template <class T>
 class Schema {
