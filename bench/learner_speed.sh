@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Training speed of every learner on pendulum_gym (single-threaded), with the settings of
-# the reference figures in DESIGN.md: SAC 10,000 steps, batch 100, 64-64, one gradient step
+# the reference figures in docs/performance.md: SAC 10,000 steps, batch 100, 64-64, one gradient step
 # per env step; TD3 20,000 steps with evaluations. Prints wall time, steps/s and where the
 # time went (summary.json's time_split_s). Usage: bench/learner_speed.sh [build/rlx]
 set -euo pipefail

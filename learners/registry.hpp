@@ -13,7 +13,6 @@
 
 namespace rlx {
 
-
 // The `learner:` section as written: type plus name -> value text (lists as "[64, 64]").
 struct LearnerConfig {
   std::string type;

@@ -41,7 +41,6 @@ Schema<EpsilonSchedule> epsilon_schema();
 // (ConfigError otherwise).
 void finish_epsilon(EpsilonSchedule& e, const LearnerContext& ctx);
 
-
 // ---- Uniform discretisation of an observation -----------------------------------------------
 // Dimension i is cut into bins[i] equal cells over [low[i], high[i]]; values outside fall into
 // the first or last cell (the open-ended edge cells of Barto et al. 1983's boxes). A dimension

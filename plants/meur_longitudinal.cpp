@@ -35,7 +35,7 @@ const PlantInfo& MeurLongitudinal::static_info() {
         "(2.23) as printed has a typo in its third term and is not used. The linear model is "
         "(2.24) with J_eq,lon2 = (J_eq + m4 L4^2 + J4 + 2 m4 r L4) - (J_eq + m4 r L4)^2 / J_eq, "
         "which is the Schur complement of (2.20) at theta_p = 0 (tests check it equals the "
-        "linearisation of (2.20)). Table 2.1 lacks m4: m4 = m1 + m2 = 7.0 kg (SEEDS.md), "
+        "linearisation of (2.20)). Table 2.1 lacks m4: m4 = m1 + m2 = 7.0 kg (docs/sources.md), "
         "consistent with (m1 L1 + m2 L2)/m4 = 0.209 m ~ L4. m3 is the drive-wheel mass "
         "(Table 2.1 labels it 'frame mass', but (2.18) puts it at the wheel radius). theta_p is "
         "absolute, phi_dw is the wheel angle relative to the body. tau_lon is clipped to "

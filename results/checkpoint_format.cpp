@@ -55,7 +55,8 @@ void canonicalise(RewardConfig& r) {
 std::string canonical_yaml(const std::string& text) {
   Scenario s = load_scenario_text(text, "stored scenario");
   if (!s.learner.type.empty())
-    s.learner.values = canonical_option_values(find_learner(s.learner.type).params, s.learner.values);
+    s.learner.values =
+        canonical_option_values(find_learner(s.learner.type).params, s.learner.values);
   canonicalise(s.reward);
   return scenario_to_yaml(s);
 }

@@ -5,9 +5,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -15,6 +15,8 @@
 #include "core/config_error.hpp"
 #include "core/random/distribution.hpp"
 #include "plants/registry.hpp"
+#include "scenarios/learner_reader.hpp"
+#include "scenarios/plant_reader.hpp"
 #include "scenarios/reward_reader.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/yaml_overrides.hpp"
@@ -29,93 +31,16 @@ using scenario_detail::Entry;
 using scenario_detail::find_entry;
 using scenario_detail::index_path;
 using scenario_detail::join_names;
+using scenario_detail::read_learner;
+using scenario_detail::read_plant;
 using scenario_detail::read_reward;
+using scenario_detail::read_train;
 using scenario_detail::Reader;
 
 std::vector<std::string> names_of(const std::vector<Quantity>& qs) {
   std::vector<std::string> out;
   for (const auto& q : qs) out.push_back(q.name);
   return out;
-}
-
-// ---------------------------------------------------------------------------------- plant
-
-const PlantInfo& read_plant_type(Reader& r, const Entry& e) {
-  const std::string type = r.text(e.value, e.path);
-  std::vector<std::string> names;
-  for (const auto& p : plant_registry()) {
-    if (p.info().name == type) return p.info();
-    names.push_back(p.info().name);
-  }
-  r.fail_unknown(e.value, e.path, "unknown plant", type, names);
-}
-
-// Validated by building the plant through its schema (names, types, ranges and the plant's
-// own cross-checks); a ConfigError points at the entry it names. The resolved values list
-// every parameter in schema order, so the written-back config shows them all.
-OptionValues read_plant_params(Reader& r, const Entry* e, const PlantEntry& plant) {
-  OptionValues written;
-  std::vector<Entry> es;
-  if (e) es = r.named_entries(e->value, e->path);
-  for (const auto& pe : es) written.emplace_back(pe.key, r.text(pe.value, pe.path));
-  try {
-    return plant.make(written)->param_values();
-  } catch (const ConfigError& err) {
-    const auto& options = plant.info().params;
-    for (const auto& pe : es) {
-      if ("plant.params." + pe.key != err.key()) continue;
-      const bool known = std::any_of(options.begin(), options.end(),
-                                     [&](const OptionInfo& o) { return o.name == pe.key; });
-      r.fail(known ? pe.value : pe.key_node, pe.path, err.what());
-    }
-    r.fail(e ? e->value : YAML::Node(), e ? e->path : "plant.params", err.what());
-  }
-}
-
-void read_integrator(Reader& r, const Entry& e, const PlantInfo& info, IntegratorConfig& ic) {
-  for (const auto& ie :
-       r.entries(e.value, e.path, {"method", "rtol", "atol", "substeps", "max_step"})) {
-    if (ie.key == "method") {
-      ic.method = r.text(ie.value, ie.path);
-      std::vector<std::string> names;
-      for (const auto& m : integrator_registry()) names.push_back(m.name);
-      // The plant's own default (e.g. `discrete`) is always accepted.
-      if (!contains(names, ic.method) && ic.method != info.default_integrator)
-        r.fail_unknown(ie.value, ie.path, "unknown integrator", ic.method, names);
-    } else if (ie.key == "rtol") {
-      ic.rtol = r.number_in(ie.value, ie.path, 0.0, kInf, true);
-    } else if (ie.key == "atol") {
-      ic.atol = r.number_in(ie.value, ie.path, 0.0, kInf, true);
-    } else if (ie.key == "substeps") {
-      ic.substeps = r.integer(ie.value, ie.path, 1);
-    } else {
-      ic.max_step = r.number_in(ie.value, ie.path, 0.0, kInf);
-    }
-  }
-}
-
-const PlantInfo& read_plant(Reader& r, const Entry& section, PlantConfig& pc) {
-  const auto es = r.entries(section.value, section.path, {"type", "params", "integrator", "dt"});
-  const Entry* type = find_entry(es, "type");
-  if (!type) {
-    std::vector<std::string> names;
-    for (const auto& p : plant_registry()) names.push_back(p.info().name);
-    r.fail(section.value.IsMap() ? section.value : section.key_node, section.path,
-           "missing required key 'type'", "type: one of " + join_names(names));
-  }
-  const PlantInfo& info = read_plant_type(r, *type);
-  pc.type = info.name;
-  const Entry* params = find_entry(es, "params");
-  pc.params = read_plant_params(r, params, find_plant(info.name));  // defaults when absent
-  for (const auto& e : es) {
-    if (e.key == "integrator") read_integrator(r, e, info, pc.integrator);
-    if (e.key == "dt") pc.dt = r.number_in(e.value, e.path, 0.0, kInf, true);
-  }
-  // Resolve the plant's defaults so the written-back config says what actually ran.
-  if (pc.integrator.method.empty()) pc.integrator.method = info.default_integrator;
-  if (pc.integrator.substeps == 0) pc.integrator.substeps = info.default_substeps;
-  if (pc.dt == 0.0) pc.dt = info.default_dt;
-  return info;
 }
 
 // ------------------------------------------------------------------------------------ env
@@ -361,98 +286,6 @@ void read_control(Reader& r, const Entry& section, const PlantInfo& info, Contro
         cc.pd.push_back(pd);
       }
     }
-  }
-}
-
-// ---------------------------------------------------------------------------- learner
-
-// A scalar as written, or a flow list "[a, b]" of scalars: hyperparameters travel as text
-// and each learner reads them typed (learners/registry.hpp).
-std::string hyper_text(Reader& r, const Entry& e) {
-  if (e.value.IsSequence()) {
-    std::string out = "[";
-    const auto items = r.elements(e.value, e.path);
-    for (std::size_t i = 0; i < items.size(); ++i)
-      out += (i ? ", " : "") + r.text(items[i], index_path(e.path, i));
-    return out + "]";
-  }
-  return r.text(e.value, e.path);
-}
-
-void read_learner(Reader& r, const Entry& section, LearnerConfig& lc) {
-  r.require_map(section.value, section.path);
-  const auto es = r.named_entries(section.value, section.path);
-  const Entry* type = find_entry(es, "type");
-  if (!type)
-    r.fail(section.value, section.path, "missing required key 'type'", "type: sac, ppo, ...");
-  lc.type = r.text(type->value, type->path);
-  std::vector<std::string> names;
-  for (const auto& s : learner_registry()) names.push_back(s.name);
-  if (!contains(names, lc.type))
-    r.fail_unknown(type->value, type->path, "unknown learner", lc.type, names);
-  const LearnerSpec& spec = find_learner(lc.type);
-  std::vector<std::string> params;
-  for (const auto& p : spec.params) params.push_back(p.name);
-  lc.values.clear();
-  for (const auto& e : es) {
-    if (e.key == "type") continue;
-    if (!contains(params, e.key))
-      r.fail_unknown(e.key_node, e.path, "unknown " + lc.type + " hyperparameter", e.key, params);
-    lc.values.emplace_back(e.key, hyper_text(r, e));
-  }
-  try {
-    validate_learner_config(lc);
-  } catch (const ConfigError& err) {
-    for (const auto& e : es)
-      if ("learner." + e.key == err.key()) r.fail(e.value, e.path, err.what());
-    r.fail(section.value, section.path, err.what());
-  }
-  // Resolved config: every hyperparameter listed, defaults after the written ones.
-  for (const auto& p : spec.params) {
-    bool written = false;
-    for (const auto& [k, v] : lc.values) written = written || k == p.name;
-    if (!written) lc.values.emplace_back(p.name, p.default_value);
-  }
-}
-
-// A step or episode count: a whole number in [lo, 1e12]; 1.5 is refused, never truncated.
-long read_count(Reader& r, const Entry& e, double lo) {
-  const double v = r.number_in(e.value, e.path, lo, 1e12);
-  if (v != std::floor(v))
-    r.fail(e.value, e.path, fmt::format("{} is not a whole number", v),
-           fmt::format("a whole number in [{}, 1e12]", lo));
-  return static_cast<long>(v);
-}
-
-void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
-  for (const auto& e :
-       r.entries(section.value, section.path,
-                 {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every"})) {
-    if (e.key == "steps") tc.steps = read_count(r, e, 1);
-    if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
-    if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
-    if (e.key == "checkpoint_every")
-      tc.checkpoint_every = read_count(r, e, 0);
-    if (e.key == "seeds") {
-      tc.seeds.clear();
-      if (e.value.IsSequence()) {
-        const auto items = r.elements(e.value, e.path);
-        for (std::size_t i = 0; i < items.size(); ++i)
-          tc.seeds.push_back(
-              static_cast<std::uint64_t>(r.integer(items[i], index_path(e.path, i), 0)));
-        if (tc.seeds.empty())
-          r.fail(e.value, e.path, "no seeds", "a list such as [0, 1, 2] or a count");
-      } else {
-        // `seeds: 3` means seeds 0, 1, 2.
-        const int n = r.integer(e.value, e.path, 1);
-        for (int i = 0; i < n; ++i) tc.seeds.push_back(static_cast<std::uint64_t>(i));
-      }
-    }
-    if (e.key == "eval")
-      for (const auto& ee : r.entries(e.value, e.path, {"every", "episodes"})) {
-        if (ee.key == "every") tc.eval.every = read_count(r, ee, 0);
-        if (ee.key == "episodes") tc.eval.episodes = r.integer(ee.value, ee.path, 1);
-      }
   }
 }
 

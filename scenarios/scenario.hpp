@@ -1,6 +1,6 @@
 #pragma once
 // Typed configuration of one scenario file. Only scenarios/ reads YAML; everything else
-// receives these plain structs (DESIGN principle 3: one struct per component).
+// receives these plain structs (docs/architecture.md, principle 3: one struct per component).
 #include <map>
 #include <stdexcept>
 #include <string>

@@ -4,7 +4,6 @@
 // stands for lines left out, so the pieces must appear in order), and every `build/rlx`
 // command in a ```sh block must succeed.
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <regex>
 #include <sstream>

@@ -17,7 +17,7 @@ namespace {
 
 // Line numbers in the tests below count from the line that starts the literal.
 const char* const kFull = R"yaml(name: cp-swingup
-description: the DESIGN example, with every section
+description: the design example, with every section
 plant:
   type: cartpole
   params: {m: 0.3553, a: 0.42, J: 0.03614}

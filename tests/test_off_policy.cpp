@@ -440,7 +440,7 @@ TEST_CASE("SAC and TD3 acceptance on Gymnasium Pendulum", "[slow][sac][td3]") {
   }
 }
 
-// Figures only (no timed assertion): the DESIGN reference is SAC 10k steps, batch 100, 64-64,
+// Figures only (no timed assertion): the reference figures are SAC 10k steps, batch 100, 64-64,
 // one gradient step per env step ~2.9 s; TD3 20k steps ~3.7 s.
 TEST_CASE("Off-policy training speed on Gymnasium Pendulum", "[slow][timing]") {
   const RunResult s = run_pendulum("sac", with_batch_100(zoo_sac()), 0, 10000, 2000, 5, -200);

@@ -117,9 +117,9 @@ TEST_CASE("continuum3: mixed curvatures match the arc-sum formula", "[physics][p
 }
 
 TEST_CASE("continuum3: the seed's curvatures reach the goal (-0.2, 0.15)", "[physics][plants]") {
-  // SEEDS.md: kappa = (4.8, 9.0, 4.6). By hand (arc sums): headings 0.48, 1.38, 1.84 rad,
+  // docs/sources.md: kappa = (4.8, 9.0, 4.6). By hand (arc sums): headings 0.48, 1.38, 1.84 rad,
   // x = -0.023544 - 0.077483 - 0.099044 = -0.200071, y = 0.096204 + 0.057786 - 0.003885 =
-  // 0.150105. SEEDS.md says "within 0.1 mm"; the exact figure is 0.127 mm (dx = -0.071 mm,
+  // 0.150105. the planning notes said "within 0.1 mm"; the exact figure is 0.127 mm (dx = -0.071 mm,
   // dy = +0.105 mm), i.e. the curvatures are the goal rounded to two digits.
   const Eigen::Vector2d tip = rlx::continuum::forward_kinematics({4.8, 9.0, 4.6}, 0.1);
   CHECK(tip.x() == Approx(-0.200071).margin(1e-6));
@@ -130,7 +130,7 @@ TEST_CASE("continuum3: the seed's curvatures reach the goal (-0.2, 0.15)", "[phy
 }
 
 TEST_CASE("continuum3: task space of the default bounds", "[physics][plants]") {
-  // SEEDS.md: x in [-0.25, -0.057], y in [-0.10, 0.233] over kappa in [4, 16]^3.
+  // docs/sources.md: x in [-0.25, -0.057], y in [-0.10, 0.233] over kappa in [4, 16]^3.
   double xmin = 1, xmax = -1, ymin = 1, ymax = -1;
   const int n = 25;
   for (int a = 0; a < n; ++a)

@@ -25,8 +25,8 @@ std::string error_of(const std::vector<std::string>& overrides) {
 }  // namespace
 
 TEST_CASE("train counts reject fractional values", "[unit][loader]") {
-  for (const std::string key : {"train.steps", "train.episodes", "train.checkpoint_every",
-                                "train.eval.every"}) {
+  for (const std::string key :
+       {"train.steps", "train.episodes", "train.checkpoint_every", "train.eval.every"}) {
     INFO(key);
     const std::string msg = error_of({key + "=1.5"});
     CHECK_THAT(msg, Catch::Contains("1.5 is not a whole number"));

@@ -73,8 +73,8 @@ std::vector<int> parse_int_list_text(const std::string& text, const OptionInfo& 
     if (!item.empty()) {
       const double d = constant_or_throw(item, "whole numbers");
       if (d != std::floor(d) || d < info.lo || d > info.hi)
-        throw std::invalid_argument(
-            fmt::format("{} is out of range; expected whole numbers in {}", item, range_text(info)));
+        throw std::invalid_argument(fmt::format("{} is out of range; expected whole numbers in {}",
+                                                item, range_text(info)));
       out.push_back(static_cast<int>(d));
     } else if (comma != std::string::npos) {
       throw std::invalid_argument("an empty item; expected e.g. [64, 64]");
@@ -87,7 +87,9 @@ std::vector<int> parse_int_list_text(const std::string& text, const OptionInfo& 
 
 std::string format_number(double v) { return fmt::format("{}", v); }
 
-std::string format_int_list(const std::vector<int>& v) { return fmt::format("[{}]", fmt::join(v, ", ")); }
+std::string format_int_list(const std::vector<int>& v) {
+  return fmt::format("[{}]", fmt::join(v, ", "));
+}
 
 void check_option_values(const std::vector<OptionInfo>& options, const OptionValues& values,
                          const std::string& prefix, const std::string& owner) {
@@ -97,14 +99,25 @@ void check_option_values(const std::vector<OptionInfo>& options, const OptionVal
     const OptionInfo* info = nullptr;
     for (const auto& o : options)
       if (o.name == name) info = &o;
-    if (!info) throw ConfigError(prefix + "." + name, unknown_name_message(owner + " option", name, names));
+    if (!info)
+      throw ConfigError(prefix + "." + name, unknown_name_message(owner + " option", name, names));
     try {
       switch (info->kind) {
-        case OptionKind::number: parse_number_text(text, *info); break;
-        case OptionKind::integer: parse_integer_text(text, *info); break;
-        case OptionKind::boolean: parse_boolean_text(text); break;
-        case OptionKind::choice: parse_choice_text(text, *info); break;
-        case OptionKind::int_list: parse_int_list_text(text, *info); break;
+        case OptionKind::number:
+          parse_number_text(text, *info);
+          break;
+        case OptionKind::integer:
+          parse_integer_text(text, *info);
+          break;
+        case OptionKind::boolean:
+          parse_boolean_text(text);
+          break;
+        case OptionKind::choice:
+          parse_choice_text(text, *info);
+          break;
+        case OptionKind::int_list:
+          parse_int_list_text(text, *info);
+          break;
         case OptionKind::text:
         case OptionKind::expression:
           if (trim(text).empty()) throw std::invalid_argument("empty; expected a value");
@@ -145,7 +158,8 @@ OptionValues resolve_option_values(const std::vector<OptionInfo>& options,
     for (const auto& v : values) written = written || v.first == o.name;
     if (written) continue;
     if (o.required)
-      throw ConfigError(prefix + "." + o.name, "missing required parameter '" + o.name + "' of " + owner);
+      throw ConfigError(prefix + "." + o.name,
+                        "missing required parameter '" + o.name + "' of " + owner);
     out.emplace_back(o.name, o.default_value);
   }
   return out;

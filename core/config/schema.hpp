@@ -104,49 +104,59 @@ class Schema {
   Schema& number(std::string name, double T::*m, std::string unit, std::string doc,
                  double lo = -std::numeric_limits<double>::infinity(),
                  double hi = std::numeric_limits<double>::infinity()) {
-    OptionInfo i = option_info(std::move(name), OptionKind::number, std::move(doc), lo, hi, std::move(unit));
-    return add(i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_number_text(s, o); },
-               [m](const T& t) { return format_number(t.*m); });
+    OptionInfo i =
+        option_info(std::move(name), OptionKind::number, std::move(doc), lo, hi, std::move(unit));
+    return add(
+        i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_number_text(s, o); },
+        [m](const T& t) { return format_number(t.*m); });
   }
   template <class I>
-    requires std::is_integral_v<I> && (!std::is_same_v<I, bool>)
-  Schema& integer(std::string name, I T::*m, std::string doc, double lo, double hi,
-                  std::string unit = "") {
-    OptionInfo i = option_info(std::move(name), OptionKind::integer, std::move(doc), lo, hi, std::move(unit));
+  requires std::is_integral_v<I> &&
+      (!std::is_same_v<I, bool>)Schema& integer(std::string name, I T::*m, std::string doc,
+                                                double lo, double hi, std::string unit = "") {
+    OptionInfo i =
+        option_info(std::move(name), OptionKind::integer, std::move(doc), lo, hi, std::move(unit));
     return add(
-        i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = static_cast<I>(parse_integer_text(s, o)); },
+        i,
+        [m](T& t, const std::string& s, const OptionInfo& o) {
+          t.*m = static_cast<I>(parse_integer_text(s, o));
+        },
         [m](const T& t) { return std::to_string(t.*m); });
   }
   Schema& boolean(std::string name, bool T::*m, std::string doc) {
     OptionInfo i = option_info(std::move(name), OptionKind::boolean, std::move(doc));
-    return add(i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = parse_boolean_text(s); },
-               [m](const T& t) { return std::string(t.*m ? "true" : "false"); });
+    return add(
+        i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = parse_boolean_text(s); },
+        [m](const T& t) { return std::string(t.*m ? "true" : "false"); });
   }
   Schema& text(std::string name, std::string T::*m, std::string doc) {
     OptionInfo i = option_info(std::move(name), OptionKind::text, std::move(doc));
-    return add(i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = trim(s); },
-               [m](const T& t) { return t.*m; });
+    return add(
+        i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = trim(s); },
+        [m](const T& t) { return t.*m; });
   }
   // A formula over the env's variables; `required` when it has no sensible default.
   Schema& expression(std::string name, std::string T::*m, std::string doc, bool required = false) {
     OptionInfo i = option_info(std::move(name), OptionKind::expression, std::move(doc));
     i.required = required;
-    return add(i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = trim(s); },
-               [m](const T& t) { return t.*m; });
+    return add(
+        i, [m](T& t, const std::string& s, const OptionInfo&) { t.*m = trim(s); },
+        [m](const T& t) { return t.*m; });
   }
   // One word of `choices`, stored as the word.
   Schema& choice(std::string name, std::string T::*m, std::vector<std::string> choices,
                  std::string doc) {
     OptionInfo i = option_info(std::move(name), OptionKind::choice, std::move(doc));
     i.choices = std::move(choices);
-    return add(i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_choice_text(s, o); },
-               [m](const T& t) { return t.*m; });
+    return add(
+        i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_choice_text(s, o); },
+        [m](const T& t) { return t.*m; });
   }
   // One word of `words`, stored as the enum value it maps to.
   template <class E>
-    requires std::is_enum_v<E>
-  Schema& choice(std::string name, E T::*m, std::vector<std::pair<std::string, E>> words,
-                 std::string doc) {
+  requires std::is_enum_v<E> Schema& choice(std::string name, E T::*m,
+                                            std::vector<std::pair<std::string, E>> words,
+                                            std::string doc) {
     OptionInfo i = option_info(std::move(name), OptionKind::choice, std::move(doc));
     for (const auto& w : words) i.choices.push_back(w.first);
     return add(
@@ -165,17 +175,20 @@ class Schema {
   Schema& int_list(std::string name, std::vector<int> T::*m, std::string doc, double lo,
                    double hi) {
     OptionInfo i = option_info(std::move(name), OptionKind::int_list, std::move(doc), lo, hi);
-    return add(i, [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_int_list_text(s, o); },
-               [m](const T& t) { return format_int_list(t.*m); });
+    return add(
+        i,
+        [m](T& t, const std::string& s, const OptionInfo& o) { t.*m = parse_int_list_text(s, o); },
+        [m](const T& t) { return format_int_list(t.*m); });
   }
   // A nested config struct's schema, its options under the same names (e.g. the off-policy
   // learners' shared CommonConfig inside each learner's config).
   template <class S>
   Schema& include(const Schema<S>& inner, S T::*m) {
     for (const auto& f : inner.fields_) {  // Schema<S>::Field<S>
-      fields_.push_back(Field<T>{f.info,
-                                 [m, read = f.read](T& t, const std::string& s, const OptionInfo& o) { read(t.*m, s, o); },
-                                 [m, write = f.write](const T& t) { return write(t.*m); }});
+      fields_.push_back(Field<T>{
+          f.info,
+          [m, read = f.read](T& t, const std::string& s, const OptionInfo& o) { read(t.*m, s, o); },
+          [m, write = f.write](const T& t) { return write(t.*m); }});
     }
     return *this;
   }
@@ -202,7 +215,9 @@ class Schema {
     T t = defaults();
     for (const auto& [name, text] : values) {
       const Field<T>* f = find(name);
-      if (!f) throw ConfigError(prefix + "." + name, unknown_name_message(owner_ + " option", name, names()));
+      if (!f)
+        throw ConfigError(prefix + "." + name,
+                          unknown_name_message(owner_ + " option", name, names()));
       try {
         f->read(t, text, f->info);
       } catch (const std::invalid_argument& e) {

@@ -1,6 +1,6 @@
 #pragma once
 // The env loop's state machine: a plant, its integrator, the scenario's formulas and the
-// reward, stepped by the runner (DESIGN principle 6: the runner owns the loop).
+// reward, stepped by the runner (docs/architecture.md, principle 6: the runner owns the loop).
 //
 // Every formula reads one VarTable holding, in this order: the states, the inputs (the
 // applied, clipped input), the goals, the plant parameters, the defined variables,

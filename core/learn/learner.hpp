@@ -1,6 +1,6 @@
 #pragma once
-// The interface between the training runner (which owns the env loop, DESIGN principle 6)
-// and a learner (learners/): the learner never sees YAML, files or the env itself.
+// The interface between the training runner (which owns the env loop, docs/architecture.md,
+// principle 6) and a learner (learners/): the learner never sees YAML, files or the env itself.
 //
 // Shapes: a batch holds one column per env (features x n_envs), float. Continuous actions
 // are in [-1, 1] per dimension (the env scales them to the plant's input bounds); for a

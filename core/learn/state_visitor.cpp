@@ -41,8 +41,12 @@ void check_shape(const TensorStore& store, const std::string& name,
 
 }  // namespace
 
-void StateVisitor::matrix(const std::string& name, Eigen::MatrixXf& m) { visit_matrix(*this, name, m); }
-void StateVisitor::matrix(const std::string& name, Eigen::MatrixXd& m) { visit_matrix(*this, name, m); }
+void StateVisitor::matrix(const std::string& name, Eigen::MatrixXf& m) {
+  visit_matrix(*this, name, m);
+}
+void StateVisitor::matrix(const std::string& name, Eigen::MatrixXd& m) {
+  visit_matrix(*this, name, m);
+}
 
 void SaveVisitor::f32(const std::string& name, float* data, std::vector<std::int64_t> shape) {
   store_.put_f32(name, data, std::move(shape));
@@ -50,11 +54,16 @@ void SaveVisitor::f32(const std::string& name, float* data, std::vector<std::int
 void SaveVisitor::f64(const std::string& name, double* data, std::vector<std::int64_t> shape) {
   store_.put_f64(name, data, std::move(shape));
 }
-void SaveVisitor::i64(const std::string& name, std::int64_t* data, std::vector<std::int64_t> shape) {
+void SaveVisitor::i64(const std::string& name, std::int64_t* data,
+                      std::vector<std::int64_t> shape) {
   store_.put_i64(name, data, std::move(shape));
 }
-void SaveVisitor::vector(const std::string& name, std::vector<float>& v) { store_.put_vector(name, v); }
-void SaveVisitor::vector(const std::string& name, std::vector<double>& v) { store_.put_vector(name, v); }
+void SaveVisitor::vector(const std::string& name, std::vector<float>& v) {
+  store_.put_vector(name, v);
+}
+void SaveVisitor::vector(const std::string& name, std::vector<double>& v) {
+  store_.put_vector(name, v);
+}
 
 void LoadVisitor::f32(const std::string& name, float* data, std::vector<std::int64_t> shape) {
   check_shape(store_, name, shape);
@@ -64,11 +73,16 @@ void LoadVisitor::f64(const std::string& name, double* data, std::vector<std::in
   check_shape(store_, name, shape);
   store_.get_f64(name, data, element_count(shape));
 }
-void LoadVisitor::i64(const std::string& name, std::int64_t* data, std::vector<std::int64_t> shape) {
+void LoadVisitor::i64(const std::string& name, std::int64_t* data,
+                      std::vector<std::int64_t> shape) {
   check_shape(store_, name, shape);
   store_.get_i64(name, data, element_count(shape));
 }
-void LoadVisitor::vector(const std::string& name, std::vector<float>& v) { v = store_.get_vector_f32(name); }
-void LoadVisitor::vector(const std::string& name, std::vector<double>& v) { v = store_.get_vector_f64(name); }
+void LoadVisitor::vector(const std::string& name, std::vector<float>& v) {
+  v = store_.get_vector_f32(name);
+}
+void LoadVisitor::vector(const std::string& name, std::vector<double>& v) {
+  v = store_.get_vector_f64(name);
+}
 
 }  // namespace rlx

@@ -21,7 +21,8 @@ class StateVisitor {
   // (a missing tensor, another dtype or another element count throws naming the tensor).
   virtual void f32(const std::string& name, float* data, std::vector<std::int64_t> shape) = 0;
   virtual void f64(const std::string& name, double* data, std::vector<std::int64_t> shape) = 0;
-  virtual void i64(const std::string& name, std::int64_t* data, std::vector<std::int64_t> shape) = 0;
+  virtual void i64(const std::string& name, std::int64_t* data,
+                   std::vector<std::int64_t> shape) = 0;
 
   // Scalars and counters.
   void value(const std::string& name, double& v) { f64(name, &v, {}); }

@@ -7,7 +7,7 @@
 namespace rlx::nn {
 namespace {
 
-// Sorted by name (DESIGN principle 4: explicit sorted lists).
+// Sorted by name (docs/architecture.md, principle 4: explicit sorted lists).
 constexpr std::array<std::pair<std::string_view, Activation>, 6> kActivations{{
     {"elu", Activation::kElu},
     {"linear", Activation::kLinear},

@@ -1,5 +1,5 @@
 #pragma once
-// Private to core/sim: the one RAII wrapper of SUNDIALS CVODE (DESIGN principle 2), built
+// Private to core/sim: the one RAII wrapper of SUNDIALS CVODE (docs/architecture.md, principle 2), built
 // through make_integrator() as `cvode` (BDF + Newton + dense LU) or `cvode_adams`
 // (Adams-Moulton + fixed-point iteration, for non-stiff plants).
 #include <cvode/cvode.h>

@@ -1,0 +1,112 @@
+// The `learner:` and `train:` sections: the learner type and its options (kept as text, checked
+// against the learner's options where written), the budget, seeds and evaluation schedule.
+#include "scenarios/learner_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/config/schema.hpp"
+#include "core/config_error.hpp"
+
+namespace rlx::scenario_detail {
+
+namespace {
+
+// A scalar as written, or a flow list "[a, b]" of scalars: hyperparameters travel as text
+// and each learner reads them typed (learners/registry.hpp).
+std::string hyper_text(Reader& r, const Entry& e) {
+  if (e.value.IsSequence()) {
+    std::string out = "[";
+    const auto items = r.elements(e.value, e.path);
+    for (std::size_t i = 0; i < items.size(); ++i)
+      out += (i ? ", " : "") + r.text(items[i], index_path(e.path, i));
+    return out + "]";
+  }
+  return r.text(e.value, e.path);
+}
+
+}  // namespace
+
+void read_learner(Reader& r, const Entry& section, LearnerConfig& lc) {
+  r.require_map(section.value, section.path);
+  const auto es = r.named_entries(section.value, section.path);
+  const Entry* type = find_entry(es, "type");
+  if (!type)
+    r.fail(section.value, section.path, "missing required key 'type'", "type: sac, ppo, ...");
+  lc.type = r.text(type->value, type->path);
+  std::vector<std::string> names;
+  for (const auto& s : learner_registry()) names.push_back(s.name);
+  if (!contains(names, lc.type))
+    r.fail_unknown(type->value, type->path, "unknown learner", lc.type, names);
+  const LearnerSpec& spec = find_learner(lc.type);
+  std::vector<std::string> params;
+  for (const auto& p : spec.params) params.push_back(p.name);
+  lc.values.clear();
+  for (const auto& e : es) {
+    if (e.key == "type") continue;
+    if (!contains(params, e.key))
+      r.fail_unknown(e.key_node, e.path, "unknown " + lc.type + " hyperparameter", e.key, params);
+    lc.values.emplace_back(e.key, hyper_text(r, e));
+  }
+  try {
+    validate_learner_config(lc);
+  } catch (const ConfigError& err) {
+    for (const auto& e : es)
+      if ("learner." + e.key == err.key()) r.fail(e.value, e.path, err.what());
+    r.fail(section.value, section.path, err.what());
+  }
+  // Resolved config: every hyperparameter listed, defaults after the written ones.
+  for (const auto& p : spec.params) {
+    bool written = false;
+    for (const auto& [k, v] : lc.values) written = written || k == p.name;
+    if (!written) lc.values.emplace_back(p.name, p.default_value);
+  }
+}
+
+namespace {
+
+// A step or episode count: a whole number in [lo, 1e12]; 1.5 is refused, never truncated.
+long read_count(Reader& r, const Entry& e, double lo) {
+  const double v = r.number_in(e.value, e.path, lo, 1e12);
+  if (v != std::floor(v))
+    r.fail(e.value, e.path, fmt::format("{} is not a whole number", v),
+           fmt::format("a whole number in [{}, 1e12]", lo));
+  return static_cast<long>(v);
+}
+
+}  // namespace
+
+void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
+  for (const auto& e :
+       r.entries(section.value, section.path,
+                 {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every"})) {
+    if (e.key == "steps") tc.steps = read_count(r, e, 1);
+    if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
+    if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
+    if (e.key == "checkpoint_every") tc.checkpoint_every = read_count(r, e, 0);
+    if (e.key == "seeds") {
+      tc.seeds.clear();
+      if (e.value.IsSequence()) {
+        const auto items = r.elements(e.value, e.path);
+        for (std::size_t i = 0; i < items.size(); ++i)
+          tc.seeds.push_back(
+              static_cast<std::uint64_t>(r.integer(items[i], index_path(e.path, i), 0)));
+        if (tc.seeds.empty())
+          r.fail(e.value, e.path, "no seeds", "a list such as [0, 1, 2] or a count");
+      } else {
+        // `seeds: 3` means seeds 0, 1, 2.
+        const int n = r.integer(e.value, e.path, 1);
+        for (int i = 0; i < n; ++i) tc.seeds.push_back(static_cast<std::uint64_t>(i));
+      }
+    }
+    if (e.key == "eval")
+      for (const auto& ee : r.entries(e.value, e.path, {"every", "episodes"})) {
+        if (ee.key == "every") tc.eval.every = read_count(r, ee, 0);
+        if (ee.key == "episodes") tc.eval.episodes = r.integer(ee.value, ee.path, 1);
+      }
+  }
+}
+
+}  // namespace rlx::scenario_detail
