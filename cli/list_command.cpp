@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "cli/commands.hpp"
-#include "core/expr/expression.hpp"
+#include "core/config/registry.hpp"
 #include "core/sim/integrator.hpp"
 #include "learners/registry.hpp"
 #include "plants/registry.hpp"
@@ -15,9 +15,11 @@ namespace {
 
 std::string range(double lo, double hi) {
   if (!std::isfinite(lo) && !std::isfinite(hi)) return "unbounded";
-  return fmt::format("[{}, {}]", std::isfinite(lo) ? fmt::format("{}", lo) : "-inf",
-                     std::isfinite(hi) ? fmt::format("{}", hi) : "inf");
+  return fmt::format("[{}, {}]", std::isfinite(lo) ? fmt::format("{:.6g}", lo) : "-inf",
+                     std::isfinite(hi) ? fmt::format("{:.6g}", hi) : "inf");
 }
+
+void print_options(const std::string& title, const std::vector<OptionInfo>& options);
 
 void print_quantities(const char* title, const std::vector<Quantity>& qs) {
   std::cout << "  " << title << ":\n";
@@ -32,13 +34,7 @@ void print_plant(const PlantInfo& p, bool full) {
   std::cout << "  implements: " << p.equation << "\n";
   print_quantities("states", p.states);
   print_quantities("inputs", p.inputs);
-  std::cout << "  params (plant.params.<name>):\n";
-  for (const OptionInfo& q : p.params) {
-    const bool numeric = q.kind == OptionKind::number || q.kind == OptionKind::integer;
-    std::cout << fmt::format("    {:<10} = {:<10} [{}] {}{}\n", q.name, q.default_value,
-                             q.unit.empty() ? "-" : q.unit, q.doc,
-                             numeric ? " range " + range(q.lo, q.hi) : "");
-  }
+  print_options("params (plant.params.<name>)", p.params);
   std::cout << fmt::format(
       "  default: integrator {}{}, dt {} s\n", p.default_integrator,
       p.default_substeps > 1 ? fmt::format(" ({} substeps)", p.default_substeps) : std::string(),
@@ -46,9 +42,9 @@ void print_plant(const PlantInfo& p, bool full) {
   if (!p.assumptions.empty()) std::cout << "  assumptions: " << p.assumptions << "\n";
 }
 
-// A reward parameter's kind with its range or choices: "number > 0", "integer [0, 1]",
+// An option's kind with its range or choices: "number > 0", "integer [0, 1]",
 // "choice linear|quadratic", "formula".
-std::string reward_param_kind(const OptionInfo& p) {
+std::string option_kind(const OptionInfo& p) {
   const bool lo = std::isfinite(p.lo), hi = std::isfinite(p.hi);
   switch (p.kind) {
     case OptionKind::expression:
@@ -74,28 +70,32 @@ std::string reward_param_kind(const OptionInfo& p) {
   return "?";
 }
 
+// One line per option, from its schema: name, kind and range or choices, default, meaning,
+// unit. The same for plant parameters, reward parameters and hyperparameters.
+void print_options(const std::string& title, const std::vector<OptionInfo>& options) {
+  std::cout << "  " << title << ":\n";
+  for (const auto& p : options) {
+    const std::string def = p.required ? "(required)" : p.default_value;
+    const std::string bracketed = "[" + p.unit + "]";
+    const bool in_doc = p.doc.find(bracketed) != std::string::npos;
+    const std::string unit = p.unit.empty() || in_doc ? "" : " " + bracketed;
+    std::cout << fmt::format("    {:<24} {:<24} default {:<12} {}{}\n", p.name, option_kind(p),
+                             def, p.doc, unit);
+  }
+}
+
 void print_reward(const RewardSpec& r, bool full) {
   std::cout << fmt::format("{:<20} {}\n", r.name, r.summary);
   if (!full) return;
   std::cout << "  formula: " << r.formula << "\n";
   if (!r.seed.empty()) std::cout << "  seed: " << r.seed << "\n";
   if (r.combinator) std::cout << "  takes: terms: [...], weights: [...]\n";
-  for (const auto& p : r.params) {
-    const std::string def = p.required ? "(required)" : p.default_value;
-    const std::string unit = p.unit.empty() ? "" : " [" + p.unit + "]";
-    std::cout << fmt::format("    {:<14} {:<24} default {:<12} {}{}\n", p.name,
-                             reward_param_kind(p), def, p.doc, unit);
-  }
+  print_options("params (reward.<name>)", r.params);
 }
 
 template <class Entries, class NameOf>
 int unknown(const std::string& kind, const std::string& name, const Entries& entries, NameOf nm) {
-  std::vector<std::string> names;
-  for (const auto& e : entries) names.push_back(nm(e));
-  const std::string near = nearest_name(name, names);
-  std::cerr << fmt::format("unknown {} '{}'{}; available: {}\n", kind, name,
-                           near.empty() ? "" : " (did you mean '" + near + "'?)",
-                           fmt::join(names, ", "));
+  std::cerr << unknown_name_message(kind, name, registry_names(entries, nm)) << "\n";
   return 2;
 }
 
@@ -149,9 +149,7 @@ int run_list(const std::string& what, const std::string& name) {
     std::cout << "  follows: " << l.source << "\n";
     std::cout << "  actions: " << (l.continuous_actions ? "continuous" : "discrete")
               << (l.on_policy ? ", on-policy (train.n_envs > 1 allowed)" : ", off-policy") << "\n";
-    std::cout << "  hyperparameters (learner.<name>):\n";
-    for (const auto& p : l.params)
-      std::cout << fmt::format("    {:<22} = {:<12} {}\n", p.name, p.default_value, p.doc);
+    print_options("hyperparameters (learner.<name>)", l.params);
   }
   if (name.empty()) {
     std::cout << "\n`rlx list learners NAME` shows every hyperparameter with its default.\n";
