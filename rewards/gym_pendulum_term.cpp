@@ -12,32 +12,32 @@
 namespace rlx::reward_detail {
 namespace {
 
-class GymPendulumTerm final : public RewardTerm {
- public:
-  GymPendulumTerm(Formula prev_theta, Formula prev_omega, Formula u, double max_torque)
-      : prev_theta_(std::move(prev_theta)),
-        prev_omega_(std::move(prev_omega)),
-        u_(std::move(u)),
-        max_torque_(max_torque) {}
-  double evaluate() const override {
-    // Gymnasium folds into [-pi, pi), wrap_pi into (-pi, pi]; they differ only at +-pi,
-    // where the square is the same.
-    const double th = wrap_pi(prev_theta_.eval());
-    const double thdot = prev_omega_.eval();
-    const double u = std::clamp(u_.eval(), -max_torque_, max_torque_);
-    return -(th * th + 0.1 * thdot * thdot + 0.001 * u * u);
-  }
-
- private:
-  Formula prev_theta_, prev_omega_, u_;
-  double max_torque_;
-};
-
 struct GymPendulumParams {
   std::string theta = "theta";
   std::string omega = "omega";
   std::string u = "u";
   double max_torque = 2.0;  // Pendulum-v1
+};
+
+class GymPendulumTerm final : public RewardTerm {
+ public:
+  GymPendulumTerm(Formula prev_theta, Formula prev_omega, Formula u, const GymPendulumParams& p)
+      : prev_theta_(std::move(prev_theta)),
+        prev_omega_(std::move(prev_omega)),
+        u_(std::move(u)),
+        p_(p) {}
+  double evaluate() const override {
+    // Gymnasium folds into [-pi, pi), wrap_pi into (-pi, pi]; they differ only at +-pi,
+    // where the square is the same.
+    const double th = wrap_pi(prev_theta_.eval());
+    const double thdot = prev_omega_.eval();
+    const double u = std::clamp(u_.eval(), -p_.max_torque, p_.max_torque);
+    return -(th * th + 0.1 * thdot * thdot + 0.001 * u * u);
+  }
+
+ private:
+  Formula prev_theta_, prev_omega_, u_;
+  GymPendulumParams p_;
 };
 
 Schema<GymPendulumParams> gym_pendulum_schema() {
@@ -58,8 +58,7 @@ std::unique_ptr<RewardTerm> make_gym_pendulum(const RewardConfig& cfg, const Rew
   Formula theta = compile_prev_formula(p.theta, vars, key, "theta");
   Formula omega = compile_prev_formula(p.omega, vars, key, "omega");
   Formula u = compile_formula(p.u, vars, key, "u");
-  return std::make_unique<GymPendulumTerm>(std::move(theta), std::move(omega), std::move(u),
-                                           p.max_torque);
+  return std::make_unique<GymPendulumTerm>(std::move(theta), std::move(omega), std::move(u), p);
 }
 
 }  // namespace
