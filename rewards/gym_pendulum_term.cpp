@@ -16,7 +16,8 @@ struct GymPendulumParams {
   std::string theta = "theta";
   std::string omega = "omega";
   std::string u = "u";
-  double max_torque = 2.0;  // Pendulum-v1
+  double max_torque = 2.0;    // Pendulum-v1
+  double omega_weight = 0.1;  // Pendulum-v1
 };
 
 class GymPendulumTerm final : public RewardTerm {
@@ -32,7 +33,7 @@ class GymPendulumTerm final : public RewardTerm {
     const double th = wrap_pi(prev_theta_.eval());
     const double thdot = prev_omega_.eval();
     const double u = std::clamp(u_.eval(), -p_.max_torque, p_.max_torque);
-    return -(th * th + 0.1 * thdot * thdot + 0.001 * u * u);
+    return -(th * th + p_.omega_weight * thdot * thdot + 0.001 * u * u);
   }
 
  private:
@@ -47,6 +48,7 @@ Schema<GymPendulumParams> gym_pendulum_schema() {
                "pendulum angle [rad], 0 = upright; evaluated on the prev_ values");
   s.expression("omega", &P::omega, "angular velocity [rad/s]; evaluated on the prev_ values");
   s.expression("u", &P::u, "applied torque [N m] (an input)");
+  s.number("omega_weight", &P::omega_weight, "s^2", "weight of prev_omega^2 (Pendulum-v1: 0.1)", 0);
   s.number("max_torque", &P::max_torque, "N m", "torque clip of the cost (Pendulum-v1: 2)",
            kPositive);
   return s;
@@ -68,7 +70,7 @@ RewardSpec gym_pendulum_spec() {
       .name = "gym_pendulum",
       .summary = "Gymnasium Pendulum-v1 reward, on the state before the step",
       .formula =
-          "r = -(wrap(prev_theta)^2 + 0.1 prev_omega^2 + 0.001 clip(u, -max_torque, max_torque)^2)",
+          "r = -(wrap(prev_theta)^2 + omega_weight prev_omega^2 + 0.001 clip(u, -max_torque, max_torque)^2)",
       .seed = "Gymnasium Pendulum-v1 (not in the seeds; the reference trainer's task)",
       .params = gym_pendulum_schema().describe(),
       .make = &make_gym_pendulum,
