@@ -17,6 +17,8 @@ namespace rlx {
 struct LearnerConfig {
   std::string type;
   std::vector<std::pair<std::string, std::string>> values;
+
+  bool operator==(const LearnerConfig&) const = default;
 };
 
 struct LearnerSpec;

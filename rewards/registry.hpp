@@ -18,6 +18,8 @@ struct RewardConfig {
   OptionValues values;              // param name -> text as written
   std::vector<RewardConfig> terms;  // children of sum / product
   std::vector<double> weights;      // sum / product weights (empty = all 1)
+
+  bool operator==(const RewardConfig&) const = default;
 };
 
 struct RewardSpec;

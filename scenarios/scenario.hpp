@@ -24,6 +24,8 @@ struct PlantConfig {
   OptionValues params;
   IntegratorConfig integrator;
   double dt = 0.0;  // control period [s]; 0 = the plant's default
+
+  bool operator==(const PlantConfig&) const = default;
 };
 
 // Where a key was written: for messages of the form file:line:col.

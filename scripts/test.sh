@@ -5,4 +5,4 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 cd "$root/build"
-ctest --output-on-failure -LE slow
+ctest --output-on-failure -LE slow -j "$(nproc 2>/dev/null || echo 2)"

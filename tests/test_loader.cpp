@@ -65,84 +65,18 @@ std::string cartpole(const std::string& extra) {
   return "name: t\nplant:\n  type: cartpole\n" + extra;
 }
 
-bool same(const Distribution& a, const Distribution& b) {
-  return a.kind == b.kind && a.args == b.args && a.text == b.text;
-}
-
-bool same(const RewardConfig& a, const RewardConfig& b) {
-  if (a.term != b.term || a.values != b.values || a.weights != b.weights ||
-      a.terms.size() != b.terms.size())
-    return false;
-  for (std::size_t i = 0; i < a.terms.size(); ++i)
-    if (!same(a.terms[i], b.terms[i])) return false;
-  return true;
-}
-
-template <class T, class Eq>
-bool same_pairs(const std::vector<std::pair<std::string, T>>& a,
-                const std::vector<std::pair<std::string, T>>& b, Eq eq) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].first != b[i].first || !eq(a[i].second, b[i].second)) return false;
-  return true;
-}
-
 // Field-by-field equality of everything the loader produces (not the locations, which
 // differ between a file and its write-back by design). Doubles compare exactly.
+// Everything a scenario holds but where it was written (source file, key locations).
 void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.name == b.name);
   CHECK(a.description == b.description);
-  CHECK(a.plant.type == b.plant.type);
-  CHECK(a.plant.params == b.plant.params);
-  CHECK(a.plant.integrator.method == b.plant.integrator.method);
-  CHECK(a.plant.integrator.rtol == b.plant.integrator.rtol);
-  CHECK(a.plant.integrator.atol == b.plant.integrator.atol);
-  CHECK(a.plant.integrator.substeps == b.plant.integrator.substeps);
-  CHECK(a.plant.integrator.max_step == b.plant.integrator.max_step);
-  CHECK(a.plant.dt == b.plant.dt);
-  const EnvConfig& x = a.env;
-  const EnvConfig& y = b.env;
-  CHECK(x.max_steps == y.max_steps);
-  auto dist_eq = [](const Distribution& p, const Distribution& q) { return same(p, q); };
-  CHECK(same_pairs(x.init, y.init, dist_eq));
-  CHECK(same_pairs(x.goals, y.goals, dist_eq));
-  CHECK(x.define == y.define);
-  CHECK(x.observe == y.observe);
-  CHECK(x.terminate_if == y.terminate_if);
-  CHECK(x.success_if == y.success_if);
-  CHECK(x.error == y.error);
-  CHECK(x.actions == y.actions);
-  CHECK(x.normalize_actions == y.normalize_actions);
-  REQUIRE(x.sensors.size() == y.sensors.size());
-  for (std::size_t i = 0; i < x.sensors.size(); ++i) {
-    CHECK(x.sensors[i].type == y.sensors[i].type);
-    CHECK(x.sensors[i].variable == y.sensors[i].variable);
-    CHECK(x.sensors[i].sigma == y.sensors[i].sigma);
-    CHECK(x.sensors[i].resolution == y.sensors[i].resolution);
-    CHECK(x.sensors[i].velocity == y.sensors[i].velocity);
-  }
-  CHECK(same(a.reward, b.reward));
-  CHECK(a.control.lqr.q == b.control.lqr.q);
-  CHECK(a.control.lqr.r == b.control.lqr.r);
-  CHECK(a.control.lqr.goal == b.control.lqr.goal);
-  CHECK(a.control.lqr.sampled == b.control.lqr.sampled);
-  CHECK(a.learner.type == b.learner.type);
-  CHECK(a.learner.values == b.learner.values);
-  CHECK(a.train.steps == b.train.steps);
-  CHECK(a.train.episodes == b.train.episodes);
-  CHECK(a.train.seeds == b.train.seeds);
-  CHECK(a.train.n_envs == b.train.n_envs);
-  CHECK(a.train.eval.every == b.train.eval.every);
-  CHECK(a.train.eval.episodes == b.train.eval.episodes);
-  CHECK(a.train.checkpoint_every == b.train.checkpoint_every);
-  REQUIRE(a.control.pd.size() == b.control.pd.size());
-  for (std::size_t i = 0; i < a.control.pd.size(); ++i) {
-    CHECK(a.control.pd[i].input == b.control.pd[i].input);
-    CHECK(a.control.pd[i].error == b.control.pd[i].error);
-    CHECK(a.control.pd[i].rate == b.control.pd[i].rate);
-    CHECK(a.control.pd[i].kp == b.control.pd[i].kp);
-    CHECK(a.control.pd[i].kd == b.control.pd[i].kd);
-  }
+  CHECK(a.plant == b.plant);
+  CHECK(a.env == b.env);
+  CHECK(a.reward == b.reward);
+  CHECK(a.control == b.control);
+  CHECK(a.learner == b.learner);
+  CHECK(a.train == b.train);
 }
 
 void check_round_trip(const Scenario& s) {

@@ -59,28 +59,32 @@ std::string parse_choice_text(const std::string& text, const OptionInfo& info) {
   throw std::invalid_argument(msg + "; expected one of " + join_names(info.choices));
 }
 
-std::vector<int> parse_int_list_text(const std::string& text, const OptionInfo& info) {
+std::vector<std::string> list_items_text(const std::string& text, const std::string& example) {
   std::string v = trim(text);
   if (v.size() < 2 || v.front() != '[' || v.back() != ']')
-    throw std::invalid_argument("not a list; expected e.g. [64, 64]");
+    throw std::invalid_argument("not a list; expected e.g. " + example);
   v = v.substr(1, v.size() - 2);
-  std::vector<int> out;
+  std::vector<std::string> out;
+  if (trim(v).empty()) return out;
   std::size_t start = 0;
-  while (start <= v.size()) {
+  while (true) {
     const auto comma = v.find(',', start);
-    const std::string item =
-        trim(v.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (!item.empty()) {
-      const double d = constant_or_throw(item, "whole numbers");
-      if (d != std::floor(d) || d < info.lo || d > info.hi)
-        throw std::invalid_argument(fmt::format("{} is out of range; expected whole numbers in {}",
-                                                item, range_text(info)));
-      out.push_back(static_cast<int>(d));
-    } else if (comma != std::string::npos) {
-      throw std::invalid_argument("an empty item; expected e.g. [64, 64]");
-    }
-    if (comma == std::string::npos) break;
+    out.push_back(
+        trim(v.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (out.back().empty()) throw std::invalid_argument("an empty item; expected e.g. " + example);
+    if (comma == std::string::npos) return out;
     start = comma + 1;
+  }
+}
+
+std::vector<int> parse_int_list_text(const std::string& text, const OptionInfo& info) {
+  std::vector<int> out;
+  for (const std::string& item : list_items_text(text, "[64, 64]")) {
+    const double d = constant_or_throw(item, "whole numbers");
+    if (d != std::floor(d) || d < info.lo || d > info.hi)
+      throw std::invalid_argument(
+          fmt::format("{} is out of range; expected whole numbers in {}", item, range_text(info)));
+    out.push_back(static_cast<int>(d));
   }
   return out;
 }

@@ -56,6 +56,9 @@ long parse_integer_text(const std::string& text, const OptionInfo& info);
 bool parse_boolean_text(const std::string& text);
 std::string parse_choice_text(const std::string& text, const OptionInfo& info);
 std::vector<int> parse_int_list_text(const std::string& text, const OptionInfo& info);
+// The trimmed items of a flow list "[a, b, c]" ("[]": none); throws std::invalid_argument for
+// text that is no list or has an empty item, naming `example` as what was expected.
+std::vector<std::string> list_items_text(const std::string& text, const std::string& example);
 // Shortest text that parses back to the same double ("0.005", "1e+06").
 std::string format_number(double v);
 std::string format_int_list(const std::vector<int>& v);

@@ -17,6 +17,8 @@ struct LqrConfig {
   // Riccati equation) instead of the continuous one. Needed when dt is not small against
   // the unstable time constant (MEUR longitudinal: 1/10.6 s against dt = 0.1 s).
   bool sampled = false;
+
+  bool operator==(const LqrConfig&) const = default;
 };
 struct PdConfig {
   std::string input;  // plant input name; "" = the first input
@@ -24,10 +26,14 @@ struct PdConfig {
   std::string rate;   // formula of its rate, e.g. "omega"
   double kp = 0.0;
   double kd = 0.0;  // u = -(kp * error + kd * rate)
+
+  bool operator==(const PdConfig&) const = default;
 };
 struct ControlConfig {
   LqrConfig lqr;
   std::vector<PdConfig> pd;
+
+  bool operator==(const ControlConfig&) const = default;
 };
 
 }  // namespace rlx

@@ -15,6 +15,8 @@ struct SensorConfig {
   double sigma = 0.0;       // gaussian: standard deviation, in the variable's unit
   double resolution = 0.0;  // encoder: quantisation step, in the variable's unit
   std::string velocity;     // encoder: state name replaced by the differentiated quantised position
+
+  bool operator==(const SensorConfig&) const = default;
 };
 
 struct EnvConfig {
@@ -35,6 +37,8 @@ struct EnvConfig {
   // A discrete action set for value-based learners: each entry is one input vector in the
   // plant's units (e.g. [[-10], [10]] for a push left or right). Empty = continuous actions.
   std::vector<std::vector<double>> actions;
+
+  bool operator==(const EnvConfig&) const = default;
 };
 
 }  // namespace rlx

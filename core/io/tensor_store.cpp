@@ -5,12 +5,6 @@
 namespace rlx {
 namespace {
 
-std::size_t element_count(const std::vector<std::int64_t>& shape) {
-  std::size_t n = 1;
-  for (auto d : shape) n *= static_cast<std::size_t>(d);
-  return n;
-}
-
 template <class T>
 Tensor make_tensor(Tensor::DType dt, const T* data, std::vector<std::int64_t> shape) {
   Tensor t;
@@ -38,6 +32,12 @@ void read_tensor(const TensorStore& s, const std::string& name, Tensor::DType dt
 }
 
 }  // namespace
+
+std::size_t element_count(const std::vector<std::int64_t>& shape) {
+  std::size_t n = 1;
+  for (auto d : shape) n *= static_cast<std::size_t>(d);
+  return n;
+}
 
 const char* dtype_name(Tensor::DType d) {
   switch (d) {

@@ -20,6 +20,9 @@ struct Tensor {
 // "F32", "F64", "I64", "U8": the safetensors spelling, also used in error messages.
 const char* dtype_name(Tensor::DType d);
 
+// The number of elements of a tensor of `shape` (1 for a scalar, shape {}).
+std::size_t element_count(const std::vector<std::int64_t>& shape);
+
 class TensorStore {
  public:
   // Writers: `data` holds the product of `shape` elements.

@@ -9,12 +9,6 @@
 namespace rlx {
 namespace {
 
-std::size_t element_count(const std::vector<std::int64_t>& shape) {
-  std::size_t n = 1;
-  for (auto d : shape) n *= static_cast<std::size_t>(d);
-  return n;
-}
-
 template <class Scalar>
 void visit_matrix(StateVisitor& v, const std::string& name,
                   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& m) {

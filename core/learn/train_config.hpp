@@ -8,6 +8,8 @@ namespace rlx {
 struct EvalConfig {
   long every = 5000;  // env steps between greedy evaluations (0 = only at the end)
   int episodes = 10;  // episodes per evaluation
+
+  bool operator==(const EvalConfig&) const = default;
 };
 
 struct TrainConfig {
@@ -19,6 +21,8 @@ struct TrainConfig {
   int n_envs = 1;                          // envs stepped in lockstep (on-policy learners)
   EvalConfig eval;
   long checkpoint_every = 0;  // env steps between checkpoints (0 = at the end only)
+
+  bool operator==(const TrainConfig&) const = default;
 };
 
 }  // namespace rlx

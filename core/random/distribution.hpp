@@ -18,6 +18,8 @@ struct Distribution {
 
   double sample(Rng& rng) const;
   double mean() const;  // the nominal value (used by `rlx simulate` goals and LQR set points)
+
+  bool operator==(const Distribution&) const = default;
 };
 
 // Throws std::invalid_argument with a message that says what was expected.

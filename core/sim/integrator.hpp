@@ -16,6 +16,8 @@ struct IntegratorConfig {
   double atol = 1e-9;   // dp45, cvode, cvode_adams
   int substeps = 0;     // euler, rk4: fixed steps per control period (0 = plant default)
   double max_step = 0;  // dp45, cvode*: largest internal step [s] (0 = no limit)
+
+  bool operator==(const IntegratorConfig&) const = default;
 };
 
 // A solver failure (step size underflow, CVODE error flag, non-finite state). The trial
