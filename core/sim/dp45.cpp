@@ -94,12 +94,9 @@ double Dp45Integrator::error_norm(const double* x) const {
   return n_ > 0 ? std::sqrt(sum / n_) : 0.0;
 }
 
-void Dp45Integrator::advance(const Plant& plant, double t, double dt, const double* u, double* x) {
-  detail::require_call("dp45", plant, n_, dt);
-  detail::require_finite("dp45", plant, t, x, n_);
-  const double t_end = t + dt;
-  const double hmax = max_step_ > 0.0 ? std::min(max_step_, dt) : dt;
-  double* k1 = k1_.data();
+void Dp45Integrator::dopri_step(const Plant& plant, double tc, double hs, double t_new,
+                                const double* u, const double* x) {
+  const double* k1 = k1_.data();
   double* k2 = k2_.data();
   double* k3 = k3_.data();
   double* k4 = k4_.data();
@@ -108,6 +105,34 @@ void Dp45Integrator::advance(const Plant& plant, double t, double dt, const doub
   double* k7 = k7_.data();
   double* y = y_new_.data();
   double* w = tmp_.data();
+  for (int i = 0; i < n_; ++i) w[i] = x[i] + hs * a21 * k1[i];
+  plant.rhs(tc + c2 * hs, w, u, k2);
+  for (int i = 0; i < n_; ++i) w[i] = x[i] + hs * (a31 * k1[i] + a32 * k2[i]);
+  plant.rhs(tc + c3 * hs, w, u, k3);
+  for (int i = 0; i < n_; ++i) w[i] = x[i] + hs * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+  plant.rhs(tc + c4 * hs, w, u, k4);
+  for (int i = 0; i < n_; ++i)
+    w[i] = x[i] + hs * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+  plant.rhs(tc + c5 * hs, w, u, k5);
+  for (int i = 0; i < n_; ++i)
+    w[i] = x[i] + hs * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+  plant.rhs(tc + hs, w, u, k6);
+  for (int i = 0; i < n_; ++i)
+    y[i] = x[i] + hs * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
+  plant.rhs(t_new, y, u, k7);
+  stats_.rhs_evals += 6;
+  for (int i = 0; i < n_; ++i)
+    w[i] = hs * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+}
+
+void Dp45Integrator::advance(const Plant& plant, double t, double dt, const double* u, double* x) {
+  detail::require_call("dp45", plant, n_, dt);
+  detail::require_finite("dp45", plant, t, x, n_);
+  const double t_end = t + dt;
+  const double hmax = max_step_ > 0.0 ? std::min(max_step_, dt) : dt;
+  double* k1 = k1_.data();
+  double* k7 = k7_.data();
+  const double* y = y_new_.data();
 
   // u was held differently in the last period, so FSAL's k7 does not carry over.
   plant.rhs(t, x, u, k1);
@@ -134,25 +159,8 @@ void Dp45Integrator::advance(const Plant& plant, double t, double dt, const doub
           "blowing up (finite-time singularity) or the plant is extremely stiff",
           tc, hs, plant.info().name));
 
-    for (int i = 0; i < n_; ++i) w[i] = x[i] + hs * a21 * k1[i];
-    plant.rhs(tc + c2 * hs, w, u, k2);
-    for (int i = 0; i < n_; ++i) w[i] = x[i] + hs * (a31 * k1[i] + a32 * k2[i]);
-    plant.rhs(tc + c3 * hs, w, u, k3);
-    for (int i = 0; i < n_; ++i) w[i] = x[i] + hs * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-    plant.rhs(tc + c4 * hs, w, u, k4);
-    for (int i = 0; i < n_; ++i)
-      w[i] = x[i] + hs * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-    plant.rhs(tc + c5 * hs, w, u, k5);
-    for (int i = 0; i < n_; ++i)
-      w[i] = x[i] + hs * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-    plant.rhs(tc + hs, w, u, k6);
-    for (int i = 0; i < n_; ++i)
-      y[i] = x[i] + hs * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
     const double t_new = last ? t_end : tc + hs;
-    plant.rhs(t_new, y, u, k7);
-    stats_.rhs_evals += 6;
-    for (int i = 0; i < n_; ++i)
-      w[i] = hs * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+    dopri_step(plant, tc, hs, t_new, u, x);
     double err = error_norm(x);
     if (!all_finite(k7, n_)) err = std::numeric_limits<double>::infinity();
 

@@ -34,6 +34,10 @@ class Dp45Integrator final : public Integrator {
  private:
   double initial_step(const Plant& plant, double t, double hmax, const double* u, const double* x);
   double error_norm(const double* x) const;
+  // One Dormand-Prince step of size hs from (tc, x): the stages k2..k7 (k7 = f(t_new, y)),
+  // the fifth-order solution in y_new_ and the embedded error estimate in tmp_.
+  void dopri_step(const Plant& plant, double tc, double hs, double t_new, const double* u,
+                  const double* x);
 
   int n_;
   double rtol_;
