@@ -230,7 +230,9 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
       if (opt.tty || decile > last_logged_decile)
         progress.update(progress_text(seed, trainer, s.train.steps));
       last_logged_decile = decile;
-      if (opt.stop_requested && *opt.stop_requested && !trainer.finished()) {
+      const bool stop = (opt.stop_requested && *opt.stop_requested) ||
+                        (opt.stop_after_step > 0 && trainer.step() >= opt.stop_after_step);
+      if (stop && !trainer.finished()) {
         out.status = "interrupted";
         progress.message(fmt::format("seed {}: interrupted at step {}; continue with --resume",
                                      seed, trainer.step()));

@@ -24,6 +24,9 @@ struct TrainOptions {
   // Polled between chunks of training (set by the CLI's SIGINT handler): when it turns
   // true the trial writes a checkpoint and its files and stops with status "interrupted".
   const volatile int* stop_requested = nullptr;
+  // Stops the same way once the trial has reached this many env steps (0 = never): a
+  // deterministic interruption, for tests of --resume.
+  long stop_after_step = 0;
 };
 
 struct TrialOutcome {

@@ -5,7 +5,7 @@
 //  (a) act() and act_greedy() give act_dim x n actions: continuous entries in [-1, 1],
 //      discrete ones integer indices in [0, n_actions);
 //  (b) two trials of one seed write byte-identical episodes.csv, evals.csv and checkpoints;
-//  (c) a trial interrupted part way (the CLI's SIGINT path, TrainOptions::stop_requested) and
+//  (c) a trial interrupted part way (the CLI's Ctrl-C path, at TrainOptions::stop_after_step) and
 //      continued with --resume ends with the same bytes as an uninterrupted one;
 //  (d) a checkpoint loaded into a freshly built learner (other initial weights) acts, greedy
 //      and exploratory, exactly as the learner that saved it, and saves the same bytes.
@@ -21,7 +21,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
-#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -158,36 +157,6 @@ Scenario conformance_scenario(const LearnerSpec& spec) {
   return load_scenario_text(text, "conformance-" + spec.name + ".yaml");
 }
 
-// Raises the stop flag the CLI's SIGINT handler would, deterministically: train_trial prints
-// a progress line "seed S: step N/BUDGET ..." after every chunk when opt.tty is set, and polls
-// the flag right after; this log sink sets it once N >= stop_at.
-class StopAtStep final : public std::streambuf {
- public:
-  explicit StopAtStep(long stop_at) : stop_at_(stop_at) {}
-  volatile int flag = 0;
-
- protected:
-  int overflow(int c) override {
-    if (c != traits_type::eof()) text_ += static_cast<char>(c);
-    return c;
-  }
-  std::streamsize xsputn(const char* s, std::streamsize n) override {
-    text_.append(s, static_cast<std::size_t>(n));
-    return n;
-  }
-  int sync() override {
-    const auto at = text_.rfind(": step ");
-    if (at != std::string::npos && std::strtol(text_.c_str() + at + 7, nullptr, 10) >= stop_at_)
-      flag = 1;
-    text_.clear();
-    return 0;
-  }
-
- private:
-  long stop_at_;
-  std::string text_;
-};
-
 const std::vector<std::string> kDeterministicFiles = {"episodes.csv", "evals.csv",
                                                       "checkpoint.safetensors", "config.yaml"};
 
@@ -223,20 +192,15 @@ long data_rows(const std::string& csv_path) {
   return lines - 1;  // the header
 }
 
-// One trial of kSeed into `out`. With `stop`, its progress lines go to `stop`, which raises
-// the interrupt flag; otherwise its log lines go to `log` (when given).
-TrialOutcome trial(const Scenario& s, const fs::path& out, bool resume, StopAtStep* stop = nullptr,
+// One trial of kSeed into `out`, interrupted as by Ctrl-C once it reaches `stop_at` steps
+// (0: runs to the end); its log lines go to `log` (when given).
+TrialOutcome trial(const Scenario& s, const fs::path& out, bool resume, long stop_at = 0,
                    std::ostream* log = nullptr) {
   TrainOptions opt;
   opt.out_dir = out.string();
   opt.resume = resume;
-  std::ostream progress(stop);
   opt.log = log;
-  if (stop) {
-    opt.log = &progress;
-    opt.tty = true;  // a progress line after every chunk, which StopAtStep watches
-    opt.stop_requested = &stop->flag;
-  }
+  opt.stop_after_step = stop_at;
   return train_trial(s, kSeed, opt);
 }
 
@@ -343,8 +307,7 @@ long check_learner(const LearnerSpec& spec, const fs::path& root) {
   CHECK(data_rows(a.dir + "/episodes.csv") >= 1);
 
   // (c) interrupted past kStopAt (mid-episode, mid-rollout), resumed, same bytes.
-  StopAtStep stop(kStopAt);
-  const TrialOutcome c = trial(s, root / "c", false, &stop);
+  const TrialOutcome c = trial(s, root / "c", false, kStopAt);
   REQUIRE(c.status == "interrupted");
   const long stopped_at =
       std::stol(load_safetensors(c.dir + "/checkpoint.safetensors").metadata().at("rlx.step"));
@@ -352,7 +315,7 @@ long check_learner(const LearnerSpec& spec, const fs::path& root) {
   REQUIRE(stopped_at >= kStopAt);
   REQUIRE(stopped_at < kSteps);
   std::ostringstream resume_log;
-  const TrialOutcome resumed = trial(s, root / "c", true, nullptr, &resume_log);
+  const TrialOutcome resumed = trial(s, root / "c", true, 0, &resume_log);
   REQUIRE(resumed.status == "ok");
   REQUIRE_FALSE(resumed.skipped);
   // It continued from the checkpoint (a trial that restarted from step 0 would match too).
