@@ -79,8 +79,8 @@ void print_options(const std::string& title, const std::vector<OptionInfo>& opti
     const std::string bracketed = "[" + p.unit + "]";
     const bool in_doc = p.doc.find(bracketed) != std::string::npos;
     const std::string unit = p.unit.empty() || in_doc ? "" : " " + bracketed;
-    std::cout << fmt::format("    {:<24} {:<24} default {:<12} {}{}\n", p.name, option_kind(p),
-                             def, p.doc, unit);
+    std::cout << fmt::format("    {:<24} {:<24} default {:<12} {}{}\n", p.name, option_kind(p), def,
+                             p.doc, unit);
   }
 }
 

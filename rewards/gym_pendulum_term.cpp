@@ -66,15 +66,15 @@ std::unique_ptr<RewardTerm> make_gym_pendulum(const RewardConfig& cfg, const Rew
 }  // namespace
 
 RewardSpec gym_pendulum_spec() {
-  return {
-      .name = "gym_pendulum",
-      .summary = "Gymnasium Pendulum-v1 reward, on the state before the step",
-      .formula =
-          "r = -(wrap(prev_theta)^2 + omega_weight prev_omega^2 + 0.001 clip(u, -max_torque, max_torque)^2)",
-      .seed = "Gymnasium Pendulum-v1 (not in the seeds; the reference trainer's task)",
-      .params = gym_pendulum_schema().describe(),
-      .make = &make_gym_pendulum,
-      .resolve = &resolve_with<GymPendulumParams, gym_pendulum_schema>};
+  return {.name = "gym_pendulum",
+          .summary = "Gymnasium Pendulum-v1 reward, on the state before the step",
+          .formula =
+              "r = -(wrap(prev_theta)^2 + omega_weight prev_omega^2 + 0.001 clip(u, -max_torque, "
+              "max_torque)^2)",
+          .seed = "Gymnasium Pendulum-v1 (not in the seeds; the reference trainer's task)",
+          .params = gym_pendulum_schema().describe(),
+          .make = &make_gym_pendulum,
+          .resolve = &resolve_with<GymPendulumParams, gym_pendulum_schema>};
 }
 
 }  // namespace rlx::reward_detail

@@ -1,6 +1,6 @@
 // Energy conservation of the frictionless, unforced plants under every integrator (Drake's
-// energy test, docs/architecture.md, principle 9). The conserved quantities follow from the plants' own
-// equations:
+// energy test, docs/architecture.md, principle 9). The conserved quantities follow from the plants'
+// own equations:
 //  cartpole, eq. (3.1) with d = 0, u = 0: (J + m a^2) theta'' = g m a sin(theta), so
 //    dE/dt = omega ((J + m a^2) theta'' - m g a sin(theta)) = 0 for
 //    E = 0.5 (J + m a^2) omega^2 + m g a cos(theta) (the cart moves at constant v and drops

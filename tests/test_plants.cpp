@@ -119,8 +119,8 @@ TEST_CASE("continuum3: mixed curvatures match the arc-sum formula", "[physics][p
 TEST_CASE("continuum3: the seed's curvatures reach the goal (-0.2, 0.15)", "[physics][plants]") {
   // docs/sources.md: kappa = (4.8, 9.0, 4.6). By hand (arc sums): headings 0.48, 1.38, 1.84 rad,
   // x = -0.023544 - 0.077483 - 0.099044 = -0.200071, y = 0.096204 + 0.057786 - 0.003885 =
-  // 0.150105. the planning notes said "within 0.1 mm"; the exact figure is 0.127 mm (dx = -0.071 mm,
-  // dy = +0.105 mm), i.e. the curvatures are the goal rounded to two digits.
+  // 0.150105. the planning notes said "within 0.1 mm"; the exact figure is 0.127 mm (dx = -0.071
+  // mm, dy = +0.105 mm), i.e. the curvatures are the goal rounded to two digits.
   const Eigen::Vector2d tip = rlx::continuum::forward_kinematics({4.8, 9.0, 4.6}, 0.1);
   CHECK(tip.x() == Approx(-0.200071).margin(1e-6));
   CHECK(tip.y() == Approx(0.150105).margin(1e-6));

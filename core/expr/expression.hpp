@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/expr/var_table.hpp"
 #include "core/config/names.hpp"  // nearest_name, for the callers of this header
+#include "core/expr/var_table.hpp"
 
 namespace mu {
 class Parser;
@@ -63,6 +63,5 @@ class ExpressionList {
 
 // Names that appear in `text` as identifiers (used to report unknown variables early).
 std::vector<std::string> identifiers_in(const std::string& text);
-
 
 }  // namespace rlx

@@ -1,6 +1,6 @@
 #pragma once
-// The training loop of one trial (docs/architecture.md, principle 6: the runner owns the loop). It steps
-// n_envs envs in lockstep, hands each transition to the learner, lets it update, runs the
+// The training loop of one trial (docs/architecture.md, principle 6: the runner owns the loop). It
+// steps n_envs envs in lockstep, hands each transition to the learner, lets it update, runs the
 // periodic greedy evaluations and records episodes. The caller drives it in chunks (for a
 // progress line and checkpoints) with run_for(); no callbacks.
 //

@@ -1,6 +1,6 @@
 #pragma once
-// One seeded engine per trial (docs/architecture.md, principle 7). The engine and every distribution
-// are rlx's own so that results never change with the standard library's version.
+// One seeded engine per trial (docs/architecture.md, principle 7). The engine and every
+// distribution are rlx's own so that results never change with the standard library's version.
 #include <array>
 #include <cmath>
 #include <cstdint>

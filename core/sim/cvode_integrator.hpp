@@ -1,6 +1,6 @@
 #pragma once
-// Private to core/sim: the one RAII wrapper of SUNDIALS CVODE (docs/architecture.md, principle 2), built
-// through make_integrator() as `cvode` (BDF + Newton + dense LU) or `cvode_adams`
+// Private to core/sim: the one RAII wrapper of SUNDIALS CVODE (docs/architecture.md, principle 2),
+// built through make_integrator() as `cvode` (BDF + Newton + dense LU) or `cvode_adams`
 // (Adams-Moulton + fixed-point iteration, for non-stiff plants).
 #include <cvode/cvode.h>
 #include <sundials/sundials_context.h>
