@@ -188,6 +188,8 @@ class Schema {
   template <class S>
   Schema& include(const Schema<S>& inner, S T::*m) {
     for (const auto& f : inner.fields_) {  // Schema<S>::Field<S>
+      if (find(f.info.name))
+        throw std::logic_error(owner_ + ": option '" + f.info.name + "' twice (included)");
       fields_.push_back(Field<T>{
           f.info,
           [m, read = f.read](T& t, const std::string& s, const OptionInfo& o) { read(t.*m, s, o); },

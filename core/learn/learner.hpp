@@ -7,7 +7,6 @@
 // discrete action set, row 0 holds the action index.
 #include <Eigen/Dense>
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
