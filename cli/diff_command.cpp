@@ -1,3 +1,5 @@
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -17,7 +19,7 @@ int run_diff(const std::string& a_path, const std::string& b_path, double rtol, 
     opt.include = include;
     diffs = diff_tables(a, b, opt);
   } catch (const std::exception& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
   for (const auto& d : diffs)

@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 
@@ -21,13 +22,13 @@ int run_eval(const std::string& checkpoint, const std::vector<std::string>& over
     r = evaluate_checkpoint(checkpoint, opt);
     if (!out.empty()) write_file_atomic(out + "/eval.csv", r.csv);
   } catch (const CheckpointError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   } catch (const std::runtime_error& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
   std::cout << fmt::format("{} ({} after {} steps): {} episodes, return {:.6g} +- {:.3g}",

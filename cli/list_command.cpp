@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 #include <limits>
@@ -95,7 +96,7 @@ void print_reward(const RewardSpec& r, bool full) {
 
 template <class Entries, class NameOf>
 int unknown(const std::string& kind, const std::string& name, const Entries& entries, NameOf nm) {
-  std::cerr << unknown_name_message(kind, name, registry_names(entries, nm)) << "\n";
+  spdlog::error("{}", unknown_name_message(kind, name, registry_names(entries, nm)));
   return 2;
 }
 

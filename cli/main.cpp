@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/logging.hpp"
 
 namespace {
 
@@ -184,6 +185,14 @@ int main(int argc, char** argv) {
                "Exit codes: 0 success, 1 a difference, failed check or failed trial, 2 bad input,\n"
                "130 interrupted (rlx train: checkpointed, continue with --resume)."};
   app.require_subcommand(1);
+  // Global options, accepted before or after the subcommand (rlx train x.yaml --quiet).
+  app.fallthrough();
+  std::string log_level = "info";
+  bool quiet = false;
+  app.add_option("--log-level", log_level, "trace | debug | info | warn | error | off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+  app.add_flag("--quiet,-q", quiet, "Warnings and errors only; no progress line");
   app.set_version_flag("--version", std::string("rlx ") + RLX_VERSION);
 
   // --set of whichever subcommand is given (only one is).
@@ -204,6 +213,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  rlx::cli::setup_logging(log_level, quiet);
   for (const auto& c : commands)
     if (c.app->parsed()) return c.run();
   return 2;

@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 
@@ -20,14 +21,14 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
     opt.seed = seed;
     r = simulate(s, opt);
   } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
   if (!out.empty()) {
     try {
       write_file_atomic(out, r.csv);
     } catch (const std::exception& e) {
-      std::cerr << e.what() << "\n";
+      spdlog::error("{}", e.what());
       return 2;
     }
   }
@@ -38,7 +39,7 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
     std::cout << (i ? ", " : "") << fmt::format("{:.6g}", r.final_state[i]);
   std::cout << "]" << (out.empty() ? "" : ", trajectory in " + out) << "\n";
   if (!r.failure.empty()) {
-    std::cerr << "simulation failed: " << r.failure << "\n";
+    spdlog::error("simulation failed: {}", r.failure);
     return 1;
   }
   return 0;

@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -6,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/logging.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/sweep_merge.hpp"
 #include "results/sweep_run.hpp"
@@ -23,7 +25,7 @@ bool parse_shard(const std::string& text, int& k, int& n) {
     // Arrays may start at 0 or 1 (--array=0-3 or 1-4): the K-th task is ID - MIN + 1.
     k = std::atoi(id) - (min ? std::atoi(min) : 0) + 1;
     n = std::atoi(count);
-    std::cerr << fmt::format("sweep: shard {}/{} from SLURM_ARRAY_TASK_ID={}\n", k, n, id);
+    spdlog::info("sweep: shard {}/{} from SLURM_ARRAY_TASK_ID={}", k, n, id);
     return k >= 1 && k <= n;
   }
   const auto slash = text.find('/');
@@ -42,22 +44,22 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
   try {
     SweepOptions opt;
     if (!parse_shard(shard, opt.shard_index, opt.shard_count)) {
-      std::cerr << "--shard " << (shard.empty() ? "(from SLURM_ARRAY_TASK_ID/COUNT)" : shard)
-                << ": expected K/N with 1 <= K <= N, e.g. --shard 2/4\n";
+      spdlog::error("--shard {}: expected K/N with 1 <= K <= N, e.g. --shard 2/4",
+                    shard.empty() ? "(from SLURM_ARRAY_TASK_ID/COUNT)" : shard);
       return 2;
     }
     const Grid g = load_grid(file, overrides);
     opt.out_dir = out.empty() ? "sweeps/" + g.name : out;
     opt.jobs = jobs;
     opt.resume = resume;
-    opt.log = &std::cerr;
+    opt.log = progress_enabled() ? &std::cerr : nullptr;
     opt.tty = ::isatty(STDERR_FILENO) != 0;
     opt.stop_requested = install_interrupt_handler();
     const SweepSummary s = run_sweep(g, opt);
     if (s.interrupted) {
-      std::cerr << fmt::format(
+      spdlog::warn(
           "sweep: interrupted; {} of {} trials finished; continue with rlx sweep {} --out {} "
-          "--resume\n",
+          "--resume",
           s.skipped + s.ran, s.trials, file, s.out_dir);
       return 130;
     }
@@ -67,13 +69,13 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
         g.name, s.trials, s.ran, s.skipped, s.failed, s.out_dir);
     return s.failed ? 1 : 0;
   } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   } catch (const CheckpointError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   } catch (const std::runtime_error& e) {  // the sweep's own I/O (disk full, permissions)
-    std::cerr << "rlx sweep: " << e.what() << "\n";
+    spdlog::error("rlx sweep: {}", e.what());
     return 1;
   }
 }
@@ -85,10 +87,10 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out) {
                              s.inputs, s.trials, s.failed, out);
     return 0;
   } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   } catch (const std::runtime_error& e) {
-    std::cerr << "rlx merge: " << e.what() << "\n";
+    spdlog::error("rlx merge: {}", e.what());
     return 1;
   }
 }

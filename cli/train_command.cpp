@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -6,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/logging.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/train_run.hpp"
 
@@ -18,7 +20,7 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     TrainOptions opt;
     opt.out_dir = out;
     opt.resume = resume;
-    opt.log = &std::cerr;
+    opt.log = progress_enabled() ? &std::cerr : nullptr;
     opt.tty = ::isatty(STDERR_FILENO) != 0;
     opt.stop_requested = install_interrupt_handler();
     int failed = 0;
@@ -37,10 +39,10 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     }
     return failed ? 1 : 0;
   } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   } catch (const CheckpointError& e) {
-    std::cerr << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
 }

@@ -1,3 +1,5 @@
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -33,7 +35,7 @@ int run_validate(const std::vector<std::string>& files, const std::vector<std::s
                 << " observations, " << env->act_dim() << " inputs"
                 << (s.learner.type.empty() ? "" : ", learner " + s.learner.type) << ")\n";
     } catch (const ScenarioError& e) {
-      std::cerr << e.what() << "\n";
+      spdlog::error("{}", e.what());
       code = 2;
     }
   }
