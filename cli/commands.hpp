@@ -8,9 +8,16 @@ namespace rlx::cli {
 
 int run_list(const std::string& what, const std::string& name);
 int run_validate(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+struct SimulateArgs {
+  std::vector<std::string> policies{"zero"};  // scripted names or checkpoint paths
+  std::vector<std::string> labels;            // one per policy, or empty for defaults
+  bool stochastic = false;
+  long steps = 0;
+  unsigned long long seed = 0;
+  std::string out;  // FILE.csv (one policy) or a directory
+};
 int run_simulate(const std::string& file, const std::vector<std::string>& overrides,
-                 const std::string& policy, long steps, unsigned long long seed,
-                 const std::string& out);
+                 const SimulateArgs& args);
 
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, const std::vector<unsigned long long>& seeds, bool resume);

@@ -47,25 +47,31 @@ Command add_validate(CLI::App& app, Overrides& overrides) {
 Command add_simulate(CLI::App& app, Overrides& overrides) {
   auto* cmd = app.add_subcommand(
       "simulate",
-      "Roll a scenario's plant out under a scripted controller and write the trajectory");
+      "Roll a scenario's plant out under scripted controllers or trained policies, all from "
+      "the same initial state; write the trajectories and their control metrics");
   struct Opts {
-    std::string file, policy = "zero", out;
-    long steps = 0;
-    unsigned long long seed = 0;
+    std::string file;
+    rlx::cli::SimulateArgs args;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scenario", o->file, "Scenario YAML file")->required();
-  cmd->add_option("--policy", o->policy, "zero | random | lqr | pd")
-      ->check(CLI::IsMember({"zero", "random", "lqr", "pd"}))
+  cmd->add_option("--policy", o->args.policies,
+                  "zero | random | lqr | pd | a checkpoint.safetensors (repeatable: "
+                  "--policy lqr --policy runs/sac/seed0/checkpoint.safetensors)")
       ->capture_default_str();
-  cmd->add_option("--steps", o->steps, "Control steps (default: env.max_steps)");
-  cmd->add_option("--seed", o->seed, "Seed of the initial-state and goal sampling")
+  cmd->add_option("--label", o->args.labels,
+                  "Names of the policies in the outputs, one per --policy (default: the "
+                  "controller's name or the checkpoint's trial directory)");
+  cmd->add_flag("--stochastic", o->args.stochastic,
+                "Sample a checkpoint's exploration policy instead of its greedy action");
+  cmd->add_option("--steps", o->args.steps, "Control steps (default: env.max_steps)");
+  cmd->add_option("--seed", o->args.seed, "Seed of the initial-state and goal sampling")
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "Trajectory CSV to write (default: summary only)");
+  cmd->add_option("--out", o->args.out,
+                  "FILE.csv: the trajectory of one policy; DIR: <label>.csv per policy, "
+                  "metrics.csv and units.csv (default: summary only)");
   cmd->add_option("--set", overrides, kSetHelp);
-  return {cmd, [o, &overrides] {
-            return rlx::cli::run_simulate(o->file, overrides, o->policy, o->steps, o->seed, o->out);
-          }};
+  return {cmd, [o, &overrides] { return rlx::cli::run_simulate(o->file, overrides, o->args); }};
 }
 
 Command add_train(CLI::App& app, Overrides& overrides) {

@@ -26,6 +26,7 @@ int run_validate(const std::vector<std::string>& files, const std::vector<std::s
       const Scenario s = load_scenario(f, overrides);
       // Building the env compiles every formula, so a typo in an observation is caught too.
       auto env = make_env(s);
+      make_metric_recorder(s, *env);  // the metrics: formulas and limit names
       // Building the learner checks the hyperparameters each learner reads itself.
       if (!s.learner.type.empty()) {
         Rng rng(0);

@@ -29,9 +29,16 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   if (const auto st = store.metadata().find("rlx.step"); st != store.metadata().end())
     out.trained_steps = std::atol(st->second.c_str());
   out.has_error = env->has_error();
-  CsvWriter csv({"episode", "return", "length", "success", "final_error", "steps_to_goal"});
+  std::vector<std::string> header{"episode", "return",      "length",
+                                  "success", "final_error", "steps_to_goal"};
+  for (const auto& name : ControlMetrics::names()) header.push_back(name);
+  CsvWriter csv(header);
+  auto recorder = make_metric_recorder(s, *env);
+  out.has_control_error = recorder->has_error();
   Rng rng(opt.seed);
-  const auto episodes = run_greedy_episodes(*env, *learner, opt.episodes, rng);
+  const auto episodes = run_greedy_episodes(*env, *learner, opt.episodes, rng, recorder.get());
+  std::vector<ControlMetrics> control;
+  std::vector<double> durations;
   double sum = 0, sum_sq = 0, err_sum = 0, len_sum = 0, goal_sum = 0;
   int successes = 0;
   long index = 0;
@@ -40,7 +47,10 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
     env->has_success() ? csv.add(static_cast<long>(ep.success)) : csv.add(std::string());
     env->has_error() ? csv.add(ep.final_error) : csv.add(std::string());
     env->has_success() ? csv.add(ep.steps_to_goal) : csv.add(std::string());
+    for (double v : ep.control.values()) std::isnan(v) ? csv.add(std::string()) : csv.add(v);
     csv.end_row();
+    control.push_back(ep.control);
+    durations.push_back(static_cast<double>(ep.length) * env->dt());
     sum += ep.ret;
     sum_sq += ep.ret * ep.ret;
     err_sum += ep.final_error;
@@ -56,6 +66,7 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   out.mean_final_error = err_sum / n;
   out.mean_length = len_sum / n;
   out.mean_steps_to_goal = goal_sum / n;
+  out.control = summarize_control_metrics(control, durations);
   out.csv = csv.text();
   return out;
 }

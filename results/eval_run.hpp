@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/control/control_metrics.hpp"
+
 namespace rlx {
 
 struct EvalOptions {
@@ -14,7 +16,9 @@ struct EvalOptions {
 };
 
 struct EvalOutcome {
-  std::string csv;  // episode, return, length, success, final_error, steps_to_goal
+  // episode, return, length, success, final_error, steps_to_goal, then the control metrics
+  // (ControlMetrics::names(); an empty cell where undefined).
+  std::string csv;
   double mean_return = 0, std_return = 0, success_rate = -1, mean_final_error = 0;
   double mean_length = 0;
   double mean_steps_to_goal = 0;  // first step with success_if, env.max_steps if never
@@ -22,6 +26,8 @@ struct EvalOutcome {
   int episodes = 0;
   std::string scenario_name, learner;
   long trained_steps = 0;
+  ControlMetricsSummary control;   // means over the episodes (control_metrics.hpp)
+  bool has_control_error = false;  // an error signal was measured (metrics.error or env.error)
 };
 
 // Throws CheckpointError for an unreadable checkpoint and ScenarioError for bad overrides.

@@ -1,24 +1,58 @@
 #include "results/simulate.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <memory>
 
 #include "core/config_error.hpp"
 #include "core/control/scripted_policy.hpp"
+#include "core/io/safetensors.hpp"
+#include "results/checkpoint_policy.hpp"
 #include "results/csv.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {
 
+const std::vector<std::string>& scripted_policy_names() {
+  static const std::vector<std::string> names{"zero", "random", "lqr", "pd"};
+  return names;
+}
+
+namespace {
+
+// The input of the policy for the env's current state and observation, in plant units.
+using InputRule = std::function<void(Env&, const std::vector<double>& obs, Rng&, double* u)>;
+
+InputRule make_input_rule(const Scenario& s, Env& env, const SimulateOptions& opt) {
+  const auto& scripted = scripted_policy_names();
+  if (std::find(scripted.begin(), scripted.end(), opt.policy) != scripted.end()) {
+    std::shared_ptr<ScriptedPolicy> p;
+    try {
+      p = make_scripted_policy(opt.policy, env, s.control);
+    } catch (const ConfigError& e) {
+      throw ScenarioError(s.where(e.key()) + ": " + e.key() + ": " + e.what());
+    }
+    return [p](Env& e, const std::vector<double>&, Rng& rng, double* u) { p->act(e, rng, u); };
+  }
+  if (!std::filesystem::is_regular_file(opt.policy))
+    throw ScenarioError("--policy " + opt.policy + ": " +
+                        unknown_name_message("controller", opt.policy, scripted) +
+                        ", or the path of a checkpoint.safetensors (no such file)");
+  auto p = std::make_shared<CheckpointPolicy>(opt.policy, env);
+  const bool stochastic = opt.stochastic;
+  return [p, stochastic](Env& e, const std::vector<double>& obs, Rng& rng, double* u) {
+    p->input(e, obs, stochastic, rng, u);
+  };
+}
+
+}  // namespace
+
 SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   auto env = make_env(s);
-  std::unique_ptr<ScriptedPolicy> policy;
-  try {
-    policy = make_scripted_policy(opt.policy, *env, s.control);
-  } catch (const ConfigError& e) {
-    throw ScenarioError(s.where(e.key()) + ": " + e.key() + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError(std::string("--policy: ") + e.what());
-  }
+  const InputRule policy = make_input_rule(s, *env, opt);
+  auto recorder = make_metric_recorder(s, *env);
   const PlantInfo& info = env->plant().info();
   std::vector<std::string> header{"t"};
   for (const auto& q : info.states) header.push_back(q.name);
@@ -31,6 +65,7 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
   std::vector<double> u(static_cast<std::size_t>(env->act_dim()));
   env->reset(rng, obs.data());
+  recorder->on_reset();
   const long steps = opt.steps > 0 ? opt.steps : env->config().max_steps;
   SimulateResult res;
   double last_reward = 0.0;
@@ -43,7 +78,13 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
     csv.end_row();
   };
   for (long k = 0; k < steps; ++k) {
-    policy->act(*env, rng, u.data());
+    policy(*env, obs, rng, u.data());
+    for (double v : u)
+      if (!std::isfinite(v)) {
+        res.failure = "the policy gave a non-finite input";
+        break;
+      }
+    if (!res.failure.empty()) break;
     // Record the input the plant receives, after clipping to its bounds.
     for (std::size_t i = 0; i < u.size(); ++i)
       u[i] = std::clamp(u[i], info.inputs[i].lo, info.inputs[i].hi);
@@ -55,6 +96,7 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
       res.failure = e.what();
       break;
     }
+    recorder->on_step();
     last_reward = r.reward;
     res.total_reward += r.reward;
     ++res.steps;
@@ -66,7 +108,34 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   if (res.failure.empty()) write_row(false);
   res.csv = csv.text();
   res.final_state = env->state();
+  res.metrics = recorder->metrics();
   return res;
+}
+
+std::string trajectory_units_csv(const Scenario& s) {
+  auto env = make_env(s);
+  const PlantInfo& info = env->plant().info();
+  CsvWriter csv({"column", "unit"});
+  csv.add(std::string("t")).add(std::string("s")).end_row();
+  for (const auto& q : info.states) csv.add(q.name).add(q.unit).end_row();
+  for (const auto& q : info.inputs) csv.add(q.name).add(q.unit).end_row();
+  csv.add(std::string("reward")).add(std::string()).end_row();
+  return csv.text();
+}
+
+std::string simulate_metrics_csv(const std::vector<std::string>& labels,
+                                 const std::vector<SimulateResult>& runs) {
+  std::vector<std::string> header{"policy", "return", "steps", "terminated", "failure"};
+  for (const auto& n : ControlMetrics::names()) header.push_back(n);
+  CsvWriter csv(header);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const SimulateResult& r = runs[i];
+    csv.add(labels[i]).add(r.total_reward).add(r.steps).add(static_cast<long>(r.terminated));
+    csv.add(r.failure);
+    for (double v : r.metrics.values()) std::isnan(v) ? csv.add(std::string()) : csv.add(v);
+    csv.end_row();
+  }
+  return csv.text();
 }
 
 }  // namespace rlx

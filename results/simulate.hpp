@@ -1,17 +1,25 @@
 #pragma once
-// `rlx simulate`: roll a scenario's plant out under a scripted controller and record the
-// trajectory, to check a plant, a reward or an integrator before training on it.
+// `rlx simulate`: roll a scenario's plant out under a controller (a scripted one, or the
+// policy of a trained checkpoint) and record the trajectory and its control metrics, to
+// check a plant or a reward before training, or to compare a trained policy with LQR from
+// the same start.
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "core/control/control_metrics.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace rlx {
 
+// The scripted controllers `--policy` accepts besides a checkpoint path.
+const std::vector<std::string>& scripted_policy_names();
+
 struct SimulateOptions {
-  std::string policy = "zero";  // zero | random | lqr | pd
+  std::string policy = "zero";  // zero | random | lqr | pd | path to a checkpoint.safetensors
+  bool stochastic = false;      // checkpoint: sample the exploration policy instead of greedy
   long steps = 0;               // 0 = env.max_steps; rollouts stop early only on termination
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0;       // initial state, goals, sensor noise (and random actions)
 };
 
 struct SimulateResult {
@@ -19,13 +27,25 @@ struct SimulateResult {
   double total_reward = 0.0;
   bool terminated = false;
   std::string failure;  // solver failure / non-finite state, empty when none
-  // Row k: t_k, the state and observation at t_k, the input applied on [t_k, t_k+1) (blank
-  // in the last row) and the reward of the step that ended at t_k (0 in the first row).
+  // Row k: t_k, the state at t_k, the input applied on [t_k, t_k+1) (blank in the last row),
+  // the reward of the step that ended at t_k (0 in the first row) and the observation at t_k.
   std::string csv;
   std::vector<double> final_state;
+  ControlMetrics metrics;  // of the rollout (the scenario's metrics: section)
 };
 
-// Throws ScenarioError for bad settings (e.g. LQR weights of the wrong size).
+// Throws ScenarioError for bad settings (e.g. LQR weights of the wrong size, a policy that is
+// neither a scripted controller nor a readable checkpoint of the same shape) and
+// CheckpointError for a corrupt checkpoint.
 SimulateResult simulate(const Scenario& s, const SimulateOptions& opt);
+
+// units.csv beside the trajectories: `column,unit` for t, every state and input (the
+// plant's units) and reward (none).
+std::string trajectory_units_csv(const Scenario& s);
+
+// metrics.csv: one row per rollout: policy, return, steps, terminated, failure, then the
+// control metrics (ControlMetrics::names(), empty where undefined).
+std::string simulate_metrics_csv(const std::vector<std::string>& labels,
+                                 const std::vector<SimulateResult>& runs);
 
 }  // namespace rlx

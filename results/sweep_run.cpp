@@ -120,6 +120,7 @@ void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
 void check_grid_builds(const Grid& g) {
   for (const auto& s : g.settings) {
     auto env = make_env(s.scenario);
+    make_metric_recorder(s.scenario, *env);
     Rng rng(0);
     make_learner(s.scenario, *env, s.scenario.train.n_envs, rng);
   }

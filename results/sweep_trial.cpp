@@ -40,6 +40,9 @@ double evaluation_metric(const MetricSpec& m, const EvalOutcome& r) {
   if (m.field == "mean_length") return r.mean_length;
   if (m.field == "mean_final_error") return r.has_error ? r.mean_final_error : std::nan("");
   if (m.field == "mean_steps_to_goal") return r.mean_steps_to_goal;
+  const auto& names = ControlMetrics::names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (m.field == "mean_" + names[i]) return r.control.mean[i];
   return std::nan("");
 }
 

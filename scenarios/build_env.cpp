@@ -39,4 +39,12 @@ std::unique_ptr<Env> make_env(const Scenario& s) {
   }
 }
 
+std::unique_ptr<MetricRecorder> make_metric_recorder(const Scenario& s, Env& env) {
+  try {
+    return std::make_unique<MetricRecorder>(env, s.metrics);
+  } catch (const ConfigError& e) {
+    throw ScenarioError(s.where(e.key()) + ": " + e.key() + ": " + e.what());
+  }
+}
+
 }  // namespace rlx

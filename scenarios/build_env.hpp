@@ -4,6 +4,7 @@
 // file:line:col of the key at fault.
 #include <memory>
 
+#include "core/control/metric_recorder.hpp"
 #include "core/env/env.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -17,5 +18,8 @@ IntegratorConfig resolved_integrator(const PlantConfig& cfg);
 double resolved_dt(const PlantConfig& cfg);
 
 std::unique_ptr<Env> make_env(const Scenario& s);
+
+// The recorder of the scenario's control metrics on `env` (which must outlive it).
+std::unique_ptr<MetricRecorder> make_metric_recorder(const Scenario& s, Env& env);
 
 }  // namespace rlx

@@ -23,7 +23,7 @@ struct MetricSpec {
   // final_eval / best_eval: mean_return, std_return, success_rate, mean_length.
   // training: steps, episodes, successful_episodes, wall_s, steps_per_s.
   // evaluate: mean_return, std_return, success_rate, mean_length, mean_final_error,
-  //           mean_steps_to_goal.
+  //           mean_steps_to_goal, mean_<control metric> (settling_time, overshoot, iae, ...).
   std::string field;
   // Source::evaluate only: episodes, the seed of their initial states, and --set style
   // overrides of the trained scenario (e.g. a fixed initial state).

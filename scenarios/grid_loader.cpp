@@ -26,9 +26,13 @@ const std::vector<std::string> kEvalFields = {"mean_return", "std_return", "succ
                                               "mean_length"};
 const std::vector<std::string> kTrainFields = {"steps", "episodes", "successful_episodes", "wall_s",
                                                "steps_per_s"};
-const std::vector<std::string> kEvaluateFields = {"mean_return",      "std_return",
-                                                  "success_rate",     "mean_length",
-                                                  "mean_final_error", "mean_steps_to_goal"};
+// The evaluation's own fields, then mean_<control metric> (core/control/control_metrics.hpp).
+const std::vector<std::string> kEvaluateFields = [] {
+  std::vector<std::string> f{"mean_return", "std_return",       "success_rate",
+                             "mean_length", "mean_final_error", "mean_steps_to_goal"};
+  for (const auto& name : ControlMetrics::names()) f.push_back("mean_" + name);
+  return f;
+}();
 
 // A YAML value as one line of flow text, the form used in results.csv and in overrides.
 std::string flow_text(const YAML::Node& n) {

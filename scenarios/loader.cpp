@@ -16,6 +16,7 @@
 #include "core/random/distribution.hpp"
 #include "plants/registry.hpp"
 #include "scenarios/learner_reader.hpp"
+#include "scenarios/metrics_reader.hpp"
 #include "scenarios/plant_reader.hpp"
 #include "scenarios/reward_reader.hpp"
 #include "scenarios/scenario.hpp"
@@ -292,7 +293,7 @@ void read_control(Reader& r, const Entry& section, const PlantInfo& info, Contro
 // ----------------------------------------------------------------------------------- root
 
 const std::vector<std::string> kTopKeys = {"name",   "description", "plant",   "env",
-                                           "reward", "control",     "learner", "train"};
+                                           "reward", "control",     "learner", "train", "metrics"};
 
 Scenario read_scenario(const YAML::Node& root, const std::string& file,
                        const std::vector<std::string>& override_paths) {
@@ -325,6 +326,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file,
   if (const Entry* control = find_entry(es, "control")) read_control(r, *control, info, s.control);
   if (const Entry* learner = find_entry(es, "learner")) read_learner(r, *learner, s.learner);
   if (const Entry* train = find_entry(es, "train")) read_train(r, *train, s.train);
+  if (const Entry* metrics = find_entry(es, "metrics")) read_metrics(r, *metrics, s.metrics);
   return s;
 }
 

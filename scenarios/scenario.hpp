@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/config/schema.hpp"
+#include "core/control/control_metrics.hpp"
 #include "core/control/controller_config.hpp"
 #include "core/env/env_config.hpp"
 #include "core/learn/train_config.hpp"
@@ -44,6 +45,7 @@ struct Scenario {
   ControlConfig control;
   LearnerConfig learner;  // type empty = none (simulate and validate only)
   TrainConfig train;
+  ControlMetricsConfig metrics;  // control metrics of eval, simulate and sweeps
 
   std::string source_file;
   // Dotted key path ("env.observe[2]", "reward.terms[0].scale") -> where it was written.

@@ -209,6 +209,20 @@ void train(YAML::Emitter& out, const TrainConfig& t) {
   out << YAML::EndMap;
 }
 
+void metrics(YAML::Emitter& out, const ControlMetricsConfig& m) {
+  out << YAML::BeginMap;
+  for (const auto& [k, v] : control_metrics_schema().write(m))
+    out << YAML::Key << k << YAML::Value << v;
+  out << YAML::Key << "limits" << YAML::Value;
+  if (m.limits.empty()) out << YAML::Flow;
+  out << YAML::BeginMap;
+  for (const auto& [name, range] : m.limits)
+    out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginSeq << num(range.first)
+        << num(range.second) << YAML::EndSeq;
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string scenario_to_yaml(const Scenario& s) {
@@ -235,6 +249,12 @@ std::string scenario_to_yaml(const Scenario& s) {
   }
   out << YAML::Key << "train" << YAML::Value;
   train(out, s.train);
+  // Only when set, so that resolved configs (and checkpoints) written before the section
+  // existed keep their text.
+  if (!(s.metrics == ControlMetricsConfig{})) {
+    out << YAML::Key << "metrics" << YAML::Value;
+    metrics(out, s.metrics);
+  }
   out << YAML::EndMap;
   if (!out.good()) throw ScenarioError("cannot write the scenario as YAML: " + out.GetLastError());
   return std::string(out.c_str()) + "\n";

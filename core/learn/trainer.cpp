@@ -23,7 +23,8 @@ void check_finite_actions(const Eigen::MatrixXf& a) {
 
 }  // namespace
 
-std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int episodes, Rng& rng) {
+std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int episodes, Rng& rng,
+                                               MetricRecorder* recorder) {
   std::vector<GreedyEpisode> out;
   std::vector<double> obs(static_cast<std::size_t>(env.obs_dim()));
   std::vector<double> act(static_cast<std::size_t>(env.act_dim()));
@@ -31,6 +32,7 @@ std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int e
   Eigen::MatrixXf o(env.obs_dim(), 1), a(discrete ? 1 : env.act_dim(), 1);
   for (int e = 0; e < episodes; ++e) {
     env.reset(rng, obs.data());
+    if (recorder) recorder->on_reset();
     GreedyEpisode ep;
     ep.steps_to_goal = -1;
     for (;;) {
@@ -45,6 +47,7 @@ std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int e
         for (int i = 0; i < env.act_dim(); ++i) act[static_cast<std::size_t>(i)] = a(i, 0);
         r = env.step(act.data(), rng, obs.data());
       }
+      if (recorder) recorder->on_step();
       ep.ret += r.reward;
       if (ep.steps_to_goal < 0 && env.has_success() && env.success())
         ep.steps_to_goal = env.steps();
@@ -54,6 +57,7 @@ std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int e
     ep.success = env.success();
     ep.final_error = env.has_error() ? env.error() : 0.0;
     if (ep.steps_to_goal < 0) ep.steps_to_goal = env.config().max_steps;
+    if (recorder) ep.control = recorder->metrics();
     out.push_back(ep);
   }
   return out;

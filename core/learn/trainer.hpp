@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/control/metric_recorder.hpp"
 #include "core/env/env.hpp"
 #include "core/learn/learner.hpp"
 #include "core/learn/train_config.hpp"
@@ -42,11 +43,14 @@ struct GreedyEpisode {
   // The first step at which success_if held, or env.max_steps when it never did (so a
   // mean over episodes is "steps to reach the goal" with failures counted as the budget).
   long steps_to_goal = 0;
+  ControlMetrics control;  // filled when run with a MetricRecorder
 };
 
-// `episodes` greedy episodes of a learner on `env`, initial states from `rng`. Throws
+// `episodes` greedy episodes of a learner on `env`, initial states from `rng`; with a
+// `recorder` (built on the same env), each episode's control metrics too. Throws
 // std::runtime_error when the learner produces a non-finite action.
-std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int episodes, Rng& rng);
+std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int episodes, Rng& rng,
+                                               MetricRecorder* recorder = nullptr);
 
 // Greedy evaluation of a learner on `env`, `episodes` episodes from `rng`.
 EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng);
