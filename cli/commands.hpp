@@ -17,6 +17,10 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
 int run_eval(const std::string& checkpoint, const std::vector<std::string>& overrides, int episodes,
              unsigned long long seed, const std::string& out);
 
+// `rlx export`: the greedy policy of a checkpoint as C99 sources or a NumPy .npz.
+int run_export(const std::string& checkpoint, const std::string& format, const std::string& out,
+               const std::string& name);
+
 int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, int jobs, bool resume, const std::string& shard);
 int run_merge(const std::vector<std::string>& dirs, const std::string& out);

@@ -154,6 +154,29 @@ Command add_eval(CLI::App& app, Overrides& overrides) {
           }};
 }
 
+Command add_export(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "export",
+      "Write a checkpoint's greedy policy (normalisation, network, action head, input scaling) "
+      "as dependency-free C99 sources or a NumPy .npz (docs/export.md)");
+  struct Opts {
+    std::string checkpoint, format = "c", out, name = "rlx_policy";
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("checkpoint", o->checkpoint, "checkpoint.safetensors written by rlx train")
+      ->required();
+  cmd->add_option("--format", o->format,
+                  "c: DIR/<name>.h and DIR/<name>.c with void <name>(const float* obs, float* "
+                  "action); npz: DIR/policy.npz with the same arrays")
+      ->check(CLI::IsMember({"c", "npz"}))
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Output directory")->required();
+  cmd->add_option("--name", o->name,
+                  "C prefix: the function, the file names and every global symbol")
+      ->capture_default_str();
+  return {cmd, [o] { return rlx::cli::run_export(o->checkpoint, o->format, o->out, o->name); }};
+}
+
 Command add_diff(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "diff", "Compare two result CSVs; print each difference and exit 1 on any (0 when equal)");
@@ -205,6 +228,7 @@ int main(int argc, char** argv) {
                                          add_sweep(app, overrides),
                                          add_merge(app),
                                          add_eval(app, overrides),
+                                         add_export(app),
                                          add_diff(app)};
 
   try {

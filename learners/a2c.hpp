@@ -42,6 +42,7 @@ class A2c final : public Learner {
   bool update(Rng& rng, LearnerMetrics& metrics) override;
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "a2c"; }
+  std::optional<PolicyGraph> policy_graph() const override { return ac_.greedy_graph(); }
 
  private:
   void step_optimisers();

@@ -64,6 +64,15 @@ void A2cMeur::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
   actions = out.topRows(cfg_.act_dim).array().tanh();
 }
 
+std::optional<PolicyGraph> A2cMeur::policy_graph() const {
+  PolicyGraph g;  // act_greedy: tanh of the mean rows; the sigma rows are not used
+  g.network = "actor";
+  g.layers = policy_layers(actor_);
+  g.head = PolicyHead::kTanh;
+  g.action_rows = cfg_.act_dim;
+  return g;
+}
+
 void A2cMeur::observe(const TransitionBatch& b) {
   if (!has_pending_) throw std::logic_error("a2c_meur observe() without a preceding act()");
   has_pending_ = false;

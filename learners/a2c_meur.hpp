@@ -58,6 +58,7 @@ class A2cMeur final : public Learner {
   bool update(Rng& rng, LearnerMetrics& metrics) override;
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "a2c_meur"; }
+  std::optional<PolicyGraph> policy_graph() const override;
 
  private:
   struct Losses {

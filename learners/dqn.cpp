@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "core/learn/policy_graph.hpp"
 #include "core/learn/replay_buffer.hpp"
 #include "core/nn/mlp_store.hpp"
 #include "core/nn/optim.hpp"
@@ -82,6 +83,15 @@ class Dqn final : public Learner {
       q.col(j).maxCoeff(&best);
       actions(0, j) = static_cast<float>(best);
     }
+  }
+
+  std::optional<PolicyGraph> policy_graph() const override {
+    PolicyGraph g;  // act_greedy: the first index of the largest Q
+    g.network = "q_net";
+    g.layers = policy_layers(q_net_);
+    g.head = PolicyHead::kArgmax;
+    g.action_rows = ctx_.n_actions;
+    return g;
   }
 
   void observe(const TransitionBatch& b) override {

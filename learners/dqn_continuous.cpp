@@ -73,6 +73,16 @@ void DqnContinuous::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& acti
   actions = act_search_.best.transpose();
 }
 
+std::optional<PolicyGraph> DqnContinuous::policy_graph() const {
+  PolicyGraph g;  // act_greedy: golden-section search of max_a Q(s, a) over [-1, 1]
+  g.network = "q";
+  g.layers = policy_layers(q_);
+  g.head = PolicyHead::kGoldenSection;
+  g.action_rows = 1;
+  g.golden_tol = static_cast<float>(cfg_.golden_tol);
+  return g;
+}
+
 void DqnContinuous::observe(const TransitionBatch& b) {
   for (Eigen::Index e = 0; e < b.obs->cols(); ++e) {
     const auto i = static_cast<std::size_t>(e);

@@ -35,6 +35,7 @@
 
 #include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
+#include "core/learn/policy_graph.hpp"
 #include "core/learn/replay_buffer.hpp"
 #include "core/nn/loss.hpp"
 #include "core/nn/mlp.hpp"
@@ -141,6 +142,7 @@ class DqnContinuous final : public Learner {
   bool update(Rng& rng, LearnerMetrics& metrics) override;
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "dqn_continuous"; }
+  std::optional<PolicyGraph> policy_graph() const override;
 
   // eps_k = max(eps_min, eps_0 decay^k) after k finished episodes.
   double epsilon() const;

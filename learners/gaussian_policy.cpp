@@ -221,6 +221,23 @@ void GaussianActorCritic::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf
   actions = actor.forward(greedy_obs_, ws_actor_).cwiseMax(-1.0f).cwiseMin(1.0f);
 }
 
+PolicyGraph GaussianActorCritic::greedy_graph() const {
+  PolicyGraph g;
+  g.network = "actor";
+  if (cfg_.normalize_obs) {
+    PolicyObsNorm z;
+    z.mean.assign(obs_rms.mean.data(), obs_rms.mean.data() + obs_rms.mean.size());
+    z.var.assign(obs_rms.var.data(), obs_rms.var.data() + obs_rms.var.size());
+    z.clip = cfg_.clip_obs;
+    z.epsilon = 1e-8;  // normalize_obs's default, which prepare_obs uses
+    g.obs_norm = z;
+  }
+  g.layers = policy_layers(actor);
+  g.head = PolicyHead::kClip;
+  g.action_rows = cfg_.act_dim;
+  return g;
+}
+
 bool GaussianActorCritic::observe(const TransitionBatch& b) {
   if (!has_pending_) throw std::logic_error("on-policy observe() without a preceding act()");
   has_pending_ = false;

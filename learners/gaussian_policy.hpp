@@ -19,6 +19,7 @@
 
 #include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
+#include "core/learn/policy_graph.hpp"
 #include "core/learn/rollout_buffer.hpp"
 #include "core/learn/running_mean_std.hpp"
 #include "core/nn/mlp.hpp"
@@ -88,6 +89,8 @@ class GaussianActorCritic {
 
   void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions);
   void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions);
+  // act_greedy as data: the observation normalisation (when on), the actor, clip to [-1, 1].
+  PolicyGraph greedy_graph() const;
   // Stores the transition whose action the last act() chose. Returns true when the rollout
   // is full; GAE has then been computed into `buffer`.
   bool observe(const TransitionBatch& batch);

@@ -43,6 +43,7 @@ class Ppo final : public Learner {
   bool update(Rng& rng, LearnerMetrics& metrics) override;
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "ppo"; }
+  std::optional<PolicyGraph> policy_graph() const override { return ac_.greedy_graph(); }
 
   const GaussianActorCritic& policy() const { return ac_; }
 

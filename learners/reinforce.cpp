@@ -58,6 +58,15 @@ void Reinforce::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions)
     for (int j = 0; j < cfg_.act_dim; ++j) actions(j, e) = squash(mu(j, e));
 }
 
+std::optional<PolicyGraph> Reinforce::policy_graph() const {
+  PolicyGraph g;  // act_greedy: squash(mu)
+  g.network = "actor";
+  g.layers = policy_layers(actor_);
+  g.head = cfg_.squash == ReinforceSquash::kTanh ? PolicyHead::kTanh : PolicyHead::kClip;
+  g.action_rows = cfg_.act_dim;
+  return g;
+}
+
 void Reinforce::observe(const TransitionBatch& b) {
   if (!has_pending_) throw std::logic_error("reinforce: observe() without a preceding act()");
   has_pending_ = false;

@@ -23,6 +23,7 @@
 
 #include "core/config/schema.hpp"
 #include "core/learn/learner.hpp"
+#include "core/learn/policy_graph.hpp"
 #include "core/nn/mlp.hpp"
 #include "core/nn/optim.hpp"
 
@@ -61,6 +62,7 @@ class Reinforce final : public Learner {
   bool update(Rng& rng, LearnerMetrics& metrics) override;
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "reinforce"; }
+  std::optional<PolicyGraph> policy_graph() const override;
 
   const nn::Mlp<float>& actor() const { return actor_; }
   const nn::Mlp<float>& critic() const { return critic_; }

@@ -15,6 +15,7 @@
 
 #include "core/config_error.hpp"
 #include "core/expr/expression.hpp"
+#include "core/learn/policy_graph.hpp"
 #include "core/learn/replay_buffer.hpp"
 #include "core/nn/loss.hpp"
 #include "core/nn/param_ops.hpp"
@@ -154,6 +155,15 @@ class SacLearner final : public Learner {
   void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
     const Mat& out = actor_.forward(obs, ws_greedy_);
     actions = out.topRows(ctx_.act_dim).array().tanh();  // tanh(mean)
+  }
+
+  std::optional<PolicyGraph> policy_graph() const override {
+    PolicyGraph g;  // act_greedy: tanh of the mean rows; the log_std rows are not used
+    g.network = "actor";
+    g.layers = policy_layers(actor_);
+    g.head = PolicyHead::kTanh;
+    g.action_rows = ctx_.act_dim;
+    return g;
   }
 
   void observe(const TransitionBatch& b) override {

@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "core/config_error.hpp"
+#include "core/learn/policy_graph.hpp"
 #include "core/learn/replay_buffer.hpp"
 #include "core/nn/param_ops.hpp"
 #include "learners/specs.hpp"
@@ -78,6 +79,15 @@ class DeterministicActorCritic final : public Learner {
 
   void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
     actions = actor_.forward(obs, ws_greedy_);
+  }
+
+  std::optional<PolicyGraph> policy_graph() const override {
+    PolicyGraph g;  // act_greedy: the actor's output, whose last layer is tanh
+    g.network = "actor";
+    g.layers = policy_layers(actor_);
+    g.head = PolicyHead::kIdentity;
+    g.action_rows = ctx_.act_dim;
+    return g;
   }
 
   void observe(const TransitionBatch& b) override {

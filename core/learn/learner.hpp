@@ -7,6 +7,7 @@
 // discrete action set, row 0 holds the action index.
 #include <Eigen/Dense>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "core/random/rng.hpp"
 
 namespace rlx {
+
+struct PolicyGraph;  // core/learn/policy_graph.hpp
 
 struct LearnerContext {
   int obs_dim = 0;
@@ -79,6 +82,9 @@ class Learner {
   // `actor.<layer>.weight` / `.bias` in PyTorch's [out, in] layout; the rest of the store is
   // training state.
   virtual std::string name() const = 0;
+  // The greedy policy as data (layers, observation normalisation, output head) for
+  // `rlx export`; nullopt (the default) for a learner without a network policy.
+  virtual std::optional<PolicyGraph> policy_graph() const;
 };
 
 }  // namespace rlx
