@@ -24,10 +24,10 @@ int run_export(const std::string& checkpoint, const std::string& format, const s
     return 2;
   }
   const PolicyGraph& g = r.policy.graph;
-  std::cout << fmt::format("{} ({} after {} steps): {} observations -> {} inputs, {} layers, {} head",
-                           r.policy.scenario_name, r.policy.learner, r.policy.trained_steps,
-                           r.policy.obs_names.size(), r.policy.inputs.size(), g.layers.size(),
-                           to_string(g.head));
+  std::cout << fmt::format(
+      "{} ({} after {} steps): {} observations -> {} inputs, {} layers, {} head",
+      r.policy.scenario_name, r.policy.learner, r.policy.trained_steps, r.policy.obs_names.size(),
+      r.policy.inputs.size(), g.layers.size(), to_string(g.head));
   for (const auto& f : r.files) std::cout << (&f == &r.files.front() ? "; wrote " : ", ") << f;
   std::cout << "\n";
   return 0;

@@ -78,8 +78,9 @@ std::string activation_c(nn::Activation a) {
       return "y[o] = y[o] > 0.0f ? y[o] : " + c_float(static_cast<float>(nn::kEluAlpha)) +
              " * expm1f(y[o]);";
     case nn::Activation::kSelu:
-      return "y[o] = " + c_float(static_cast<float>(nn::kSeluScale)) + " * (y[o] > 0.0f ? y[o] : " +
-             c_float(static_cast<float>(nn::kSeluAlpha)) + " * expm1f(y[o]));";
+      return "y[o] = " + c_float(static_cast<float>(nn::kSeluScale)) +
+             " * (y[o] > 0.0f ? y[o] : " + c_float(static_cast<float>(nn::kSeluAlpha)) +
+             " * expm1f(y[o]));";
     case nn::Activation::kTanh:
       return "y[o] = tanhf(y[o]);";
     case nn::Activation::kSigmoid:
@@ -238,8 +239,8 @@ std::string source_text(const ExportedPolicy& p, const std::string& prefix) {
          c_double(g.obs_norm->epsilon) + ");\n";
     c += "    double z = ((double)obs[i] - " + prefix + "_obs_mean[i]) * inv;\n";
     c += "    if (z < -" + c_double(g.obs_norm->clip) + ") z = -" + c_double(g.obs_norm->clip) +
-         ";\n    else if (z > " + c_double(g.obs_norm->clip) + ") z = " +
-         c_double(g.obs_norm->clip) + ";\n";
+         ";\n    else if (z > " + c_double(g.obs_norm->clip) +
+         ") z = " + c_double(g.obs_norm->clip) + ";\n";
     c += "    x[i] = (float)z;\n  }\n";
   } else {
     c += fmt::format("  for (i = 0; i < {}; ++i) x[i] = obs[i];\n", obs_dim);
@@ -252,8 +253,8 @@ std::string source_text(const ExportedPolicy& p, const std::string& prefix) {
       break;
     case PolicyHead::kTanh:
       c += fmt::format("  {}_network(x, y);\n", prefix);
-      c += fmt::format("  for (i = 0; i < {}; ++i) learner_action[i] = tanhf({});\n",
-                       g.action_rows, rows);
+      c += fmt::format("  for (i = 0; i < {}; ++i) learner_action[i] = tanhf({});\n", g.action_rows,
+                       rows);
       break;
     case PolicyHead::kClip:
       c += fmt::format("  {}_network(x, y);\n", prefix);
@@ -264,8 +265,9 @@ std::string source_text(const ExportedPolicy& p, const std::string& prefix) {
     case PolicyHead::kArgmax:
       c += fmt::format("  {}_network(x, y);\n", prefix);
       c += "  {\n    int best = 0; /* the first maximum */\n";
-      c += fmt::format("    for (i = 1; i < {}; ++i)\n      if (y[{} + i] > y[{} + best]) best = i;\n",
-                       g.action_rows, g.action_begin, g.action_begin);
+      c += fmt::format(
+          "    for (i = 1; i < {}; ++i)\n      if (y[{} + i] > y[{} + best]) best = i;\n",
+          g.action_rows, g.action_begin, g.action_begin);
       c += "    learner_action[0] = (float)best;\n  }\n";
       break;
     case PolicyHead::kGoldenSection:
@@ -300,8 +302,10 @@ std::string source_text(const ExportedPolicy& p, const std::string& prefix) {
     for (const auto& row : p.discrete_actions) table.insert(table.end(), row.begin(), row.end());
     c += fmt::format("  {{\n    static const double table[{}] = {{", table.size()) +
          c_array_body(table, c_double, n_in) + "    };\n";
-    c += fmt::format("    const int k = (int)a[0];\n    for (j = 0; j < {}; ++j) u[j] = table[k * {} + j];\n  }}\n",
-                     n_in, n_in);
+    c += fmt::format(
+        "    const int k = (int)a[0];\n    for (j = 0; j < {}; ++j) u[j] = table[k * {} + j];\n  "
+        "}}\n",
+        n_in, n_in);
   } else {
     c += fmt::format("  for (j = 0; j < {}; ++j) {{\n    double v = (double)a[j];\n", n_in);
     if (p.normalize_actions) {

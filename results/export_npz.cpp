@@ -78,7 +78,8 @@ std::vector<NpyArray> policy_arrays(const ExportedPolicy& p) {
   out.push_back(strings("learner", {p.learner}, true));
   out.push_back(scalar<std::int64_t>("trained_steps", "<i8", p.trained_steps));
   out.push_back(strings("network", {g.network}, true));
-  out.push_back(scalar<std::int64_t>("n_layers", "<i8", static_cast<std::int64_t>(g.layers.size())));
+  out.push_back(
+      scalar<std::int64_t>("n_layers", "<i8", static_cast<std::int64_t>(g.layers.size())));
   std::vector<std::string> acts;
   for (std::size_t l = 0; l < g.layers.size(); ++l) {
     const PolicyLayer& L = g.layers[l];
@@ -127,8 +128,8 @@ std::vector<NpyArray> policy_arrays(const ExportedPolicy& p) {
 }
 
 std::string npy_bytes(const NpyArray& a) {
-  std::string header = "{'descr': '" + a.descr + "', 'fortran_order': False, 'shape': " +
-                       shape_text(a.shape) + ", }";
+  std::string header = "{'descr': '" + a.descr +
+                       "', 'fortran_order': False, 'shape': " + shape_text(a.shape) + ", }";
   // NumPy pads magic (6) + version (2) + length (2) + header + '\n' to a multiple of 64.
   const std::size_t total = 10 + header.size() + 1;
   header.append((64 - total % 64) % 64, ' ');

@@ -9,7 +9,7 @@
 namespace rlx {
 
 struct ExportOptions {
-  std::string format = "c";         // c | npz
+  std::string format = "c";  // c | npz
   std::string out_dir;
   std::string prefix = "rlx_policy";  // C: the function, the file names and every symbol
 };

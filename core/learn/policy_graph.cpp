@@ -86,10 +86,12 @@ const std::vector<float>& forward(const PolicyGraph& g, const std::vector<float>
                                   " follows one of output " + std::to_string(a.size()));
     b.assign(static_cast<std::size_t>(l.out), 0.0f);
     for (int o = 0; o < l.out; ++o) {
-      const float* w = l.weight.data() + static_cast<std::size_t>(o) * static_cast<std::size_t>(l.in);
+      const float* w =
+          l.weight.data() + static_cast<std::size_t>(o) * static_cast<std::size_t>(l.in);
       float s = 0.0f;
       for (int i = 0; i < l.in; ++i) s += w[i] * a[static_cast<std::size_t>(i)];
-      b[static_cast<std::size_t>(o)] = activate(l.activation, s + l.bias[static_cast<std::size_t>(o)]);
+      b[static_cast<std::size_t>(o)] =
+          activate(l.activation, s + l.bias[static_cast<std::size_t>(o)]);
     }
     std::swap(a, b);
   }

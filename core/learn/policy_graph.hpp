@@ -45,8 +45,8 @@ struct PolicyGraph {
   std::optional<PolicyObsNorm> obs_norm;
   std::vector<PolicyLayer> layers;
   PolicyHead head = PolicyHead::kIdentity;
-  int action_begin = 0;  // first output row the head reads
-  int action_rows = 0;   // rows it reads (argmax: the number of discrete actions)
+  int action_begin = 0;      // first output row the head reads
+  int action_rows = 0;       // rows it reads (argmax: the number of discrete actions)
   float golden_tol = 0.05f;  // kGoldenSection: final bracket width (normalised units)
 
   int obs_dim() const;     // the network's input minus the searched action for kGoldenSection
