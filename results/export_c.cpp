@@ -182,7 +182,7 @@ std::string source_text(const ExportedPolicy& p, const std::string& prefix) {
 
   if (g.obs_norm) {
     c += "/* Observation normalisation (SB3 VecNormalize, computed in double as rlx does):\n"
-         " * x = (float)clip((obs - mean) / sqrt(var + eps), -clip, clip). */\n";
+         " * x = (float)clip((obs - mean) * (1 / sqrt(var + eps)), -clip, clip). */\n";
     c += "static const double " + prefix + "_obs_mean[" + std::to_string(g.obs_norm->mean.size()) +
          "] = {" + c_array_body(g.obs_norm->mean, c_double, 4) + "};\n";
     c += "static const double " + prefix + "_obs_var[" + std::to_string(g.obs_norm->var.size()) +
@@ -294,18 +294,23 @@ std::string source_text(const ExportedPolicy& p, const std::string& prefix) {
   c += "}\n\n";
 
   // The env's part (core/env/env.cpp Env::action_to_input, then Env::step_input's clip).
+  if (!p.discrete_actions.empty()) {
+    std::vector<double> table;
+    for (const auto& row : p.discrete_actions) table.insert(table.end(), row.begin(), row.end());
+    c += fmt::format(
+             "/* env.actions: row k is the plant input of action index k. */\n"
+             "static const double {}_discrete_actions[{}] = {{",
+             prefix, table.size()) +
+         c_array_body(table, c_double, n_in) + "};\n\n";
+  }
   c += "void " + prefix + "(const float* obs, float* action) {\n";
   c += fmt::format("  float a[{}];\n  double u[{}];\n  int j;\n", g.action_dim(), n_in);
   c += "  " + prefix + "_learner_action(obs, a);\n";
   if (!p.discrete_actions.empty()) {
-    std::vector<double> table;
-    for (const auto& row : p.discrete_actions) table.insert(table.end(), row.begin(), row.end());
-    c += fmt::format("  {{\n    static const double table[{}] = {{", table.size()) +
-         c_array_body(table, c_double, n_in) + "    };\n";
     c += fmt::format(
-        "    const int k = (int)a[0];\n    for (j = 0; j < {}; ++j) u[j] = table[k * {} + j];\n  "
-        "}}\n",
-        n_in, n_in);
+        "  const int k = (int)a[0];\n  for (j = 0; j < {}; ++j) u[j] = {}_discrete_actions[k * {} "
+        "+ j];\n",
+        n_in, prefix, n_in);
   } else {
     c += fmt::format("  for (j = 0; j < {}; ++j) {{\n    double v = (double)a[j];\n", n_in);
     if (p.normalize_actions) {
