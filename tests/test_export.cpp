@@ -315,6 +315,20 @@ TEST_CASE("rlx export writes the same bytes for the same checkpoint", "[export]"
     CHECK_FALSE(a.empty());
     CHECK(a == test::read_file((dir / "b" / f).string()));
   }
+  // The C literals read back to the checkpoint's floats bit for bit (shortest round-trip text).
+  const std::string src = test::read_file((dir / "a" / "rlx_policy.c").string());
+  const TensorStore st = load_safetensors(ckpt);
+  for (const char* layer : {"0", "1"}) {
+    const std::string decl = std::string("rlx_policy_w") + layer + "[";
+    const std::size_t begin = src.find('{', src.find(decl)), end = src.find('}', begin);
+    std::vector<float> literals;
+    std::istringstream in(src.substr(begin + 1, end - begin - 1));
+    for (std::string w; std::getline(in, w, ',');)
+      literals.push_back(std::strtof(w.c_str(), nullptr));
+    const std::vector<float> want = st.get_vector_f32(std::string("actor.") + layer + ".weight");
+    REQUIRE(literals.size() == want.size());
+    CHECK(std::memcmp(literals.data(), want.data(), want.size() * sizeof(float)) == 0);
+  }
 }
 
 namespace {
