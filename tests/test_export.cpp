@@ -297,6 +297,32 @@ TEST_CASE("rlx export --format c: dqn_continuous's golden-section search", "[exp
   check_c_matches_rlx("dqn_continuous", dir, ckpt, false);
 }
 
+TEST_CASE("rlx export --format c: DDPG, a2c_meur's tanh(mean) and REINFORCE's tanh squash",
+          "[export]") {
+  test::TempDir dir("export_more");
+  struct Case {
+    const char* name;
+    std::string learner;
+    long steps;
+  };
+  const std::vector<Case> cases = {
+      {"ddpg",
+       "learner:\n  type: ddpg\n  hidden: [16, 16]\n  learning_starts: 100\n  batch_size: 32\n",
+       300},
+      {"a2c_meur",
+       "learner:\n  type: a2c_meur\n  hidden: [16, 16]\n  train_samples: 64\n"
+       "  batch_size: 32\n  n_epochs: 2\n",
+       300},
+      {"reinforce", "learner:\n  type: reinforce\n  hidden: [16, 16]\n  squash: tanh\n", 300},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const fs::path sub = dir / c.name;
+    fs::create_directories(sub);
+    check_c_matches_rlx(c.name, sub, train_tiny(sub, c.name, kPendulum, c.learner, c.steps), false);
+  }
+}
+
 TEST_CASE("rlx export writes the same bytes for the same checkpoint", "[export]") {
   test::TempDir dir("export_bytes");
   const std::string ckpt = train_tiny(dir, "a2c", kPendulum,
