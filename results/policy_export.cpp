@@ -1,7 +1,5 @@
 #include "results/policy_export.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdlib>
 
 #include "core/io/safetensors.hpp"
@@ -57,25 +55,6 @@ ExportedPolicy load_exported_policy(const std::string& checkpoint) {
                       std::to_string(p.graph.obs_dim()) + " observations, the env gives " +
                       std::to_string(env->obs_dim()));
   return p;
-}
-
-std::vector<double> action_to_plant_input(const ExportedPolicy& p, const float* action) {
-  std::vector<double> u(p.inputs.size());
-  if (!p.discrete_actions.empty()) {
-    const auto k = static_cast<std::size_t>(action[0]);
-    u = p.discrete_actions.at(k);
-  } else {
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      const double lo = p.inputs[i].lo, hi = p.inputs[i].hi;
-      double a = action[i];
-      if (p.normalize_actions && std::isfinite(lo) && std::isfinite(hi))
-        a = lo + 0.5 * (std::clamp(a, -1.0, 1.0) + 1.0) * (hi - lo);
-      u[i] = a;
-    }
-  }
-  for (std::size_t i = 0; i < u.size(); ++i)
-    u[i] = std::clamp(u[i], p.inputs[i].lo, p.inputs[i].hi);
-  return u;
 }
 
 }  // namespace rlx

@@ -44,9 +44,4 @@ std::string exportable_learners();
 // ExportError for a learner without a network policy.
 ExportedPolicy load_exported_policy(const std::string& checkpoint);
 
-// The plant input (in plant units) of the learner action `action` (graph.action_dim()
-// entries; the index for a discrete set), as the env applies it. Used by tests and the npz
-// documentation as the reference of the exported C's last step.
-std::vector<double> action_to_plant_input(const ExportedPolicy& p, const float* action);
-
 }  // namespace rlx
