@@ -31,12 +31,20 @@ int run_eval(const std::string& checkpoint, const std::vector<std::string>& over
     spdlog::error("{}", e.what());
     return 2;
   }
-  std::cout << fmt::format("{} ({} after {} steps): {} episodes, return {:.6g} +- {:.3g}",
+  std::cout << fmt::format("{} ({} after {} steps): {} episodes, return {:.6g} +- {:.3g} (std)",
                            r.scenario_name, r.learner, r.trained_steps, r.episodes, r.mean_return,
                            r.std_return);
   if (r.success_rate >= 0) std::cout << fmt::format(", success {:.0f}%", 100 * r.success_rate);
   if (r.has_error) std::cout << fmt::format(", mean final error {:.4g}", r.mean_final_error);
   std::cout << (out.empty() ? "" : ", episodes in " + out + "/eval.csv") << "\n";
+  // The control metrics' means (docs/evaluation.md); never settling counts as the episode.
+  const auto& names = ControlMetrics::names();
+  std::string metrics;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (r.control.defined[i] > 0 || (names[i] == "settling_time" && r.has_control_error))
+      metrics +=
+          fmt::format("{}{} {:.4g}", metrics.empty() ? "" : ", ", names[i], r.control.mean[i]);
+  if (!metrics.empty()) std::cout << "mean over episodes: " << metrics << "\n";
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/logging.hpp"
 #include "core/io/safetensors.hpp"
+#include "results/statistics.hpp"
 #include "results/train_run.hpp"
 
 namespace rlx::cli {
@@ -24,19 +25,29 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     opt.tty = ::isatty(STDERR_FILENO) != 0;
     opt.stop_requested = install_interrupt_handler();
     int failed = 0;
-    for (auto seed : s.train.seeds) {
+    std::vector<double> finals;
+    for (std::size_t i = 0; i < s.train.seeds.size(); ++i) {
+      const auto seed = s.train.seeds[i];
+      opt.trial_number = static_cast<int>(i + 1);
+      opt.trial_count = static_cast<int>(s.train.seeds.size());
       const TrialOutcome t = train_trial(s, seed, opt);
       if (t.status == "interrupted") return 130;
       if (t.status != "ok") ++failed;
+      if (t.status == "ok") finals.push_back(t.final_eval.mean_return);
       std::cout << fmt::format(
-          "seed {}: {}{}, {} steps, final eval {:.6g} +- {:.3g}{} -> {}\n", t.seed, t.status,
-          t.skipped ? " (already finished)" : "", t.steps, t.final_eval.mean_return,
-          t.final_eval.std_return,
+          "seed {}: {}{}, {} steps, final eval {:.6g} +- {:.3g} (std over {} episodes){} -> {}\n",
+          t.seed, t.status, t.skipped ? " (already finished)" : "", t.steps,
+          t.final_eval.mean_return, t.final_eval.std_return, s.train.eval.episodes,
           t.final_eval.success_rate >= 0
               ? fmt::format(", success {:.0f}%", 100 * t.final_eval.success_rate)
               : std::string(),
           t.dir);
     }
+    if (finals.size() > 1)
+      std::cout << fmt::format(
+          "mean over {} seeds: final eval {:.6g} +- {:.3g} (95% CI of the mean over seeds), "
+          "std over seeds {:.3g}\n",
+          finals.size(), mean_of(finals), ci95_half_width(finals), sample_std(finals));
     return failed ? 1 : 0;
   } catch (const ScenarioError& e) {
     spdlog::error("{}", e.what());
@@ -44,6 +55,9 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
   } catch (const CheckpointError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const std::runtime_error& e) {  // the trial's own I/O (disk full, permissions)
+    spdlog::error("rlx train: {}", e.what());
+    return 1;
   }
 }
 

@@ -29,7 +29,9 @@ double now_s() {
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
 
-// "trials 5/12 done (1 failed), 2 running, 35 s, ETA 48 s", one line, under a mutex.
+// "trials 5/12 done (1 failed), 2 running (40%, 85%), 35 s, ETA 48 s", one line, under a
+// mutex. Running trials report their fraction done, so on a terminal the line (and its ETA,
+// from the work done: finished trials plus the fractions) moves within trials too.
 class Progress {
  public:
   Progress(const SweepOptions& opt, int total, int done, int failed)
@@ -41,13 +43,26 @@ class Progress {
         start_done_(done),
         t0_(now_s()) {}
 
-  void started() {
+  // A running trial's slot, for advance().
+  std::size_t started() {
     std::lock_guard lock(mu_);
     ++running_;
+    std::size_t slot = 0;
+    while (slot < fraction_.size() && fraction_[slot] >= 0) ++slot;
+    if (slot == fraction_.size()) fraction_.push_back(0.0);
+    fraction_[slot] = 0.0;
     if (opt_.tty) print(false);  // a log file gets a line per finished trial only
+    return slot;
   }
-  void finished(bool failed, bool interrupted) {
+  void advance(std::size_t slot, double fraction) {
     std::lock_guard lock(mu_);
+    fraction_[slot] = std::clamp(fraction, 0.0, 1.0);
+    const double t = now_s();
+    if (opt_.tty && t - last_print_ >= 0.25) print(false);
+  }
+  void finished(std::size_t slot, bool failed, bool interrupted) {
+    std::lock_guard lock(mu_);
+    fraction_[slot] = -1.0;  // free
     --running_;
     if (!interrupted) {
       ++done_;
@@ -62,13 +77,21 @@ class Progress {
 
  private:
   void print(bool final_line) {
-    const double elapsed = now_s() - t0_;
-    const int fresh = done_ - start_done_;
+    last_print_ = now_s();
+    const double elapsed = last_print_ - t0_;
+    double work = done_ - start_done_;  // trials' worth of work done in this session
+    std::string fractions;
+    for (double f : fraction_)
+      if (f >= 0) {
+        work += f;
+        fractions += fmt::format("{}{:.0f}%", fractions.empty() ? "" : ", ", 100 * f);
+      }
     std::string eta = "ETA -";
-    if (fresh > 0) eta = fmt::format("ETA {:.0f} s", elapsed / fresh * (total_ - done_));
-    const std::string line =
-        fmt::format("sweep: trials {}/{} done ({} failed), {} running, {:.0f} s, {}", done_, total_,
-                    failed_, running_, elapsed, eta);
+    const double left = total_ - done_ - (work - (done_ - start_done_));
+    if (work > 0) eta = fmt::format("ETA {:.0f} s", elapsed / work * left);
+    const std::string line = fmt::format(
+        "sweep: trials {}/{} done ({} failed), {} running{}, {:.0f} s, {}", done_, total_, failed_,
+        running_, fractions.empty() || final_line ? "" : " (" + fractions + ")", elapsed, eta);
     if (final_line)
       line_.finish(line);
     else
@@ -79,7 +102,8 @@ class Progress {
   ProgressLine line_;
   std::mutex mu_;
   int total_, done_, failed_, start_done_, running_ = 0;
-  double t0_;
+  std::vector<double> fraction_;  // per slot: a running trial's fraction done, -1 when free
+  double t0_, last_print_ = 0.0;
 };
 
 void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
@@ -180,14 +204,16 @@ bool run_pool(const Grid& g, const SweepManifest& m, const SweepOptions& opt, un
       const std::size_t k = t.todo[q];
       const std::size_t trial = t.mine[k];
       const std::string dir = opt.out_dir + "/" + m.setting_dir(m.setting_of(trial));
-      progress.started();
-      std::optional<TrialResult> r = run_sweep_trial(g, trial, dir, opt.stop_requested);
+      const std::size_t slot = progress.started();
+      std::optional<TrialResult> r =
+          run_sweep_trial(g, trial, dir, opt.stop_requested,
+                          [&progress, slot](double f) { progress.advance(slot, f); });
       if (r) {
         write_trial_result(trial_result_path(dir, m.seed_of(trial)), *r, g.metrics);
       } else {
         interrupted = true;
       }
-      progress.finished(r && r->status != "ok", !r);
+      progress.finished(slot, r && r->status != "ok", !r);
       t.results[k] = std::move(r);
     }
   };

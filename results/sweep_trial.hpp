@@ -3,6 +3,7 @@
 // directory), then compute the grid's metrics from the trial's files and checkpoint. The
 // result is written last, atomically, as result.json: a trial either has one or is redone.
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,9 +22,11 @@ struct TrialResult {
 // Trains trial `trial` of the grid in `setting_dir`/seed<k> (continuing from a checkpoint
 // found there) and evaluates its metrics. Exceptions of the trial become a failed status.
 // Returns nullopt when `stop_requested` interrupted it (checkpointed; rerun to continue).
+// `on_progress` (may be empty) hears the fraction of the training budget done.
 std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
                                            const std::string& setting_dir,
-                                           const volatile int* stop_requested);
+                                           const volatile int* stop_requested,
+                                           std::function<void(double)> on_progress = {});
 
 // result.json beside the trial's files.
 std::string trial_result_path(const std::string& setting_dir, std::uint64_t seed);

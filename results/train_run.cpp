@@ -1,6 +1,7 @@
 #include "results/train_run.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "results/checkpoint_format.hpp"
 #include "results/csv.hpp"
 #include "results/progress_line.hpp"
+#include "results/run_log.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {
@@ -125,17 +127,48 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
 }
 
-// "seed 0: step 2000/10000 (20%), 5321 steps/s, eval -12.3 +- 4.5, ETA 2 s"
-std::string progress_text(std::uint64_t seed, const Trainer& t, long budget) {
+// "seed 0 (1/3): step 2000/10000 (20%), 5321 steps/s, eval -12.3 +- 4.5 (std over 10
+// episodes), ETA 2 s": the ETA covers the seeds still to come at this seed's rate.
+std::string progress_text(std::uint64_t seed, const Trainer& t, long budget,
+                          const TrainOptions& opt, int eval_episodes) {
   const double wall = t.wall_seconds();
   const double rate = t.step() / std::max(1e-9, wall);
   std::string eval = "no eval yet";
   if (!t.evals().empty())
-    eval = fmt::format("eval {:.1f} +- {:.1f}", t.evals().back().mean_return,
-                       t.evals().back().std_return);
-  const double eta = rate > 0 ? (budget - t.step()) / rate : 0.0;
-  return fmt::format("seed {}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed,
-                     t.step(), budget, 100.0 * t.step() / budget, rate, eval, eta);
+    eval = fmt::format("eval {:.1f} +- {:.1f} (std over {} episodes)", t.evals().back().mean_return,
+                       t.evals().back().std_return, eval_episodes);
+  const double left = static_cast<double>(budget - t.step()) +
+                      static_cast<double>(opt.trial_count - opt.trial_number) * budget;
+  const double eta = rate > 0 ? left / rate : 0.0;
+  const std::string place =
+      opt.trial_count > 1 ? fmt::format(" ({}/{})", opt.trial_number, opt.trial_count) : "";
+  return fmt::format("seed {}{}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed,
+                     place, t.step(), budget, 100.0 * t.step() / budget, rate, eval, eta);
+}
+
+// Evaluations not yet in run.log, from index `from`.
+void log_evals(spdlog::logger& log, const Trainer& t, std::size_t from) {
+  for (std::size_t i = from; i < t.evals().size(); ++i) {
+    const EvalRecord& e = t.evals()[i];
+    log.info("eval at step {}: return {:.6g} +- {:.3g} (std over episodes), mean length {:.4g}{}",
+             e.steps, e.mean_return, e.std_return, e.mean_length,
+             e.success_rate >= 0 ? fmt::format(", success {:.0f}%", 100 * e.success_rate) : "");
+  }
+}
+
+void log_finish(spdlog::logger& log, const Trainer& t, const std::string& status) {
+  const TrainerTimings& tm = t.timings();
+  if (tm.clipped_actions > 0)
+    log.warn("{} action components were clipped to the input bounds in this session",
+             tm.clipped_actions);
+  const std::string split =
+      fmt::format("act {:.3g} s, env {:.3g} s, update {:.3g} s, eval {:.3g} s", tm.act_s, tm.env_s,
+                  tm.update_s, tm.eval_s);
+  if (status.rfind("failed", 0) == 0)
+    log.error("{} at step {}; time split: {}", status, t.step(), split);
+  else
+    log.info("{} at step {} after {:.3g} s ({:.0f} steps/s); time split: {}", status, t.step(),
+             t.wall_seconds(), t.step() / std::max(1e-9, t.wall_seconds()), split);
 }
 
 }  // namespace
@@ -216,6 +249,17 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   }
   fs::create_directories(out.dir);
   write_file_atomic(out.dir + "/config.yaml", scenario_yaml);
+  const auto log = open_run_log(out.dir);
+  if (trainer.step() > 0)
+    log->info("resuming at step {} from {}", trainer.step(), ckpt_path);
+  else
+    log->info("rlx {} train: scenario '{}' from {}, plant {}, learner {}, {} steps", RLX_VERSION,
+              s.name, s.source_file, s.plant.type, s.learner.type, s.train.steps);
+  log->info(
+      "seed {}: RNG streams derived from it (docs/architecture.md): learner 0, network init "
+      "7, env 100+i, evaluation 1000000+k",
+      seed);
+  std::size_t evals_logged = trainer.evals().size();
 
   ProgressLine progress(opt.log, opt.tty);
   const long chunk = std::max(1L, std::min(s.train.steps / 100, 20000L));
@@ -228,24 +272,31 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
       // A terminal gets a live line; a log file a line per 10 % of the budget.
       const long decile = trainer.step() * 10 / s.train.steps;
       if (opt.tty || decile > last_logged_decile)
-        progress.update(progress_text(seed, trainer, s.train.steps));
+        progress.update(progress_text(seed, trainer, s.train.steps, opt, s.train.eval.episodes));
       last_logged_decile = decile;
+      log_evals(*log, trainer, evals_logged);
+      evals_logged = trainer.evals().size();
+      if (opt.on_progress)
+        opt.on_progress(static_cast<double>(trainer.step()) / static_cast<double>(s.train.steps));
       const bool stop = (opt.stop_requested && *opt.stop_requested) ||
                         (opt.stop_after_step > 0 && trainer.step() >= opt.stop_after_step);
       if (stop && !trainer.finished()) {
         out.status = "interrupted";
         progress.message(fmt::format("seed {}: interrupted at step {}; continue with --resume",
                                      seed, trainer.step()));
+        log->warn("interrupted at step {}; checkpointed for --resume", trainer.step());
         break;
       }
     }
-    progress.finish(progress_text(seed, trainer, s.train.steps));
+    progress.finish(progress_text(seed, trainer, s.train.steps, opt, s.train.eval.episodes));
   } catch (const std::exception& e) {
     // A diverging trial (solver failure, NaN) is recorded as failed; the rest go on.
     out.status = std::string("failed: ") + e.what();
     progress.message(fmt::format("seed {}: {}", seed, out.status));
   }
+  log_evals(*log, trainer, evals_logged);
   write_outputs(s, out.dir, trainer, *learner, seed, out.status, scenario_yaml);
+  if (out.status != "interrupted") log_finish(*log, trainer, out.status);
   out.steps = trainer.step();
   out.wall_s = trainer.wall_seconds();
   if (!trainer.evals().empty()) out.final_eval = trainer.evals().back();

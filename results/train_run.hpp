@@ -7,6 +7,7 @@
 //   config.yaml   the fully resolved scenario
 //   checkpoint.safetensors  weights, optimiser and loop state, scenario in the metadata
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -27,6 +28,12 @@ struct TrainOptions {
   // Stops the same way once the trial has reached this many env steps (0 = never): a
   // deterministic interruption, for tests of --resume.
   long stop_after_step = 0;
+  // This seed's place among the seeds of one `rlx train` (1-based), so the progress line's
+  // ETA covers them all.
+  int trial_number = 1, trial_count = 1;
+  // Called after every chunk of training with the fraction of the budget done (sweeps show
+  // their running trials' progress with it); may be empty.
+  std::function<void(double)> on_progress;
 };
 
 struct TrialOutcome {

@@ -80,6 +80,16 @@ EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
   return rec;
 }
 
+void Trainer::count_clipped(const Env& env, const double* action) {
+  const auto& inputs = env.plant().info().inputs;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const bool normalized = env.config().normalize_actions && std::isfinite(inputs[k].lo) &&
+                            std::isfinite(inputs[k].hi);
+    const double lo = normalized ? -1.0 : inputs[k].lo, hi = normalized ? 1.0 : inputs[k].hi;
+    if (action[k] < lo || action[k] > hi) ++timings_.clipped_actions;
+  }
+}
+
 Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> eval_env,
                  Learner& learner, const TrainConfig& cfg, std::uint64_t seed)
     : envs_(std::move(envs)),
@@ -161,6 +171,7 @@ void Trainer::run_for(long max_steps) {
                               env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
       } else {
         for (int k = 0; k < ad; ++k) act_buf_[static_cast<std::size_t>(k)] = actions_(k, i);
+        count_clipped(env, act_buf_.data());
         r = env.step(act_buf_.data(), env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
       }
       for (int k = 0; k < od; ++k)

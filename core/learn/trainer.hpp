@@ -60,7 +60,10 @@ struct TrainerTimings {
   double act_s = 0.0;     // learner.act (policy inference and exploration noise)
   double env_s = 0.0;     // env steps and resets
   double update_s = 0.0;  // learner.observe + learner.update
-  double eval_s = 0.0;    // greedy evaluations
+  // Action components the env clipped to the input bounds (outside [-1, 1] with
+  // env.normalize_actions, else outside [lo, hi]): a sign of a policy pushing the limits.
+  long clipped_actions = 0;
+  double eval_s = 0.0;  // greedy evaluations
 };
 
 class Trainer {
@@ -94,6 +97,7 @@ class Trainer {
   void restore_wall(const std::vector<double>& episode_wall_s, double elapsed_s);
 
  private:
+  void count_clipped(const Env& env, const double* action);
   void evaluate_now();
   long next_boundary() const;
 
