@@ -111,16 +111,21 @@ SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path
   SensorConfig sc;
   const auto all = r.named_entries(n, path);
   const Entry* type = find_entry(all, "type");
-  if (!type) r.fail(n, path, "missing required key 'type'", "type: gaussian or encoder");
+  if (!type)
+    r.fail(n, path, "missing required key 'type'", "type: gaussian, encoder, drop or freeze");
   sc.type = r.text(type->value, type->path);
   std::vector<std::string> allowed;
   if (sc.type == "gaussian") {
     allowed = {"type", "variable", "sigma"};
   } else if (sc.type == "encoder") {
     allowed = {"type", "variable", "resolution", "velocity"};
+  } else if (sc.type == "drop") {
+    allowed = {"type", "variable", "probability"};
+  } else if (sc.type == "freeze") {
+    allowed = {"type", "variable", "from", "until"};
   } else {
     r.fail_unknown(type->value, type->path, "unknown sensor type", sc.type,
-                   {"encoder", "gaussian"});
+                   {"drop", "encoder", "freeze", "gaussian"});
   }
   const auto es = r.entries(n, path, allowed);
   for (const auto& required : allowed)
@@ -131,6 +136,9 @@ SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path
     if (e.key == "variable") read_state_name(r, e.value, e.path, info, sc.variable);
     if (e.key == "sigma") sc.sigma = r.number_in(e.value, e.path, 0.0, kInf);
     if (e.key == "resolution") sc.resolution = r.number_in(e.value, e.path, 0.0, kInf, true);
+    if (e.key == "probability") sc.probability = r.number_in(e.value, e.path, 0.0, 1.0);
+    if (e.key == "from") sc.from = r.number_in(e.value, e.path, 0.0, kInf);
+    if (e.key == "until") sc.until = r.number_in(e.value, e.path, 0.0, kInf);
     if (e.key == "velocity") {
       read_state_name(r, e.value, e.path, info, sc.velocity);
       if (sc.velocity == sc.variable)
@@ -138,7 +146,80 @@ SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path
                "another state, which receives the differentiated quantised position");
     }
   }
+  if (sc.type == "freeze" && sc.until < sc.from) {
+    const Entry* until = find_entry(es, "until");
+    r.fail(until->value, until->path,
+           fmt::format("the window ends ({} s) before it starts ({} s)", sc.until, sc.from),
+           "until >= from");
+  }
   return sc;
+}
+
+// One breakpoint of a stepwise input disturbance: [time, value].
+std::pair<double, double> read_breakpoint(Reader& r, const YAML::Node& n, const std::string& path) {
+  const std::vector<double> tv = r.numbers(n, path);
+  if (tv.size() != 2)
+    r.fail(n, path, fmt::format("{} values", tv.size()), "a pair [time in s, value]");
+  if (!(tv[0] >= 0))
+    r.fail(n[0], index_path(path, 0), fmt::format("the time {} is negative", tv[0]),
+           "a time >= 0 [s]");
+  return {tv[0], tv[1]};
+}
+
+DisturbanceConfig read_disturbance(Reader& r, const YAML::Node& n, const std::string& path,
+                                   const PlantInfo& info) {
+  r.require_map(n, path);
+  DisturbanceConfig dc;
+  const auto all = r.named_entries(n, path);
+  const Entry* type = find_entry(all, "type");
+  if (!type) r.fail(n, path, "missing required key 'type'", "type: impulse or input");
+  dc.type = r.text(type->value, type->path);
+  std::vector<std::string> allowed, required;
+  if (dc.type == "impulse") {
+    allowed = {"type", "variable", "at", "value"};
+    required = allowed;
+  } else if (dc.type == "input") {
+    allowed = {"type", "input", "value", "steps"};
+    required = {"type", "input"};
+  } else {
+    r.fail_unknown(type->value, type->path, "unknown disturbance type", dc.type,
+                   {"impulse", "input"});
+  }
+  const auto es = r.entries(n, path, allowed);
+  for (const auto& key : required)
+    if (!find_entry(es, key))
+      r.fail(n, path, "missing required key '" + key + "' of an " + dc.type + " disturbance",
+             "keys " + join_names(allowed));
+  if (dc.type == "input" &&
+      (find_entry(es, "value") != nullptr) == (find_entry(es, "steps") != nullptr))
+    r.fail(n, path, "an input disturbance needs exactly one of 'value' and 'steps'",
+           "value: a constant (or distribution) or steps: [[time, value], ...]");
+  const auto inputs = names_of(info.inputs);
+  for (const auto& e : es) {
+    if (e.key == "variable") read_state_name(r, e.value, e.path, info, dc.variable);
+    if (e.key == "at") dc.at = r.number_in(e.value, e.path, 0.0, kInf);
+    if (e.key == "value") dc.value = read_distribution(r, e.value, e.path);
+    if (e.key == "input") {
+      dc.input = r.text(e.value, e.path);
+      if (!contains(inputs, dc.input))
+        r.fail_unknown(e.value, e.path, "unknown " + info.name + " input", dc.input, inputs);
+    }
+    if (e.key == "steps") {
+      const auto items = r.elements(e.value, e.path);
+      if (items.empty())
+        r.fail(e.value, e.path, "no breakpoints", "a list of [time in s, value] pairs");
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string ip = index_path(e.path, i);
+        dc.steps.push_back(read_breakpoint(r, items[i], ip));
+        if (i > 0 && !(dc.steps[i].first > dc.steps[i - 1].first))
+          r.fail(items[i], ip,
+                 fmt::format("the time {} does not follow {}", dc.steps[i].first,
+                             dc.steps[i - 1].first),
+                 "breakpoint times in increasing order");
+      }
+    }
+  }
+  return dc;
 }
 
 void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig& env) {
@@ -147,7 +228,7 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
   for (const auto& e :
        r.entries(section.value, section.path,
                  {"max_steps", "init", "goals", "define", "observe", "terminate_if", "success_if",
-                  "error", "normalize_actions", "actions", "sensors"})) {
+                  "error", "normalize_actions", "actions", "sensors", "disturbances"})) {
     if (e.key == "max_steps") {
       env.max_steps = r.integer(e.value, e.path, 1);
     } else if (e.key == "init") {
@@ -207,11 +288,16 @@ void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig&
                  "one value per input (" + join_names(names_of(info.inputs)) + ")");
         env.actions.push_back(std::move(a));
       }
-    } else {
+    } else if (e.key == "sensors") {
       env.sensors.clear();
       const auto items = r.elements(e.value, e.path);
       for (std::size_t i = 0; i < items.size(); ++i)
         env.sensors.push_back(read_sensor(r, items[i], index_path(e.path, i), info));
+    } else {
+      env.disturbances.clear();
+      const auto items = r.elements(e.value, e.path);
+      for (std::size_t i = 0; i < items.size(); ++i)
+        env.disturbances.push_back(read_disturbance(r, items[i], index_path(e.path, i), info));
     }
   }
 }

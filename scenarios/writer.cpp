@@ -92,6 +92,25 @@ void plant(YAML::Emitter& out, const PlantConfig& p) {
   out << YAML::EndMap;
 }
 
+void disturbance(YAML::Emitter& out, const DisturbanceConfig& d) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "type" << YAML::Value << d.type;
+  if (d.type == "impulse") {
+    out << YAML::Key << "variable" << YAML::Value << d.variable;
+    out << YAML::Key << "at" << YAML::Value << num(d.at);
+  } else {
+    out << YAML::Key << "input" << YAML::Value << d.input;
+  }
+  if (d.steps.empty()) {
+    out << YAML::Key << "value" << YAML::Value << distribution_text(d.value);
+  } else {
+    out << YAML::Key << "steps" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& [t, v] : d.steps) numbers(out, {t, v});
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+}
+
 void env(YAML::Emitter& out, const EnvConfig& e) {
   auto dist = [](const Distribution& d) { return distribution_text(d); };
   auto same = [](const std::string& s) { return s; };
@@ -123,12 +142,24 @@ void env(YAML::Emitter& out, const EnvConfig& e) {
     if (s.type == "encoder") {
       out << YAML::Key << "resolution" << YAML::Value << num(s.resolution);
       if (!s.velocity.empty()) out << YAML::Key << "velocity" << YAML::Value << s.velocity;
+    } else if (s.type == "drop") {
+      out << YAML::Key << "probability" << YAML::Value << num(s.probability);
+    } else if (s.type == "freeze") {
+      out << YAML::Key << "from" << YAML::Value << num(s.from);
+      out << YAML::Key << "until" << YAML::Value << num(s.until);
     } else {
       out << YAML::Key << "sigma" << YAML::Value << num(s.sigma);
     }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  // Only when set, so that the resolved configs (and checkpoints) of undisturbed scenarios
+  // keep their text.
+  if (!e.disturbances.empty()) {
+    out << YAML::Key << "disturbances" << YAML::Value << YAML::BeginSeq;
+    for (const auto& d : e.disturbances) disturbance(out, d);
+    out << YAML::EndSeq;
+  }
   out << YAML::EndMap;
 }
 

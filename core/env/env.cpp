@@ -1,6 +1,7 @@
 #include "core/env/env.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,30 @@ std::vector<std::string> state_names(const PlantInfo& info) {
   std::vector<std::string> out;
   for (const auto& s : info.states) out.push_back(s.name);
   return out;
+}
+
+std::vector<std::string> input_names(const PlantInfo& info) {
+  std::vector<std::string> out;
+  for (const auto& in : info.inputs) out.push_back(in.name);
+  return out;
+}
+
+// Times of disturbances and faults are placed on the step grid t_k = k dt with a tolerance
+// of 1e-9 dt, so that `at: 2.0` with dt = 0.02 means k = 100 however 100 * 0.02 rounds.
+constexpr double kGridTolerance = 1e-9;
+
+// The first k with t_k >= t.
+int first_step_at_or_after(double t, double dt) {
+  const double k = std::ceil(t / dt - kGridTolerance);
+  if (!(k > 0)) return 0;
+  return k >= INT_MAX ? INT_MAX : static_cast<int>(k);
+}
+
+// The last k with t_k <= t.
+int last_step_at_or_before(double t, double dt) {
+  const double k = std::floor(t / dt + kGridTolerance);
+  if (k < 0) return -1;
+  return k >= INT_MAX ? INT_MAX : static_cast<int>(k);
 }
 
 // Compiles a formula, turning a parse error into a ConfigError for `key`.
@@ -97,7 +122,9 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
     const std::string key = "env.sensors[" + std::to_string(i) + "]";
     SensorRuntime rt;
     rt.var = state_index(info, sc.variable);
-    if (rt.var < 0) throw ConfigError(key + ".variable", "'" + sc.variable + "' is not a state");
+    if (rt.var < 0)
+      throw ConfigError(key + ".variable", "'" + sc.variable + "' is not a state" +
+                                               did_you_mean(sc.variable, state_names(info)));
     if (sc.type == "gaussian") {
       rt.kind = 0;
       rt.sigma = sc.sigma;
@@ -110,13 +137,61 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
         if (rt.velocity < 0)
           throw ConfigError(key + ".velocity", "'" + sc.velocity + "' is not a state");
       }
+    } else if (sc.type == "drop") {
+      rt.kind = 2;
+      rt.probability = sc.probability;
+      if (!(sc.probability >= 0 && sc.probability <= 1))
+        throw ConfigError(key + ".probability", "must be in [0, 1]");
+    } else if (sc.type == "freeze") {
+      rt.kind = 3;
+      if (!(sc.from >= 0)) throw ConfigError(key + ".from", "must be >= 0");
+      if (!(sc.until >= sc.from)) throw ConfigError(key + ".until", "must be >= from");
+      rt.from_step = first_step_at_or_after(sc.from, dt_);
+      rt.until_step = last_step_at_or_before(sc.until, dt_);
     } else {
-      throw ConfigError(key + ".type",
-                        "unknown sensor '" + sc.type + "'; expected gaussian or encoder");
+      throw ConfigError(key + ".type", "unknown sensor '" + sc.type +
+                                           "'; expected gaussian, encoder, drop or freeze");
     }
     sensors_.push_back(rt);
   }
   has_sensors_ = !sensors_.empty();
+
+  for (std::size_t i = 0; i < cfg_.disturbances.size(); ++i) {
+    const auto& dc = cfg_.disturbances[i];
+    const std::string key = "env.disturbances[" + std::to_string(i) + "]";
+    DisturbanceRuntime rt;
+    if (dc.type == "impulse") {
+      rt.impulse = true;
+      rt.index = state_index(info, dc.variable);
+      if (rt.index < 0)
+        throw ConfigError(key + ".variable", "'" + dc.variable + "' is not a state" +
+                                                 did_you_mean(dc.variable, state_names(info)));
+      if (!(dc.at >= 0)) throw ConfigError(key + ".at", "must be >= 0");
+      if (dc.value.args.empty()) throw ConfigError(key + ".value", "is required");
+      rt.at_step = first_step_at_or_after(dc.at, dt_);
+    } else if (dc.type == "input") {
+      const auto inputs = input_names(info);
+      for (std::size_t j = 0; j < inputs.size(); ++j)
+        if (inputs[j] == dc.input) rt.index = static_cast<int>(j);
+      if (rt.index < 0)
+        throw ConfigError(key + ".input",
+                          "'" + dc.input + "' is not an input" + did_you_mean(dc.input, inputs));
+      if (dc.steps.empty() == dc.value.args.empty())
+        throw ConfigError(key, "needs exactly one of value and steps");
+      for (std::size_t j = 0; j < dc.steps.size(); ++j) {
+        if (!(dc.steps[j].first >= 0) || (j > 0 && !(dc.steps[j].first > dc.steps[j - 1].first)))
+          throw ConfigError(key + ".steps[" + std::to_string(j) + "]",
+                            "times must be >= 0 and increasing");
+        rt.steps.emplace_back(first_step_at_or_after(dc.steps[j].first, dt_), dc.steps[j].second);
+      }
+      has_input_disturbance_ = true;
+    } else {
+      throw ConfigError(key + ".type",
+                        "unknown disturbance '" + dc.type + "'; expected impulse or input");
+    }
+    disturbances_.push_back(std::move(rt));
+  }
+  u_plant_ = u_;
 
   for (std::size_t i = 0; i < cfg_.actions.size(); ++i)
     if (cfg_.actions[i].size() != info.inputs.size())
@@ -167,13 +242,30 @@ void Env::observe(Rng& rng, double* obs, bool first) {
   for (auto& s : sensors_) {
     if (s.kind == 0) {
       x_measured_[s.var] = x_[s.var] + s.sigma * rng.normal();
-    } else {
+    } else if (s.kind == 1) {
       // Encoder (001 section 3.3.2): the position is quantised and the velocity is the
       // backward difference of quantised positions, which amplifies the quantisation noise.
       const double q = s.resolution * std::round(x_[s.var] / s.resolution);
       x_measured_[s.var] = q;
-      if (s.velocity >= 0) x_measured_[s.velocity] = first ? 0.0 : (q - s.last_quantized) / dt_;
-      s.last_quantized = q;
+      if (s.velocity >= 0) x_measured_[s.velocity] = first ? 0.0 : (q - s.memory) / dt_;
+      s.memory = q;
+    } else if (s.kind == 2) {
+      // Dropped sample: the previous sample is held. The first sample of an episode always
+      // arrives; p = 0 and p = 1 draw nothing (so p = 0 is exactly the fault-free sensor).
+      const bool lost =
+          !first && s.probability > 0 && (s.probability >= 1 || rng.uniform01() < s.probability);
+      if (lost) {
+        x_measured_[s.var] = s.memory;
+      } else {
+        s.memory = x_measured_[s.var];
+      }
+    } else {
+      // Frozen sensor: the measurement at the window's first step is held to its last.
+      if (step_ == s.from_step) {
+        s.memory = x_measured_[s.var];
+      } else if (step_ > s.from_step && step_ <= s.until_step) {
+        x_measured_[s.var] = s.memory;
+      }
     }
   }
   for (std::size_t i = 0; i < sensor_copy_from_.size(); ++i)
@@ -195,6 +287,10 @@ void Env::reset(Rng& rng, double* obs) {
   plant_->complete_state(x_.data());
   for (std::size_t i = 0; i < cfg_.goals.size(); ++i)
     *goal_slot_[i] = cfg_.goals[i].second.sample(rng);
+  // Disturbance values are drawn after the goals, in the order listed (a constant draws nothing).
+  for (std::size_t i = 0; i < disturbances_.size(); ++i)
+    if (disturbances_[i].steps.empty())
+      disturbances_[i].drawn = cfg_.disturbances[i].value.sample(rng);
   for (std::size_t i = 0; i < u_.size(); ++i) *input_slot_[i] = 0.0;
   write_state_slots();
   evaluate_defines();
@@ -234,7 +330,21 @@ StepResult Env::step_input(const double* u, Rng& rng, double* obs) {
   for (std::size_t i = 0; i < x_.size(); ++i) *prev_state_slot_[i] = x_[i];
   for (std::size_t i = 0; i < define_slot_.size(); ++i) *prev_define_slot_[i] = *define_slot_[i];
 
-  integrator_->advance(*plant_, t_, dt_, u_.data(), x_.data());
+  // Impulses act at the start of this step, after the state at t_k was observed (and
+  // recorded, with prev_<name>) and before it is integrated over [t_k, t_k+1).
+  for (const auto& d : disturbances_)
+    if (d.impulse && step_ == d.at_step) x_[static_cast<std::size_t>(d.index)] += d.drawn;
+  // An input disturbance is an external force beside the actuator's: added after clipping,
+  // and seen by the plant only (the input variables keep the controller's clipped input).
+  const double* u_plant = u_.data();
+  if (has_input_disturbance_) {
+    u_plant_ = u_;
+    for (const auto& d : disturbances_)
+      if (!d.impulse) u_plant_[static_cast<std::size_t>(d.index)] += input_disturbance(d);
+    u_plant = u_plant_.data();
+  }
+
+  integrator_->advance(*plant_, t_, dt_, u_plant, x_.data());
   for (std::size_t i = 0; i < x_.size(); ++i)
     if (!std::isfinite(x_[i]))
       throw IntegrationError("state " + plant_->info().states[i].name +
@@ -260,6 +370,14 @@ StepResult Env::step_input(const double* u, Rng& rng, double* obs) {
   return r;
 }
 
+double Env::input_disturbance(const DisturbanceRuntime& d) const {
+  if (d.steps.empty()) return d.drawn;
+  double v = 0.0;
+  for (const auto& [first, value] : d.steps)
+    if (step_ >= first) v = value;
+  return v;
+}
+
 std::vector<double> Env::save_state() const {
   std::vector<double> s;
   s.push_back(t_);
@@ -267,7 +385,8 @@ std::vector<double> Env::save_state() const {
   s.insert(s.end(), x_.begin(), x_.end());
   s.insert(s.end(), u_.begin(), u_.end());
   for (int i = 0; i < vars_.size(); ++i) s.push_back(vars_[i]);
-  for (const auto& sensor : sensors_) s.push_back(sensor.last_quantized);
+  for (const auto& sensor : sensors_) s.push_back(sensor.memory);
+  for (const auto& d : disturbances_) s.push_back(d.drawn);
   const auto mem = integrator_->memory();
   s.push_back(static_cast<double>(mem.size()));
   s.insert(s.end(), mem.begin(), mem.end());
@@ -275,8 +394,8 @@ std::vector<double> Env::save_state() const {
 }
 
 void Env::load_state(const std::vector<double>& s) {
-  const std::size_t fixed =
-      2 + x_.size() + u_.size() + static_cast<std::size_t>(vars_.size()) + sensors_.size() + 1;
+  const std::size_t fixed = 2 + x_.size() + u_.size() + static_cast<std::size_t>(vars_.size()) +
+                            sensors_.size() + disturbances_.size() + 1;
   if (s.size() < fixed) throw std::runtime_error("saved env state does not match this env");
   std::size_t k = 0;
   t_ = s[k++];
@@ -284,7 +403,8 @@ void Env::load_state(const std::vector<double>& s) {
   for (auto& v : x_) v = s[k++];
   for (auto& v : u_) v = s[k++];
   for (int i = 0; i < vars_.size(); ++i) vars_[i] = s[k++];
-  for (auto& sensor : sensors_) sensor.last_quantized = s[k++];
+  for (auto& sensor : sensors_) sensor.memory = s[k++];
+  for (auto& d : disturbances_) d.drawn = s[k++];
   const auto n_mem = static_cast<std::size_t>(s[k++]);
   if (s.size() != fixed + n_mem)
     throw std::runtime_error("saved env state does not match this env");

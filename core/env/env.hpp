@@ -112,13 +112,30 @@ class Env {
   std::vector<double*> sensor_state_slot_, sensor_define_slot_;
   std::vector<Expression> sensor_defines_;
   struct SensorRuntime {
-    int kind = 0;  // 0 gaussian, 1 encoder
+    int kind = 0;  // 0 gaussian, 1 encoder, 2 drop, 3 freeze
     int var = -1, velocity = -1;
-    double sigma = 0, resolution = 0, last_quantized = 0;
+    double sigma = 0, resolution = 0, probability = 0;
+    int from_step = 0, until_step = 0;  // freeze: the window as step indices
+    // Saved by save_state: encoder the last quantised position, drop the last sample kept,
+    // freeze the frozen value.
+    double memory = 0;
   };
   std::vector<SensorRuntime> sensors_;
 
+  // Disturbances (cfg_.disturbances, in order); `drawn` is the episode's value.
+  struct DisturbanceRuntime {
+    bool impulse = false;
+    int index = -1;                             // impulse: the state; input: the input
+    int at_step = 0;                            // impulse: the step at whose start it fires
+    std::vector<std::pair<int, double>> steps;  // input: (first step, value) breakpoints
+    double drawn = 0;
+  };
+  std::vector<DisturbanceRuntime> disturbances_;
+  bool has_input_disturbance_ = false;
+  double input_disturbance(const DisturbanceRuntime& d) const;
+
   std::vector<double> x_, u_, u_command_, x_measured_;
+  std::vector<double> u_plant_;  // u_ plus the input disturbances, what the plant receives
   double t_ = 0.0;
   int step_ = 0;
 };
