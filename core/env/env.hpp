@@ -5,7 +5,9 @@
 // Every formula reads one VarTable holding, in this order: the states, the inputs (the
 // applied, clipped input), the goals, the plant parameters, the defined variables,
 // `prev_<name>` for each state and defined variable (values before the step), `t` [s] and
-// `step`. Observations see measured states when sensors are configured.
+// `step`. Observations see measured states when sensors are configured. Disturbances
+// (impulses at step starts, input disturbances added after clipping) act on the plant only;
+// docs/scenario-format.md gives their timing.
 #include <memory>
 #include <string>
 #include <vector>
