@@ -127,36 +127,59 @@ TEST_CASE("env state round trip continues an episode bit for bit", "[unit][check
   CHECK(a->state() == b->state());
 }
 
+namespace {
+
+// The learner's and trainer's saved state at the end of training `s` (2 envs, trainer seed
+// 11), straight through or stopped after 1234 steps (mid-episode), saved, loaded and continued.
+std::string trained_state(const Scenario& s, bool interrupt) {
+  const int obs_dim = make_env(s)->obs_dim();
+  auto learner = std::make_unique<NoisyLinearLearner>(obs_dim, 1);
+  auto trainer = std::make_unique<Trainer>(envs_of(s, 2), make_env(s), *learner, s.train, 11);
+  if (interrupt) {
+    trainer->run_for(1234);  // mid-episode
+    TensorStore store;
+    learner->save(store);
+    trainer->save(store);
+    const TensorStore loaded = parse_safetensors(serialize_safetensors(store), "mem");
+    learner = std::make_unique<NoisyLinearLearner>(obs_dim, 1);
+    trainer = std::make_unique<Trainer>(envs_of(s, 2), make_env(s), *learner, s.train, 11);
+    learner->load(loaded);
+    trainer->load(loaded);
+  }
+  while (!trainer->finished()) trainer->run_for(500);
+  TensorStore out;
+  learner->save(out);
+  trainer->save(out);
+  return serialize_safetensors(out);
+}
+
+}  // namespace
+
 TEST_CASE("a trainer stopped, saved and resumed ends where an uninterrupted one does",
           "[unit][checkpoint]") {
   const Scenario s = balance(
       {"train.steps=3000", "train.eval.every=1000", "train.eval.episodes=2", "train.n_envs=2"});
-  auto run = [&](bool interrupt) {
-    auto learner = std::make_unique<NoisyLinearLearner>(6, 1);
-    auto trainer = std::make_unique<Trainer>(envs_of(s, 2), make_env(s), *learner, s.train, 11);
-    if (interrupt) {
-      trainer->run_for(1234);  // mid-episode
-      TensorStore store;
-      learner->save(store);
-      trainer->save(store);
-      const TensorStore loaded = parse_safetensors(serialize_safetensors(store), "mem");
-      learner = std::make_unique<NoisyLinearLearner>(6, 1);
-      trainer = std::make_unique<Trainer>(envs_of(s, 2), make_env(s), *learner, s.train, 11);
-      learner->load(loaded);
-      trainer->load(loaded);
-    }
-    while (!trainer->finished()) trainer->run_for(500);
-    TensorStore out;
-    learner->save(out);
-    trainer->save(out);
-    return serialize_safetensors(out);
-  };
-  const std::string straight = run(false), resumed = run(true);
+  const std::string straight = trained_state(s, false), resumed = trained_state(s, true);
   CHECK(straight == resumed);
   // Evaluations at 1000, 2000 and 3000 steps.
   const TensorStore st = parse_safetensors(straight, "mem");
   CHECK(st.at("trainer.evals").shape[0] == 3);
   CHECK(st.get_int("trainer.step") == 3000);
+}
+
+TEST_CASE("a resumed trainer continues drawn disturbances and held or frozen samples bit for bit",
+          "[unit][checkpoint][disturbances]") {
+  // Episodes of 100 steps, so the interruption at 1234 falls after the push (step 25) and
+  // inside the freeze window (steps 30 .. 40) of an episode.
+  const Scenario s = load_scenario(
+      std::string(RLX_SOURCE_DIR) + "/scenarios/pendulum/push.yaml",
+      {"train.steps=3000", "train.eval.every=1000", "train.eval.episodes=2", "train.n_envs=2",
+       "env.max_steps=100", "env.terminate_if=[]",
+       "env.sensors=[{type: drop, variable: theta, probability: 0.3}, {type: freeze, variable: "
+       "omega, from: 0.6, until: 0.8}]",
+       "env.disturbances=[{type: impulse, variable: omega, at: 0.5, value: \"uniform(-1, 1)\"}, "
+       "{type: input, input: u, value: \"normal(0, 0.5)\"}]"});
+  CHECK(trained_state(s, false) == trained_state(s, true));
 }
 
 namespace {
