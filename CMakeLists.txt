@@ -25,6 +25,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Boost REQUIRED)  # header-only parts (Boost.Math's distributions)
 find_package(Threads REQUIRED)
+# PLplot (rlx plot, rlx report) ships no CMake package config on Debian, only pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 # GCC 12 raises false -Wmaybe-uninitialized warnings inside its own AVX-512 headers (GCC bug
 # 105593) for every Eigen user; they drown real warnings.
@@ -47,7 +50,7 @@ target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rlx_lib PUBLIC
   Eigen3::Eigen yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
   SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json ZLIB::ZLIB
-  Boost::headers Threads::Threads)
+  Boost::headers Threads::Threads PkgConfig::PLPLOT)
 
 file(GLOB RLX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(rlx ${RLX_CLI_SOURCES})

@@ -24,4 +24,15 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out);
 int run_diff(const std::string& a, const std::string& b, double rtol, double atol,
              const std::vector<std::string>& keys, const std::vector<std::string>& include);
 
+// rlx plot curves | trajectory | table: write an SVG and/or PNG (by --out's extension).
+int run_plot_curves(const std::string& dir, const std::string& out, const std::string& title);
+int run_plot_trajectory(const std::vector<std::string>& files,
+                        const std::vector<std::string>& labels,
+                        const std::vector<std::string>& vars, const std::string& scenario,
+                        const std::string& out, const std::string& title);
+int run_plot_table(const std::string& file, const std::string& metric, const std::string& out,
+                   const std::string& title);
+// rlx report: one self-contained HTML page for a train run or a sweep.
+int run_report(const std::string& dir, const std::string& out);
+
 }  // namespace rlx::cli

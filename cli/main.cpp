@@ -177,6 +177,67 @@ Command add_diff(CLI::App& app) {
           [o] { return rlx::cli::run_diff(o->a, o->b, o->rtol, o->atol, o->keys, o->include); }};
 }
 
+Command add_plot(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "plot", "Draw learning curves, trajectories or a sweep table as SVG and/or PNG");
+  cmd->require_subcommand(1);
+  struct Opts {
+    std::string dir, table, metric, scenario, out, title;
+    std::vector<std::string> files, labels, vars;
+  };
+  auto o = std::make_shared<Opts>();
+  const char* const out_help = "Image to write: .svg or .png, or a name without extension for both";
+  auto* curves = cmd->add_subcommand(
+      "curves",
+      "Evaluation return against steps: the mean over seeds with its 95 % Student-t band, "
+      "one line per sweep setting");
+  curves->add_option("dir", o->dir, "A train run (DIR/seed<k>/) or a sweep (DIR/trials/)")
+      ->required();
+  curves->add_option("--out", o->out, out_help)->required();
+  curves->add_option("--title", o->title, "Figure title (default: the directory name)");
+  auto* trajectory = cmd->add_subcommand(
+      "trajectory", "States and inputs of trajectory CSVs against time, one panel per variable");
+  trajectory->add_option("files", o->files, "Trajectory CSVs (rlx simulate --out), overlaid")
+      ->required();
+  trajectory->add_option("--label", o->labels, "Legend entry per file (default: the file stem)");
+  trajectory
+      ->add_option("--vars", o->vars,
+                   "Columns to draw, comma-separated (default: all but t, reward, obs:*)")
+      ->delimiter(',');
+  trajectory->add_option("--scenario", o->scenario,
+                         "Scenario whose plant gives the units when there is no units.csv "
+                         "beside the first CSV");
+  trajectory->add_option("--out", o->out, out_help)->required();
+  trajectory->add_option("--title", o->title, "Figure title");
+  auto* table = cmd->add_subcommand(
+      "table", "One metric of a sweep's table.csv: mean and 95 % interval per setting");
+  table->add_option("table", o->table, "table.csv written by rlx sweep")->required();
+  table->add_option("--metric", o->metric, "Metric, e.g. eval.mean_return")->required();
+  table->add_option("--out", o->out, out_help)->required();
+  table->add_option("--title", o->title, "Figure title (default: the metric)");
+  return {cmd, [o, curves, trajectory] {
+            if (curves->parsed()) return rlx::cli::run_plot_curves(o->dir, o->out, o->title);
+            if (trajectory->parsed())
+              return rlx::cli::run_plot_trajectory(o->files, o->labels, o->vars, o->scenario,
+                                                   o->out, o->title);
+            return rlx::cli::run_plot_table(o->table, o->metric, o->out, o->title);
+          }};
+}
+
+Command add_report(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "report",
+      "Write DIR/report.html: scenario, tables, learning curves, trajectories and per-seed "
+      "details of a train run or a sweep, in one self-contained file");
+  struct Opts {
+    std::string dir, out;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("dir", o->dir, "A train run or sweep output directory")->required();
+  cmd->add_option("--out", o->out, "HTML file to write (default: DIR/report.html)");
+  return {cmd, [o] { return rlx::cli::run_report(o->dir, o->out); }};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -205,7 +266,9 @@ int main(int argc, char** argv) {
                                          add_sweep(app, overrides),
                                          add_merge(app),
                                          add_eval(app, overrides),
-                                         add_diff(app)};
+                                         add_diff(app),
+                                         add_plot(app),
+                                         add_report(app)};
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,11 @@ packages=(
   build-essential cmake
   libeigen3-dev libyaml-cpp-dev libcli11-dev libsundials-dev libspdlog-dev libfmt-dev
   catch2 libmuparser-dev nlohmann-json3-dev zlib1g-dev libbenchmark-dev libboost-dev
+  # rlx plot / rlx report: PLplot with its cairo driver (PNG) and one fixed font, so PNG
+  # text renders the same on every machine that installs this list.
+  libplplot-dev plplot-driver-cairo fonts-dejavu-core
+  # The [browser] test opens a report in headless Chromium (large: ~100 MB installed).
+  chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,297 @@
+// render_figure with PLplot: the only file that includes the plotting library.
+#include <plplot/plplot.h>
+#include <stdio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include "results/plot_figure.hpp"
+
+namespace rlx {
+namespace {
+
+// PLplot keeps its streams in library-wide tables and is not thread-safe; one figure at a
+// time is drawn (rlx draws from one thread, the lock only makes that explicit).
+std::mutex& plplot_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Colour map 0: index 0 the background, 1 axes and text, then the Okabe-Ito palette (readable
+// for the common colour-vision deficiencies; yellow left out, it vanishes on white).
+struct Rgb {
+  int r, g, b;
+};
+constexpr Rgb kSeriesColours[] = {{0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
+                                  {230, 159, 0}, {86, 180, 233}, {0, 0, 0},     {128, 128, 128}};
+constexpr int kColourCount = static_cast<int>(std::size(kSeriesColours));
+constexpr int kFirstLine = 2;                          // cmap0 index of series i: 2 + i mod n
+constexpr int kFirstBand = kFirstLine + kColourCount;  // the same colours, translucent
+constexpr int kGrid = kFirstBand + kColourCount;       // light grey grid lines
+constexpr int kBackground = 0, kForeground = 1;
+
+int line_colour(std::size_t i) { return kFirstLine + static_cast<int>(i % kColourCount); }
+int band_colour(std::size_t i) { return kFirstBand + static_cast<int>(i % kColourCount); }
+
+// '#' starts a PLplot text escape (#gm = Greek mu); written text must not trigger one.
+std::string plplot_text(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    out += c;
+    if (c == '#') out += '#';
+  }
+  return out;
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!finite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  // Padded by 5 % each side so lines do not run along the frame; a flat or empty range gets
+  // a unit width.
+  Range padded(double pad = 0.05) const {
+    if (!(lo <= hi)) return {0.0, 1.0};
+    if (hi - lo <= 1e-12 * std::max(1.0, std::abs(hi))) return {lo - 1.0, hi + 1.0};
+    const double d = (hi - lo) * pad;
+    return {lo - d, hi + d};
+  }
+};
+
+// Runs of consecutive indices whose x, y (and band, when asked) are finite.
+std::vector<std::pair<std::size_t, std::size_t>> finite_runs(const PlotSeries& s, bool band) {
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  std::size_t start = 0;
+  bool open = false;
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  for (std::size_t i = 0; i <= n; ++i) {
+    const bool ok = i < n && finite(s.x[i]) && finite(s.y[i]) &&
+                    (!band || (finite(s.lo[i]) && finite(s.hi[i])));
+    if (ok && !open) start = i, open = true;
+    if (!ok && open) runs.emplace_back(start, i), open = false;
+  }
+  return runs;
+}
+
+bool has_band(const PlotSeries& s) {
+  return s.lo.size() == s.y.size() && s.hi.size() == s.y.size() && !s.y.empty();
+}
+
+std::size_t longest_label(const PlotPanel& p) {
+  std::size_t n = 0;
+  for (const auto& s : p.series) n = std::max(n, s.label.size());
+  return n;
+}
+
+void draw_legend(const PlotPanel& p) {
+  std::vector<PLINT> opts, text_colours, line_colours, line_styles;
+  std::vector<PLFLT> line_widths;
+  std::vector<std::string> texts;
+  for (std::size_t i = 0; i < p.series.size(); ++i) {
+    if (p.series[i].label.empty()) continue;
+    opts.push_back(p.categories.empty() ? PL_LEGEND_LINE : PL_LEGEND_SYMBOL);
+    text_colours.push_back(kForeground);
+    line_colours.push_back(line_colour(i));
+    line_styles.push_back(1);
+    line_widths.push_back(2.0);
+    texts.push_back(plplot_text(p.series[i].label));
+  }
+  if (texts.empty()) return;
+  std::vector<const char*> text_ptrs;
+  for (const auto& t : texts) text_ptrs.push_back(t.c_str());
+  std::vector<PLINT> symbol_numbers(texts.size(), 1);
+  std::vector<PLFLT> symbol_scales(texts.size(), 1.0);
+  std::vector<const char*> symbols(texts.size(), "#(229)");  // a filled circle (Hershey)
+  PLFLT w = 0.0, h = 0.0;
+  const auto n = static_cast<PLINT>(texts.size());
+  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.05, kBackground,
+           kForeground, 1, 0, 0, n, opts.data(), 1.0, 0.85, 2.0, 0.0, text_colours.data(),
+           text_ptrs.data(), nullptr, nullptr, nullptr, nullptr, line_colours.data(),
+           line_styles.data(), line_widths.data(), line_colours.data(), symbol_scales.data(),
+           symbol_numbers.data(), symbols.data());
+}
+
+void draw_lines(const PlotPanel& p) {
+  Range xr, yr;
+  for (const auto& s : p.series)
+    for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i) {
+      if (!finite(s.y[i])) continue;
+      xr.add(s.x[i]);
+      yr.add(s.y[i]);
+      if (has_band(s)) yr.add(s.lo[i]), yr.add(s.hi[i]);
+    }
+  const Range x = xr.lo <= xr.hi && xr.hi > xr.lo ? xr : xr.padded();
+  const Range y = yr.padded();
+  plwind(x.lo, x.hi, y.lo, y.hi);
+  plcol0(kGrid);  // grid first, under the data
+  plbox("g", 0.0, 0, "g", 0.0, 0);
+  // Bands first, so every line is drawn over every band.
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    const auto& s = p.series[k];
+    if (!has_band(s)) continue;
+    plcol0(band_colour(k));
+    for (auto [a, b] : finite_runs(s, true)) {
+      std::vector<PLFLT> px, py;
+      for (std::size_t i = a; i < b; ++i) px.push_back(s.x[i]), py.push_back(s.lo[i]);
+      for (std::size_t i = b; i-- > a;) px.push_back(s.x[i]), py.push_back(s.hi[i]);
+      if (px.size() >= 3) plfill(static_cast<PLINT>(px.size()), px.data(), py.data());
+    }
+  }
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    const auto& s = p.series[k];
+    plcol0(line_colour(k));
+    plwidth(2.0);
+    for (auto [a, b] : finite_runs(s, false)) {
+      const auto n = static_cast<PLINT>(b - a);
+      if (n >= 2)
+        plline(n, s.x.data() + a, s.y.data() + a);
+      else
+        plpoin(n, s.x.data() + a, s.y.data() + a, 17);
+    }
+    plwidth(1.0);
+  }
+  plcol0(kForeground);
+  plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+}
+
+// A horizontal dot chart (Cleveland): one row per category, the value on the x axis with
+// its interval as an error bar; several series are offset slightly within a row.
+void draw_dots(const PlotPanel& p) {
+  Range vr;
+  for (const auto& s : p.series)
+    for (std::size_t i = 0; i < s.y.size(); ++i) {
+      vr.add(s.y[i]);
+      if (has_band(s)) vr.add(s.lo[i]), vr.add(s.hi[i]);
+    }
+  const Range v = vr.padded();
+  const auto rows = static_cast<double>(p.categories.size());
+  plwind(v.lo, v.hi, rows - 0.5, -0.5);  // first category on top
+  plcol0(kGrid);
+  plbox("g", 0.0, 0, "", 0.0, 0);
+  const double spread = p.series.size() > 1 ? 0.5 / static_cast<double>(p.series.size()) : 0.0;
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    const auto& s = p.series[k];
+    plcol0(line_colour(k));
+    plwidth(2.0);
+    const double offset =
+        spread * (static_cast<double>(k) - 0.5 * static_cast<double>(p.series.size() - 1));
+    for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i) {
+      PLFLT row = s.x[i] + offset, val = s.y[i];
+      if (!finite(val)) continue;
+      if (has_band(s) && finite(s.lo[i]) && finite(s.hi[i])) {
+        PLFLT lo = s.lo[i], hi = s.hi[i];
+        plerrx(1, &lo, &hi, &row);
+      }
+      plssym(0.0, 1.6);
+      plpoin(1, &val, &row, 17);
+      plssym(0.0, 1.0);
+    }
+    plwidth(1.0);
+  }
+  plcol0(kForeground);
+  plbox("bcnst", 0.0, 0, "bc", 1.0, 0);
+  for (std::size_t i = 0; i < p.categories.size(); ++i) {
+    const double pos = 1.0 - (static_cast<double>(i) + 0.5) / rows;  // from the bottom
+    plmtex("lv", 0.8, pos, 1.0, plplot_text(p.categories[i]).c_str());
+  }
+}
+
+// Margins in pixels: room for tick labels and axis labels; a legend column on the right and
+// category names on the left when the panel has them.
+struct Margins {
+  double left, right, top, bottom;
+};
+Margins margins_of(const PlotPanel& p) {
+  std::size_t cat = 0;
+  for (const auto& c : p.categories) cat = std::max(cat, c.size());
+  const std::size_t legend = longest_label(p);
+  return {p.categories.empty() ? 90.0 : 30.0 + 8.5 * static_cast<double>(cat),
+          legend == 0 ? 30.0 : 110.0 + 8.5 * static_cast<double>(legend), 45.0, 65.0};
+}
+
+void draw_figure(const Figure& f) {
+  plspage(0, 0, f.width, f.panel_height * static_cast<int>(f.panels.size()) + 40, 0, 0);
+  plscmap0n(kGrid + 1);
+  plscol0(kGrid, 215, 215, 215);
+  plscolbg(255, 255, 255);
+  plscol0(kForeground, 0, 0, 0);
+  for (int i = 0; i < kColourCount; ++i) {
+    const Rgb c = kSeriesColours[i];
+    plscol0(kFirstLine + i, c.r, c.g, c.b);
+    plscol0a(kFirstBand + i, c.r, c.g, c.b, 0.22);
+  }
+  plinit();
+  pladv(0);
+  const double page_w = f.width;
+  const double page_h = f.panel_height * static_cast<double>(f.panels.size()) + 40.0;
+  // PLplot scales its default character height with the mean of the page's width and
+  // height; this keeps text the size it has on a 960 x 400 page whatever the figure's size.
+  const double text_scale = 680.0 / (0.5 * (page_w + page_h));
+  plschr(0.0, text_scale);
+  plcol0(kForeground);
+  if (!f.title.empty()) {
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    plschr(0.0, 1.25 * text_scale);
+    plmtex("t", -1.6, 0.5, 0.5, plplot_text(f.title).c_str());
+    plschr(0.0, text_scale);
+  }
+  for (std::size_t i = 0; i < f.panels.size(); ++i) {
+    const PlotPanel& p = f.panels[i];
+    const Margins m = margins_of(p);
+    const double top = 40.0 + f.panel_height * static_cast<double>(i);
+    const double bottom = top + f.panel_height;
+    plvpor(m.left / page_w, 1.0 - m.right / page_w, 1.0 - (bottom - m.bottom) / page_h,
+           1.0 - (top + m.top) / page_h);
+    if (p.categories.empty())
+      draw_lines(p);
+    else
+      draw_dots(p);
+    plcol0(kForeground);
+    pllab(plplot_text(p.x_label).c_str(), plplot_text(p.y_label).c_str(),
+          plplot_text(p.title).c_str());
+    if (i == 0) draw_legend(p);  // the series are the same files in every panel
+  }
+}
+
+}  // namespace
+
+PlotFormat plot_format_of(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".svg") return PlotFormat::svg;
+  if (ext == ".png") return PlotFormat::png;
+  throw std::invalid_argument("'" + path + "': cannot tell the image format from '" + ext +
+                              "'; valid: .svg, .png (no extension: both)");
+}
+
+std::string render_figure(const Figure& figure, PlotFormat format) {
+  if (figure.panels.empty()) throw std::runtime_error("a figure needs at least one panel");
+  std::lock_guard lock(plplot_mutex());
+  // The drivers write to a FILE*; a memory stream keeps the bytes off the disk until the
+  // caller writes them atomically. PLplot closes the stream in plend1.
+  char* buffer = nullptr;
+  std::size_t size = 0;
+  FILE* stream = open_memstream(&buffer, &size);
+  if (!stream) throw std::runtime_error("cannot open a memory stream for the plot");
+  PLINT id = 0;
+  plmkstrm(&id);
+  plsdev(format == PlotFormat::svg ? "svg" : "pngcairo");
+  plsfile(stream);
+  draw_figure(figure);
+  plend1();  // flushes the page and fcloses `stream`
+  std::unique_ptr<char, decltype(&free)> owned(buffer, &free);
+  if (size == 0) throw std::runtime_error("the plot driver wrote nothing");
+  return std::string(buffer, size);
+}
+
+}  // namespace rlx
