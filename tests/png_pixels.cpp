@@ -104,4 +104,10 @@ std::size_t distinct_colours(const RgbaImage& image) {
   return std::unordered_set<std::uint32_t>(image.pixels.begin(), image.pixels.end()).size();
 }
 
+std::size_t count_colour(const RgbaImage& image, std::uint32_t rgb) {
+  std::size_t n = 0;
+  for (std::uint32_t p : image.pixels) n += (p >> 8) == rgb;
+  return n;
+}
+
 }  // namespace rlx::test

@@ -19,4 +19,7 @@ RgbaImage decode_png(const std::string& bytes);
 // Number of distinct colours in the image.
 std::size_t distinct_colours(const RgbaImage& image);
 
+// Pixels whose red, green and blue are exactly `rgb` (0xRRGGBB), whatever their alpha.
+std::size_t count_colour(const RgbaImage& image, std::uint32_t rgb);
+
 }  // namespace rlx::test

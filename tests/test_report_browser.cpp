@@ -106,4 +106,8 @@ TEST_CASE("report.html opens in headless Chromium with every plot decoded and ev
   CHECK(shot.height == 2400);
   // A blank or failed page has a handful of colours; text, plots and bands have hundreds.
   CHECK(test::distinct_colours(shot) > 200);
+  // The first two series colours of the plots (Okabe-Ito blue and vermillion; the page's
+  // own style uses neither): the learning curve and the trajectories are on the screen.
+  CHECK(test::count_colour(shot, 0x0072B2) > 500);
+  CHECK(test::count_colour(shot, 0xD55E00) > 500);
 }
