@@ -24,7 +24,9 @@ struct PlotPanel {
 struct Figure {
   std::string title;
   std::vector<PlotPanel> panels;  // stacked top to bottom
-  int width = 960;                // pixels (SVG: points)
+  // Pixels (SVG: points); grown so the plot area keeps 640 px next to long legend entries
+  // or category names.
+  int width = 960;
   int panel_height = 420;
 };
 

@@ -36,6 +36,9 @@ constexpr int kGrid = kFirstBand + kColourCount;       // light grey grid lines
 constexpr int kBackground = 0, kForeground = 1;
 
 int line_colour(std::size_t i) { return kFirstLine + static_cast<int>(i % kColourCount); }
+// Past the palette, series k also gets PLplot's dash pattern 1 + k / 8 (8 patterns), so up
+// to 64 series stay distinguishable.
+int line_style(std::size_t i) { return 1 + static_cast<int>((i / kColourCount) % 8); }
 int band_colour(std::size_t i) { return kFirstBand + static_cast<int>(i % kColourCount); }
 
 // '#' starts a PLplot text escape (#gm = Greek mu); written text must not trigger one.
@@ -93,33 +96,42 @@ std::size_t longest_label(const PlotPanel& p) {
   return n;
 }
 
-void draw_legend(const PlotPanel& p) {
-  std::vector<PLINT> opts, text_colours, line_colours, line_styles;
-  std::vector<PLFLT> line_widths;
-  std::vector<std::string> texts;
-  for (std::size_t i = 0; i < p.series.size(); ++i) {
-    if (p.series[i].label.empty()) continue;
-    opts.push_back(p.categories.empty() ? PL_LEGEND_LINE : PL_LEGEND_SYMBOL);
-    text_colours.push_back(kForeground);
-    line_colours.push_back(line_colour(i));
-    line_styles.push_back(1);
-    line_widths.push_back(2.0);
-    texts.push_back(plplot_text(p.series[i].label));
+// The legend in the panel's right margin (so it never covers data): one row per labelled
+// series from the top, a line sample (a dot for dot charts) and the label. Rows shrink, text
+// with them, when there are more than the margin's height holds at 24 px each.
+struct Box {
+  double x0, x1, y0, y1;  // normalised device coordinates
+  double width_px, height_px;
+};
+void draw_legend(const PlotPanel& p, const Box& box, double text_scale) {
+  std::vector<std::size_t> entries;
+  for (std::size_t i = 0; i < p.series.size(); ++i)
+    if (!p.series[i].label.empty()) entries.push_back(i);
+  if (entries.empty()) return;
+  plvpor(box.x0, box.x1, box.y0, box.y1);
+  plwind(0.0, 1.0, 0.0, 1.0);
+  const double row_px = std::min(24.0, box.height_px / static_cast<double>(entries.size()));
+  plschr(0.0, text_scale * 0.9 * std::min(1.0, row_px / 24.0));
+  const double row = row_px / box.height_px, sample = 36.0 / box.width_px;
+  for (std::size_t j = 0; j < entries.size(); ++j) {
+    const std::size_t k = entries[j];
+    PLFLT y = 1.0 - (static_cast<double>(j) + 0.5) * row;
+    plcol0(line_colour(k));
+    plwidth(2.0);
+    if (p.categories.empty()) {
+      pllsty(line_style(k));
+      PLFLT xs[2] = {0.0, sample}, ys[2] = {y, y};
+      plline(2, xs, ys);
+      pllsty(1);
+    } else {
+      PLFLT x = 0.5 * sample;
+      plpoin(1, &x, &y, 17);
+    }
+    plwidth(1.0);
+    plcol0(kForeground);
+    plptex(sample + 8.0 / box.width_px, y, 1.0, 0.0, 0.0, plplot_text(p.series[k].label).c_str());
   }
-  if (texts.empty()) return;
-  std::vector<const char*> text_ptrs;
-  for (const auto& t : texts) text_ptrs.push_back(t.c_str());
-  std::vector<PLINT> symbol_numbers(texts.size(), 1);
-  std::vector<PLFLT> symbol_scales(texts.size(), 1.0);
-  std::vector<const char*> symbols(texts.size(), "#(229)");  // a filled circle (Hershey)
-  PLFLT w = 0.0, h = 0.0;
-  const auto n = static_cast<PLINT>(texts.size());
-  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.05, kBackground,
-           kForeground, 1, 0, 0, n, opts.data(), 1.0, 0.85, 2.0, 0.0, text_colours.data(),
-           text_ptrs.data(), nullptr, nullptr, nullptr, nullptr, line_colours.data(),
-           line_styles.data(), line_widths.data(), line_colours.data(), symbol_scales.data(),
-           symbol_numbers.data(), symbols.data());
+  plschr(0.0, text_scale);
 }
 
 void draw_lines(const PlotPanel& p) {
@@ -151,6 +163,7 @@ void draw_lines(const PlotPanel& p) {
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const auto& s = p.series[k];
     plcol0(line_colour(k));
+    pllsty(line_style(k));
     plwidth(2.0);
     for (auto [a, b] : finite_runs(s, false)) {
       const auto n = static_cast<PLINT>(b - a);
@@ -160,6 +173,7 @@ void draw_lines(const PlotPanel& p) {
         plpoin(n, s.x.data() + a, s.y.data() + a, 17);
     }
     plwidth(1.0);
+    pllsty(1);
   }
   plcol0(kForeground);
   plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
@@ -217,11 +231,22 @@ Margins margins_of(const PlotPanel& p) {
   for (const auto& c : p.categories) cat = std::max(cat, c.size());
   const std::size_t legend = longest_label(p);
   return {p.categories.empty() ? 90.0 : 30.0 + 8.5 * static_cast<double>(cat),
-          legend == 0 ? 30.0 : 110.0 + 8.5 * static_cast<double>(legend), 45.0, 65.0};
+          legend == 0 ? 30.0 : 80.0 + 9.0 * static_cast<double>(legend), 45.0, 65.0};
+}
+
+// The figure's width, grown when long legend entries or category names would leave the
+// plot area narrower than 640 pixels.
+int page_width(const Figure& f) {
+  double width = f.width;
+  for (const auto& p : f.panels) {
+    const Margins m = margins_of(p);
+    width = std::max(width, m.left + m.right + 640.0);
+  }
+  return static_cast<int>(std::ceil(width));
 }
 
 void draw_figure(const Figure& f) {
-  plspage(0, 0, f.width, f.panel_height * static_cast<int>(f.panels.size()) + 40, 0, 0);
+  plspage(0, 0, page_width(f), f.panel_height * static_cast<int>(f.panels.size()) + 40, 0, 0);
   plscmap0n(kGrid + 1);
   plscol0(kGrid, 215, 215, 215);
   plscolbg(255, 255, 255);
@@ -233,7 +258,7 @@ void draw_figure(const Figure& f) {
   }
   plinit();
   pladv(0);
-  const double page_w = f.width;
+  const double page_w = page_width(f);
   const double page_h = f.panel_height * static_cast<double>(f.panels.size()) + 40.0;
   // PLplot scales its default character height with the mean of the page's width and
   // height; this keeps text the size it has on a 960 x 400 page whatever the figure's size.
@@ -260,7 +285,12 @@ void draw_figure(const Figure& f) {
     plcol0(kForeground);
     pllab(plplot_text(p.x_label).c_str(), plplot_text(p.y_label).c_str(),
           plplot_text(p.title).c_str());
-    if (i == 0) draw_legend(p);  // the series are the same files in every panel
+    if (i == 0)  // the series are the same files in every panel
+      draw_legend(
+          p,
+          {1.0 - (m.right - 20.0) / page_w, 1.0 - 4.0 / page_w, 1.0 - (bottom - m.bottom) / page_h,
+           1.0 - (top + m.top) / page_h, m.right - 24.0, f.panel_height - m.top - m.bottom},
+          text_scale);
   }
 }
 

@@ -162,6 +162,14 @@ TEST_CASE("rendering is deterministic and writes real SVG and PNG", "[unit][plot
   CHECK(img.height == f.panel_height * 3 + 40);
   CHECK(test::distinct_colours(img) > 20);  // lines in two colours, antialiased text
 
+  // A long legend entry widens the figure instead of squeezing the plot.
+  Figure wide = f;
+  wide.panels.resize(1);
+  wide.panels[0].series[0].label = std::string(60, 'x');
+  const test::RgbaImage wide_img = test::decode_png(render_figure(wide, PlotFormat::png));
+  CHECK(wide_img.width > f.width);
+  CHECK(wide_img.height == f.panel_height + 40);
+
   CHECK(plot_targets("a/b.svg").size() == 1);
   CHECK(plot_targets("a/b").size() == 2);
   CHECK_THROWS_WITH(plot_targets("b.pdf"), Catch::Contains("valid: .svg, .png"));
