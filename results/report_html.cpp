@@ -106,7 +106,8 @@ std::vector<fs::path> simulate_dirs(const fs::path& dir) {
   return out;
 }
 
-std::string simulate_section(const fs::path& sim, const std::string& scenario_file, int index) {
+// Element ids carry the directory name: "plot-trajectories-sim".
+std::string simulate_section(const fs::path& sim, const std::string& scenario_file) {
   std::vector<TrajectoryFile> files;
   std::vector<fs::path> csvs;
   for (const auto& e : fs::directory_iterator(sim)) {
@@ -117,7 +118,7 @@ std::string simulate_section(const fs::path& sim, const std::string& scenario_fi
   std::sort(csvs.begin(), csvs.end());
   for (const auto& c : csvs) files.push_back({c.string(), c.stem().string()});
   std::string body;
-  const std::string tag = std::to_string(index);
+  const std::string tag = sim.filename().string();
   if (fs::exists(sim / "metrics.csv"))
     body += "<h3>Control metrics</h3>\n" +
             html_table("table-metrics-" + tag, read_csv_file((sim / "metrics.csv").string()));
@@ -130,7 +131,8 @@ std::string simulate_section(const fs::path& sim, const std::string& scenario_fi
         "States and inputs against time of " + std::to_string(files.size()) + " trajectories in " +
             sim.filename().string() + "/ (one panel per variable).");
   }
-  return section("simulate-" + tag, "Simulation: " + sim.filename().string() + "/", body);
+  return section(html_escape("simulate-" + tag), "Simulation: " + sim.filename().string() + "/",
+                 body);
 }
 
 std::string train_report(const fs::path& dir) {
@@ -181,9 +183,7 @@ std::string train_report(const fs::path& dir) {
                       "the mean over seeds.</p>\n");
   html += section("curves", "Learning curve", curves_figure(curves, scenario_name));
   const fs::path config = seeds.front() / "config.yaml";
-  int index = 0;
-  for (const auto& sim : simulate_dirs(dir))
-    html += simulate_section(sim, config.string(), index++);
+  for (const auto& sim : simulate_dirs(dir)) html += simulate_section(sim, config.string());
   if (fs::exists(config))
     html += section("scenario",
                     "Resolved scenario (" + seeds.front().filename().string() + "/config.yaml)",
@@ -255,6 +255,11 @@ std::string sweep_report(const fs::path& dir) {
   }
   const std::vector<LearningCurve> curves = read_learning_curves(dir.string());
   html += section("curves", "Learning curves", curves_figure(curves, name));
+  const fs::path first_config =
+      curves.front().seeds.empty()
+          ? fs::path()
+          : fs::path(curves.front().seeds.front().seed_dir) / "config.yaml";
+  for (const auto& sim : simulate_dirs(dir)) html += simulate_section(sim, first_config.string());
   std::string scenarios;
   for (const auto& group : sorted_subdirs(dir / "trials")) {
     const auto seeds = sorted_subdirs(group);

@@ -2,6 +2,7 @@
 // input (exit 2, a message naming the file and the nearest valid choice, nothing written).
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 
 #include "tests/cli_helpers.hpp"
 #include "tests/report_fixture.hpp"
@@ -75,16 +76,20 @@ TEST_CASE("rlx report: one self-contained, deterministic page with every section
   test::TempDir dir("report");
   const std::string run = (dir / "run").string();
   test::make_tiny_train_run(run);
+  // A second simulate output whose cells are markup: it must arrive as text.
+  fs::create_directories(dir / "run/evil");
+  std::ofstream(dir / "run/evil/metrics.csv") << "policy,return\n\"<script>x</script>&\",1\n";
   std::string out;
   REQUIRE(test::run_rlx("report " + run, out) == 0);
   const std::string html = test::read_file(run + "/report.html");
+  CHECK_THAT(html, Catch::Contains("<td>&lt;script&gt;x&lt;/script&gt;&amp;</td>"));
   REQUIRE(test::run_rlx("report " + run + " --out " + (dir / "again.html").string(), out) == 0);
   CHECK(html == test::read_file((dir / "again.html").string()));
   CHECK(html.find("://") == std::string::npos);  // no external URL of any kind
   CHECK(html.find("<script") == std::string::npos);
   for (const char* id :
-       {"id=\"plot-curves\"", "id=\"plot-trajectories-0\"", "id=\"table-seeds\"",
-        "id=\"table-metrics-0\"", "id=\"scenario-yaml\"", "id=\"table-evals-seed0\"",
+       {"id=\"plot-curves\"", "id=\"plot-trajectories-sim\"", "id=\"table-seeds\"",
+        "id=\"table-metrics-sim\"", "id=\"scenario-yaml\"", "id=\"table-evals-seed0\"",
         "id=\"table-evals-seed1\"", "id=\"table-summary-seed1\""})
     CHECK_THAT(html, Catch::Contains(id));
   CHECK_THAT(html, Catch::Contains("src=\"data:image/png;base64,iVBORw0KGgo"));  // PNG magic
