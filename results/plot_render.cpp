@@ -230,7 +230,8 @@ Margins margins_of(const PlotPanel& p) {
   std::size_t cat = 0;
   for (const auto& c : p.categories) cat = std::max(cat, c.size());
   const std::size_t legend = longest_label(p);
-  return {p.categories.empty() ? 90.0 : 30.0 + 8.5 * static_cast<double>(cat),
+  // About 10 px per character at the text size draw_figure sets (measured on DejaVu Sans).
+  return {p.categories.empty() ? 90.0 : 40.0 + 10.0 * static_cast<double>(cat),
           legend == 0 ? 30.0 : 80.0 + 9.0 * static_cast<double>(legend), 45.0, 65.0};
 }
 

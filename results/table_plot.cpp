@@ -30,7 +30,6 @@ Figure table_figure(const CsvTable& table, const std::string& file, const std::s
 
   PlotPanel panel;
   panel.x_label = metric + " (mean, 95 % interval)";
-  panel.title = "one row per setting";
   PlotSeries s;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
