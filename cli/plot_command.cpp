@@ -30,9 +30,10 @@ int plot(const std::string& out, BuildFigure build) {
 
 int run_plot_curves(const std::string& dir, const std::string& out, const std::string& title) {
   return plot(out, [&] {
-    return learning_curve_figure(
-        read_learning_curves(dir),
-        title.empty() ? std::filesystem::path(dir).filename().string() : title);
+    std::filesystem::path named = std::filesystem::absolute(dir).lexically_normal();
+    if (named.filename().empty()) named = named.parent_path();  // "runs/x/"
+    return learning_curve_figure(read_learning_curves(dir),
+                                 title.empty() ? named.filename().string() : title);
   });
 }
 

@@ -1,0 +1,129 @@
+#include "results/report_parts.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "results/csv_column.hpp"
+#include "results/diff.hpp"
+#include "results/html.hpp"
+#include "results/plot_figure.hpp"
+#include "results/report_parts.hpp"
+#include "results/statistics.hpp"
+#include "results/table_plot.hpp"
+#include "results/trajectory_plot.hpp"
+
+namespace rlx::report {
+namespace {
+
+const char* const kBandCaption =
+    "Greedy evaluation return (evals.csv mean_return) against environment steps: the line is "
+    "the mean over seeds, the band the 95 % confidence interval of that mean, "
+    "mean -/+ t(0.975, n-1) s / sqrt(n) with s the sample standard deviation over the n seeds "
+    "that evaluated at that step (no band where n = 1).";
+
+}  // namespace
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open '" + p.string() + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  try {
+    return nlohmann::json::parse(read_text(p));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(p.string() + ": " + e.what());
+  }
+}
+
+std::string pre(const std::string& id, const std::string& text) {
+  return "<pre id=\"" + html_escape(id) + "\">" + html_escape(text) + "</pre>\n";
+}
+
+std::string section(const std::string& id, const std::string& title, const std::string& body) {
+  return "<section id=\"" + id + "\">\n<h2>" + html_escape(title) + "</h2>\n" + body +
+         "</section>\n";
+}
+
+std::string cell_of(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_null()) return "";
+  return v.dump();
+}
+
+// summary.json as (dotted key, value) rows, nested objects flattened; the wall-clock
+// fields (wall_s, steps_per_s, time_split_s) left out so the page is deterministic.
+void flatten(const nlohmann::json& j, const std::string& prefix,
+             std::vector<std::vector<std::string>>& rows) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string key = prefix.empty() ? k : prefix + "." + k;
+    if (is_time_column(key)) continue;
+    if (v.is_object())
+      flatten(v, key, rows);
+    else
+      rows.push_back({key, cell_of(v)});
+  }
+}
+
+std::string format_number(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
+
+std::vector<fs::path> sorted_subdirs(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory()) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string curves_figure(const std::vector<LearningCurve>& curves, const std::string& title) {
+  return html_png_figure("plot-curves",
+                         render_figure(learning_curve_figure(curves, title), PlotFormat::png),
+                         kBandCaption);
+}
+
+// Directories of simulate outputs: DIR/sim and every direct subdirectory with a metrics.csv.
+std::vector<fs::path> simulate_dirs(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& d : sorted_subdirs(dir))
+    if (d.filename() == "sim" || fs::exists(d / "metrics.csv")) out.push_back(d);
+  return out;
+}
+
+// Element ids carry the directory name: "plot-trajectories-sim".
+std::string simulate_section(const fs::path& sim, const std::string& scenario_file) {
+  std::vector<TrajectoryFile> files;
+  std::vector<fs::path> csvs;
+  for (const auto& e : fs::directory_iterator(sim)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".csv" && name != "metrics.csv" && name != "units.csv")
+      csvs.push_back(e.path());
+  }
+  std::sort(csvs.begin(), csvs.end());
+  for (const auto& c : csvs) files.push_back({c.string(), c.stem().string()});
+  std::string body;
+  const std::string tag = sim.filename().string();
+  if (fs::exists(sim / "metrics.csv"))
+    body += "<h3>Control metrics</h3>\n" +
+            html_table("table-metrics-" + tag, read_csv_file((sim / "metrics.csv").string()));
+  if (!files.empty()) {
+    TrajectoryPlotOptions opt;
+    opt.title = sim.filename().string();
+    opt.units = units_for(sim.string(), fs::exists(scenario_file) ? scenario_file : "");
+    body += html_png_figure(
+        "plot-trajectories-" + tag, render_figure(trajectory_figure(files, opt), PlotFormat::png),
+        "States and inputs against time of " + std::to_string(files.size()) + " trajectories in " +
+            sim.filename().string() + "/ (one panel per variable).");
+  }
+  return section(html_escape("simulate-" + tag), "Simulation: " + sim.filename().string() + "/",
+                 body);
+}
+
+}  // namespace rlx::report
