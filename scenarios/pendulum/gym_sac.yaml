@@ -24,3 +24,9 @@ train:
   steps: 20000
   seeds: [0, 1, 2]
   eval: {every: 2000, episodes: 10}
+# Control metrics of rlx eval and rlx simulate (docs/evaluation.md): the angle from upright.
+# It is a distance, so settling and rise time measure the swing-up and overshoot is 0.
+metrics:
+  error: abs(wrap(theta))
+  band_kind: absolute
+  band: 0.1  # rad
