@@ -1,5 +1,10 @@
 #include "results/html.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+
 namespace rlx {
 
 std::string html_escape(const std::string& text) {
@@ -54,6 +59,22 @@ std::string base64_encode(const std::string& bytes) {
   return out;
 }
 
+namespace {
+
+// A number written in full round-trip precision (-96.40449005163956) reads badly in a table:
+// show 6 significant digits and keep the exact value as the cell's tooltip.
+std::string table_cell(const std::string& cell) {
+  if (cell.size() <= 8) return "<td>" + html_escape(cell) + "</td>";
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size() || !std::isfinite(v))
+    return "<td>" + html_escape(cell) + "</td>";
+  return "<td title=\"" + html_escape(cell) + "\">" + html_escape(fmt::format("{:.6g}", v)) +
+         "</td>";
+}
+
+}  // namespace
+
 std::string html_table(const std::string& id, const std::vector<std::string>& header,
                        const std::vector<std::vector<std::string>>& rows) {
   std::string out = "<table class=\"data\" id=\"" + html_escape(id) + "\">\n<thead><tr>";
@@ -61,7 +82,7 @@ std::string html_table(const std::string& id, const std::vector<std::string>& he
   out += "</tr></thead>\n<tbody>\n";
   for (const auto& row : rows) {
     out += "<tr>";
-    for (const auto& cell : row) out += "<td>" + html_escape(cell) + "</td>";
+    for (const auto& cell : row) out += table_cell(cell);
     out += "</tr>\n";
   }
   return out + "</tbody>\n</table>\n";

@@ -14,7 +14,8 @@ std::string html_escape(const std::string& text);
 // RFC 4648 base64 with padding.
 std::string base64_encode(const std::string& bytes);
 
-// <table class="data" id="ID"> with a header row and one row per CSV row, cells escaped.
+// <table class="data" id="ID"> with a header row and one row per CSV row, cells escaped;
+// long numbers shown to 6 significant digits, the exact value in the cell's title.
 std::string html_table(const std::string& id, const std::vector<std::string>& header,
                        const std::vector<std::vector<std::string>>& rows);
 std::string html_table(const std::string& id, const CsvTable& table);
