@@ -273,7 +273,8 @@ int main(int argc, char** argv) {
   CLI::App app{"rlx " RLX_VERSION
                ": reproducible reinforcement-learning control experiments from YAML scenarios.\n"
                "Exit codes: 0 success, 1 a difference, failed check or failed trial, 2 bad input,\n"
-               "130 interrupted (rlx train: checkpointed, continue with --resume)."};
+               "130 interrupted by Ctrl-C, 143 by SIGTERM (train, sweep: checkpointed, continue\n"
+               "with --resume)."};
   app.require_subcommand(1);
   // Global options, accepted before or after the subcommand (rlx train x.yaml --quiet).
   app.fallthrough();

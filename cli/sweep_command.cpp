@@ -61,7 +61,7 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
           "sweep: interrupted; {} of {} trials finished; continue with rlx sweep {} --out {} "
           "--resume",
           s.skipped + s.ran, s.trials, file, s.out_dir);
-      return 130;
+      return interrupted_exit_code(*opt.stop_requested);
     }
     std::cout << fmt::format(
         "{}: {} trials ({} run now, {} already done), {} failed -> {}/results.csv, table.csv, "

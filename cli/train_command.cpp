@@ -31,7 +31,7 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
       opt.trial_number = static_cast<int>(i + 1);
       opt.trial_count = static_cast<int>(s.train.seeds.size());
       const TrialOutcome t = train_trial(s, seed, opt);
-      if (t.status == "interrupted") return 130;
+      if (t.status == "interrupted") return interrupted_exit_code(*opt.stop_requested);
       if (t.status != "ok") ++failed;
       if (t.status == "ok") finals.push_back(t.final_eval.mean_return);
       std::cout << fmt::format(
