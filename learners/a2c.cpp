@@ -11,7 +11,8 @@
 
 namespace rlx {
 
-A2c::A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng) : cfg_(cfg), ac_(net, rng) {
+A2c::A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng)
+    : ActorCriticLearner(net, rng), cfg_(cfg) {
   if (cfg.use_rms_prop) {
     // SB3 A2C: th.optim.RMSprop(alpha=0.99, eps=rms_prop_eps, weight_decay=0).
     const RmsPropConfig rc{cfg.learning_rate, 0.99, cfg.rms_prop_eps};

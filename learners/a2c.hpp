@@ -10,6 +10,7 @@
 #include "core/learn/learner.hpp"
 #include "core/nn/mlp.hpp"
 #include "core/nn/optim.hpp"
+#include "learners/actor_critic_learner.hpp"
 #include "learners/gaussian_policy.hpp"
 #include "learners/rmsprop.hpp"
 
@@ -28,32 +29,22 @@ struct A2cConfig {
 };
 const Schema<A2cConfig>& a2c_schema();
 
-class A2c final : public Learner {
+class A2c final : public ActorCriticLearner {
  public:
   A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng);
 
-  void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
-    ac_.act(obs, rng, actions);
-  }
-  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
-    ac_.act_greedy(obs, actions);
-  }
-  void observe(const TransitionBatch& batch) override { ready_ = ac_.observe(batch); }
   bool update(Rng& rng, LearnerMetrics& metrics) override;
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "a2c"; }
-  std::optional<PolicyGraph> policy_graph() const override { return ac_.greedy_graph(); }
 
  private:
   void step_optimisers();
 
   A2cConfig cfg_;
-  GaussianActorCritic ac_;
   // One optimiser per trainable vector: torch's optimisers are element-wise, so this equals
   // one optimiser over all parameters.
   RmsProp rms_actor_, rms_critic_, rms_log_std_;
   nn::Adam<float> adam_actor_, adam_critic_, adam_log_std_;
-  bool ready_ = false;
   std::int64_t n_updates_ = 0;
   std::vector<int> order_;
   Eigen::VectorXf dlogp_, dvalue_;

@@ -65,12 +65,8 @@ void A2cMeur::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
 }
 
 std::optional<PolicyGraph> A2cMeur::policy_graph() const {
-  PolicyGraph g;  // act_greedy: tanh of the mean rows; the sigma rows are not used
-  g.network = "actor";
-  g.layers = policy_layers(actor_);
-  g.head = PolicyHead::kTanh;
-  g.action_rows = cfg_.act_dim;
-  return g;
+  // act_greedy: tanh of the mean rows; the sigma rows are not used
+  return network_policy("actor", actor_, PolicyHead::kTanh, cfg_.act_dim);
 }
 
 void A2cMeur::observe(const TransitionBatch& b) {

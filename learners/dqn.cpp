@@ -86,12 +86,8 @@ class Dqn final : public Learner {
   }
 
   std::optional<PolicyGraph> policy_graph() const override {
-    PolicyGraph g;  // act_greedy: the first index of the largest Q
-    g.network = "q_net";
-    g.layers = policy_layers(q_net_);
-    g.head = PolicyHead::kArgmax;
-    g.action_rows = ctx_.n_actions;
-    return g;
+    // act_greedy: the first index of the largest Q
+    return network_policy("q_net", q_net_, PolicyHead::kArgmax, ctx_.n_actions);
   }
 
   void observe(const TransitionBatch& b) override {
@@ -218,28 +214,16 @@ std::unique_ptr<Learner> make_dqn_learner(const DqnConfig& cfg, const LearnerCon
 Schema<DqnConfig> dqn_schema() {
   using C = DqnConfig;
   Schema<C> s("learner dqn");
-  s.number("learning_rate", &C::learning_rate, "", "Adam step size", 0, 1)
-      .integer("buffer_size", &C::buffer_size, "replay buffer capacity [transitions]", 1, 1e9,
-               "transitions")
-      .integer("learning_starts", &C::learning_starts,
-               "env steps of uniform random actions before learning starts", 0, 1e12, "env steps")
-      .integer("batch_size", &C::batch_size, "mini-batch size per gradient step", 1, 1e7)
-      .number("tau", &C::tau, "",
-              "target update coefficient: 1 = hard copy, < 1 = Polyak averaging", 0, 1)
-      .number("gamma", &C::gamma, "", "discount factor", 0, 1)
-      .integer("train_freq", &C::train_freq, "update every train_freq env steps (per env)", 1, 1e9,
-               "env steps")
-      .integer("gradient_steps", &C::gradient_steps,
-               "gradient steps per update; -1 = as many as env steps collected", -1, 1e9)
+  s.number("learning_rate", &C::learning_rate, "", "Adam step size", 0, 1);
+  offp::replay_options(s).number(
+      "tau", &C::tau, "", "target update coefficient: 1 = hard copy, < 1 = Polyak averaging", 0, 1);
+  offp::schedule_options(s)
       .integer("target_update_interval", &C::target_update_interval,
                "env steps between target updates (SB3: divided by n_envs)", 1, 1e12, "env steps")
       .number("max_grad_norm", &C::max_grad_norm, "", "clip of the gradient's global L2 norm",
               1e-12, 1e12)
-      .int_list("hidden", &C::hidden, "hidden layer sizes of the Q network", 1, 1e6)
-      .choice("activation", &C::activation, offp::activation_words(),
-              "hidden activation: " + nn::activation_names())
-      .choice("init", &C::init, offp::init_words(),
-              "weight initialiser (default = PyTorch nn.Linear): " + nn::init_names())
+      .int_list("hidden", &C::hidden, "hidden layer sizes of the Q network", 1, 1e6);
+  offp::network_choice_options(s)
       .choice("loss", &C::loss, offp::loss_words(),
               "TD regression loss (SB3: smooth_l1 = huber at delta 1): " + nn::loss_names())
       .boolean("double_q", &C::double_q,

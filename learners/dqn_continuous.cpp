@@ -74,11 +74,8 @@ void DqnContinuous::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& acti
 }
 
 std::optional<PolicyGraph> DqnContinuous::policy_graph() const {
-  PolicyGraph g;  // act_greedy: golden-section search of max_a Q(s, a) over [-1, 1]
-  g.network = "q";
-  g.layers = policy_layers(q_);
-  g.head = PolicyHead::kGoldenSection;
-  g.action_rows = 1;
+  // act_greedy: golden-section search of max_a Q(s, a) over [-1, 1]
+  PolicyGraph g = network_policy("q", q_, PolicyHead::kGoldenSection, 1);
   g.golden_tol = static_cast<float>(cfg_.golden_tol);
   return g;
 }

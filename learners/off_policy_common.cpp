@@ -117,24 +117,12 @@ void Schedule::visit_state(StateVisitor& v, const std::string& prefix) {
 Schema<CommonConfig> common_schema() {
   using C = CommonConfig;
   Schema<C> s("off-policy learner");
-  s.number("learning_rate", &C::learning_rate, "", "Adam step size of every network", 0, 1)
-      .integer("buffer_size", &C::buffer_size, "replay buffer capacity [transitions]", 1, 1e9,
-               "transitions")
-      .integer("learning_starts", &C::learning_starts,
-               "env steps of uniform random actions before learning starts", 0, 1e12, "env steps")
-      .integer("batch_size", &C::batch_size, "mini-batch size per gradient step", 1, 1e7)
-      .number("tau", &C::tau, "", "Polyak coefficient of the target networks (1 = hard copy)", 0, 1)
-      .number("gamma", &C::gamma, "", "discount factor", 0, 1)
-      .integer("train_freq", &C::train_freq, "update every train_freq env steps (per env)", 1, 1e9,
-               "env steps")
-      .integer("gradient_steps", &C::gradient_steps,
-               "gradient steps per update; -1 = as many as env steps collected", -1, 1e9)
-      .int_list("hidden", &C::hidden, "hidden layer sizes of actor and critics", 1, 1e6)
-      .choice("activation", &C::activation, activation_words(),
-              "hidden activation: " + nn::activation_names())
-      .choice("init", &C::init, init_words(),
-              "weight initialiser (default = PyTorch nn.Linear): " + nn::init_names())
-      .include(noise_schema(), &C::noise);
+  s.number("learning_rate", &C::learning_rate, "", "Adam step size of every network", 0, 1);
+  replay_options(s).number("tau", &C::tau, "",
+                           "Polyak coefficient of the target networks (1 = hard copy)", 0, 1);
+  schedule_options(s).int_list("hidden", &C::hidden, "hidden layer sizes of actor and critics", 1,
+                               1e6);
+  network_choice_options(s).include(noise_schema(), &C::noise);
   return s;
 }
 

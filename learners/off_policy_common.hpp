@@ -95,6 +95,37 @@ std::vector<std::pair<std::string, nn::Activation>> activation_words();
 std::vector<std::pair<std::string, nn::Init>> init_words();
 std::vector<std::pair<std::string, nn::Loss>> loss_words();
 
+// Options every off-policy learner (DQN, SAC, TD3, DDPG) reads under SB3's names, with one doc
+// each; C is the learner's config struct, which has members of these names.
+// buffer_size, learning_starts, batch_size:
+template <class C>
+Schema<C>& replay_options(Schema<C>& s) {
+  return s
+      .integer("buffer_size", &C::buffer_size, "replay buffer capacity [transitions]", 1, 1e9,
+               "transitions")
+      .integer("learning_starts", &C::learning_starts,
+               "env steps of uniform random actions before learning starts", 0, 1e12, "env steps")
+      .integer("batch_size", &C::batch_size, "mini-batch size per gradient step", 1, 1e7);
+}
+// gamma, train_freq, gradient_steps:
+template <class C>
+Schema<C>& schedule_options(Schema<C>& s) {
+  return s.number("gamma", &C::gamma, "", "discount factor", 0, 1)
+      .integer("train_freq", &C::train_freq, "update every train_freq env steps (per env)", 1, 1e9,
+               "env steps")
+      .integer("gradient_steps", &C::gradient_steps,
+               "gradient steps per update; -1 = as many as env steps collected", -1, 1e9);
+}
+// activation, init (of the hidden layers):
+template <class C>
+Schema<C>& network_choice_options(Schema<C>& s) {
+  return s
+      .choice("activation", &C::activation, activation_words(),
+              "hidden activation: " + nn::activation_names())
+      .choice("init", &C::init, init_words(),
+              "weight initialiser (default = PyTorch nn.Linear): " + nn::init_names());
+}
+
 // What SAC, TD3 and DDPG share. The in-class defaults are SB3's where the three agree;
 // learning_rate and hidden are SAC's, and each learner sets its own with Schema::default_for.
 struct CommonConfig {

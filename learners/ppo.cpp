@@ -10,7 +10,8 @@
 
 namespace rlx {
 
-Ppo::Ppo(const PpoConfig& cfg, const OnPolicyConfig& net, Rng& rng) : cfg_(cfg), ac_(net, rng) {
+Ppo::Ppo(const PpoConfig& cfg, const OnPolicyConfig& net, Rng& rng)
+    : ActorCriticLearner(net, rng), cfg_(cfg) {
   const nn::AdamConfig adam{cfg.learning_rate, 0.9, 0.999, 1e-5};  // SB3: Adam eps 1e-5
   opt_actor_ = nn::Adam<float>(ac_.actor.num_params(), adam);
   opt_critic_ = nn::Adam<float>(ac_.critic.num_params(), adam);

@@ -9,6 +9,7 @@
 
 #include "core/learn/learner.hpp"
 #include "core/nn/optim.hpp"
+#include "learners/actor_critic_learner.hpp"
 #include "learners/gaussian_policy.hpp"
 
 namespace rlx {
@@ -29,23 +30,13 @@ struct PpoConfig {
 };
 const Schema<PpoConfig>& ppo_schema();
 
-class Ppo final : public Learner {
+class Ppo final : public ActorCriticLearner {
  public:
   Ppo(const PpoConfig& cfg, const OnPolicyConfig& net, Rng& rng);
 
-  void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
-    ac_.act(obs, rng, actions);
-  }
-  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
-    ac_.act_greedy(obs, actions);
-  }
-  void observe(const TransitionBatch& batch) override { ready_ = ac_.observe(batch); }
   bool update(Rng& rng, LearnerMetrics& metrics) override;
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "ppo"; }
-  std::optional<PolicyGraph> policy_graph() const override { return ac_.greedy_graph(); }
-
-  const GaussianActorCritic& policy() const { return ac_; }
 
  private:
   struct Sums {
@@ -55,9 +46,7 @@ class Ppo final : public Learner {
   bool minibatch_step(const int* idx, int n, Sums& sums);
 
   PpoConfig cfg_;
-  GaussianActorCritic ac_;
   nn::Adam<float> opt_actor_, opt_critic_, opt_log_std_;  // = one torch Adam over all three
-  bool ready_ = false;
   std::int64_t n_updates_ = 0;
   std::vector<int> perm_;
   Eigen::VectorXf dlogp_, dvalue_;

@@ -22,32 +22,16 @@ namespace {
 
 using tabular::TabularConfig;
 
-class QLearning final : public Learner {
+class QLearning final : public tabular::TabularLearner {
  public:
-  QLearning(const TabularConfig& cfg, const LearnerContext& ctx)
-      : cfg_(cfg),
-        disc_(cfg.bins, cfg.low_values, cfg.high_values),
-        q_(tabular::QTable::Constant(disc_.n_cells(), ctx.n_actions, cfg.q_init)) {
-    pending_.reserve(static_cast<std::size_t>(4 * ctx.n_envs));
-  }
+  QLearning(const TabularConfig& cfg, const LearnerContext& ctx) : TabularLearner(cfg, ctx) {}
 
   void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
     actions.resize(1, obs.cols());
-    const double eps = cfg_.epsilon.value(num_timesteps_, episodes_);
+    const double eps = epsilon();
     for (Eigen::Index j = 0; j < obs.cols(); ++j)
       actions(0, j) =
           static_cast<float>(tabular::epsilon_greedy(q_, disc_.row(obs.col(j).data()), eps, rng));
-  }
-
-  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
-    actions.resize(1, obs.cols());
-    for (Eigen::Index j = 0; j < obs.cols(); ++j)
-      actions(0, j) = static_cast<float>(tabular::greedy(q_, disc_.row(obs.col(j).data())));
-  }
-
-  void observe(const TransitionBatch& b) override {
-    tabular::record(b, disc_, pending_);
-    num_timesteps_ += b.obs->cols();
   }
 
   bool update(Rng&, LearnerMetrics& metrics) override {
@@ -57,34 +41,14 @@ class QLearning final : public Learner {
     for (const tabular::Transition& t : pending_) {
       // eq. (6.8): bootstrap from the greedy value of s' unless s' is terminal.
       const double target = q_learning_target(q_, t.next_row, t.reward, cfg_.gamma, t.terminated);
-      const double td = target - q_(t.row, t.action);
-      q_(t.row, t.action) += alpha * td;
-      abs_td += std::abs(td);
+      abs_td += td_step(t, target, alpha);
       if (t.terminated || t.truncated) ++episodes_;
     }
-    metrics.set("abs_td_error", abs_td / static_cast<double>(pending_.size()));
-    metrics.set("epsilon", cfg_.epsilon.value(num_timesteps_, episodes_));
-    metrics.set("learning_rate", alpha);
-    pending_.clear();
+    finish_update(abs_td, alpha, metrics);
     return true;
   }
 
-  void visit_state(StateVisitor& v) override {
-    tabular::visit_table(v, "q_table", q_);
-    tabular::visit_transitions(v, "pending", pending_);
-    v.value("counters.num_timesteps", num_timesteps_);
-    v.value("counters.episodes", episodes_);
-  }
-
   std::string name() const override { return "q_learning"; }
-
- private:
-  TabularConfig cfg_;
-  tabular::Discretiser disc_;
-  tabular::QTable q_;
-  std::vector<tabular::Transition> pending_;
-  std::int64_t num_timesteps_ = 0;  // env steps observed, all envs together
-  std::int64_t episodes_ = 0;       // finished training episodes
 };
 
 std::unique_ptr<Learner> make_q_learning(const LearnerConfig& cfg, const LearnerContext& ctx,

@@ -158,12 +158,8 @@ class SacLearner final : public Learner {
   }
 
   std::optional<PolicyGraph> policy_graph() const override {
-    PolicyGraph g;  // act_greedy: tanh of the mean rows; the log_std rows are not used
-    g.network = "actor";
-    g.layers = policy_layers(actor_);
-    g.head = PolicyHead::kTanh;
-    g.action_rows = ctx_.act_dim;
-    return g;
+    // act_greedy: tanh of the mean rows; the log_std rows are not used
+    return network_policy("actor", actor_, PolicyHead::kTanh, ctx_.act_dim);
   }
 
   void observe(const TransitionBatch& b) override {

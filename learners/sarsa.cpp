@@ -25,20 +25,16 @@ namespace {
 
 using tabular::TabularConfig;
 
-class Sarsa final : public Learner {
+class Sarsa final : public tabular::TabularLearner {
  public:
   Sarsa(const TabularConfig& cfg, const LearnerContext& ctx)
-      : cfg_(cfg),
-        disc_(cfg.bins, cfg.low_values, cfg.high_values),
-        q_(tabular::QTable::Constant(disc_.n_cells(), ctx.n_actions, cfg.q_init)),
+      : TabularLearner(cfg, ctx),
         plan_action_(static_cast<std::size_t>(ctx.n_envs), 0),
-        plan_row_(static_cast<std::size_t>(ctx.n_envs), -1) {
-    pending_.reserve(static_cast<std::size_t>(4 * ctx.n_envs));
-  }
+        plan_row_(static_cast<std::size_t>(ctx.n_envs), -1) {}
 
   void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
     actions.resize(1, obs.cols());
-    const double eps = cfg_.epsilon.value(num_timesteps_, episodes_);
+    const double eps = epsilon();
     for (Eigen::Index j = 0; j < obs.cols(); ++j) {
       const auto k = static_cast<std::size_t>(j);
       const long row = disc_.row(obs.col(j).data());
@@ -50,22 +46,11 @@ class Sarsa final : public Learner {
     }
   }
 
-  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
-    actions.resize(1, obs.cols());
-    for (Eigen::Index j = 0; j < obs.cols(); ++j)
-      actions(0, j) = static_cast<float>(tabular::greedy(q_, disc_.row(obs.col(j).data())));
-  }
-
-  void observe(const TransitionBatch& b) override {
-    tabular::record(b, disc_, pending_);
-    num_timesteps_ += b.obs->cols();
-  }
-
   bool update(Rng& rng, LearnerMetrics& metrics) override {
     if (pending_.empty()) return false;
     double abs_td = 0.0;
     const double alpha = tabular::step_size(cfg_, episodes_);
-    const double eps = cfg_.epsilon.value(num_timesteps_, episodes_);  // what act() would use
+    const double eps = epsilon();  // what act() would use
     for (const tabular::Transition& t : pending_) {
       const auto k = static_cast<std::size_t>(t.env);
       // Choose a' from s' with the behaviour policy (before Q(s, a) changes).
@@ -74,9 +59,7 @@ class Sarsa final : public Learner {
       // eq. (6.7)
       const double target =
           sarsa_target(q_, t.next_row, next_action, t.reward, cfg_.gamma, t.terminated);
-      const double td = target - q_(t.row, t.action);
-      q_(t.row, t.action) += alpha * td;
-      abs_td += std::abs(td);
+      abs_td += td_step(t, target, alpha);
       const bool done = t.terminated || t.truncated;
       if (k < plan_row_.size()) {
         plan_row_[k] = done ? -1 : t.next_row;  // a' is taken only if the episode goes on
@@ -84,18 +67,12 @@ class Sarsa final : public Learner {
       }
       if (done) ++episodes_;
     }
-    metrics.set("abs_td_error", abs_td / static_cast<double>(pending_.size()));
-    metrics.set("epsilon", cfg_.epsilon.value(num_timesteps_, episodes_));
-    metrics.set("learning_rate", alpha);
-    pending_.clear();
+    finish_update(abs_td, alpha, metrics);
     return true;
   }
 
   void visit_state(StateVisitor& v) override {
-    tabular::visit_table(v, "q_table", q_);
-    tabular::visit_transitions(v, "pending", pending_);
-    v.value("counters.num_timesteps", num_timesteps_);
-    v.value("counters.episodes", episodes_);
+    TabularLearner::visit_state(v);  // q_table, pending, counters
     // Per env: [row of s', a'] of the planned next action.
     std::vector<std::int64_t> plan;
     for (std::size_t k = 0; k < plan_row_.size(); ++k) {
@@ -113,14 +90,8 @@ class Sarsa final : public Learner {
   std::string name() const override { return "sarsa"; }
 
  private:
-  TabularConfig cfg_;
-  tabular::Discretiser disc_;
-  tabular::QTable q_;
-  std::vector<tabular::Transition> pending_;
   std::vector<int> plan_action_;  // per env: the a' drawn in s' by the last update
   std::vector<long> plan_row_;    // per env: the row of that s'; -1 = no plan
-  std::int64_t num_timesteps_ = 0;
-  std::int64_t episodes_ = 0;
 };
 
 std::unique_ptr<Learner> make_sarsa(const LearnerConfig& cfg, const LearnerContext& ctx, Rng&) {

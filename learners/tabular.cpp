@@ -199,4 +199,42 @@ double step_size(const TabularConfig& cfg, std::int64_t episodes) {
       cfg.learning_rate * std::pow(cfg.learning_rate_decay, static_cast<double>(episodes)));
 }
 
+TabularLearner::TabularLearner(const TabularConfig& cfg, const LearnerContext& ctx)
+    : cfg_(cfg),
+      disc_(cfg.bins, cfg.low_values, cfg.high_values),
+      q_(QTable::Constant(disc_.n_cells(), ctx.n_actions, cfg.q_init)) {
+  pending_.reserve(static_cast<std::size_t>(4 * ctx.n_envs));
+}
+
+void TabularLearner::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
+  actions.resize(1, obs.cols());
+  for (Eigen::Index j = 0; j < obs.cols(); ++j)
+    actions(0, j) = static_cast<float>(greedy(q_, disc_.row(obs.col(j).data())));
+}
+
+void TabularLearner::observe(const TransitionBatch& b) {
+  record(b, disc_, pending_);
+  num_timesteps_ += b.obs->cols();
+}
+
+void TabularLearner::visit_state(StateVisitor& v) {
+  visit_table(v, "q_table", q_);
+  visit_transitions(v, "pending", pending_);
+  v.value("counters.num_timesteps", num_timesteps_);
+  v.value("counters.episodes", episodes_);
+}
+
+double TabularLearner::td_step(const Transition& t, double target, double alpha) {
+  const double td = target - q_(t.row, t.action);
+  q_(t.row, t.action) += alpha * td;
+  return std::abs(td);
+}
+
+void TabularLearner::finish_update(double abs_td, double alpha, LearnerMetrics& metrics) {
+  metrics.set("abs_td_error", abs_td / static_cast<double>(pending_.size()));
+  metrics.set("epsilon", epsilon());
+  metrics.set("learning_rate", alpha);
+  pending_.clear();
+}
+
 }  // namespace rlx::tabular

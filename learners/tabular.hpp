@@ -109,4 +109,34 @@ TabularConfig read_tabular(const Schema<TabularConfig>& schema, const OptionValu
 // The step size after `episodes` finished episodes.
 double step_size(const TabularConfig& cfg, std::int64_t episodes);
 
+// ---- The learner Q-learning and SARSA share -------------------------------------------------
+// A Q table over the discretised observation, the transitions of the last step, and the step
+// and episode counters the schedules follow. Acting greedily, recording transitions, the TD
+// step, the metrics of an update and the saved state are the same for both; what differs is
+// the target (and SARSA's planned a').
+class TabularLearner : public Learner {
+ public:
+  void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override;
+  void observe(const TransitionBatch& b) override;
+  // q_table, pending, counters.num_timesteps, counters.episodes.
+  void visit_state(StateVisitor& v) override;
+
+ protected:
+  TabularLearner(const TabularConfig& cfg, const LearnerContext& ctx);
+  // The exploration rate act() uses now.
+  double epsilon() const { return cfg_.epsilon.value(num_timesteps_, episodes_); }
+  // Q(s, a) += alpha (target - Q(s, a)) for t's s and a; returns |target - Q(s, a)|.
+  double td_step(const Transition& t, double target, double alpha);
+  // Sets the metrics of an update over pending_ (mean |TD error|, epsilon, learning rate)
+  // and clears pending_.
+  void finish_update(double abs_td, double alpha, LearnerMetrics& metrics);
+
+  TabularConfig cfg_;
+  Discretiser disc_;
+  QTable q_;
+  std::vector<Transition> pending_;
+  std::int64_t num_timesteps_ = 0;  // env steps observed, all envs together
+  std::int64_t episodes_ = 0;       // finished training episodes
+};
+
 }  // namespace rlx::tabular

@@ -82,12 +82,8 @@ class DeterministicActorCritic final : public Learner {
   }
 
   std::optional<PolicyGraph> policy_graph() const override {
-    PolicyGraph g;  // act_greedy: the actor's output, whose last layer is tanh
-    g.network = "actor";
-    g.layers = policy_layers(actor_);
-    g.head = PolicyHead::kIdentity;
-    g.action_rows = ctx_.act_dim;
-    return g;
+    // act_greedy: the actor's output, whose last layer is tanh
+    return network_policy("actor", actor_, PolicyHead::kIdentity, ctx_.act_dim);
   }
 
   void observe(const TransitionBatch& b) override {

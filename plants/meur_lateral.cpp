@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "plants/meur_axis.hpp"
+
 namespace rlx {
 
 const Schema<MeurLateralParams>& MeurLateral::schema() {
@@ -36,17 +38,8 @@ const PlantInfo& MeurLateral::static_info() {
         "the mass at height L1 (Table 2.1 labels m1 'drive wheel mass' and m3 'frame mass'; "
         "the equations use m1 as the body, we keep the values as the equations use them). "
         "tau_lat is clipped to [-tau_max, tau_max]. The thesis integrates with RK4, 0.1 s.";
-    i.states = {
-        {"theta_r", "rad", "roll angle from upright", -kInf, kInf},
-        {"dtheta_r", "rad/s", "roll rate", -kInf, kInf},
-        {"phi_rw", "rad", "reaction-wheel angle relative to the body", -kInf, kInf},
-        {"dphi_rw", "rad/s", "reaction-wheel rate relative to the body", -kInf, kInf},
-    };
-    i.inputs = {{"tau_lat", "N m", "reaction-wheel motor torque", -8.0, 8.0}};
+    describe_meur_axis(i, {"theta_r", "roll", "phi_rw", "reaction-wheel", "tau_lat", 8.0});
     i.params = schema().describe();
-    i.default_integrator = "rk4";  // the thesis: RK4 with a 0.1 s step
-    i.default_substeps = 1;
-    i.default_dt = 0.1;
     return i;
   }();
   return info;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "plants/meur_axis.hpp"
+
 namespace rlx {
 
 const Schema<MeurLongitudinalParams>& MeurLongitudinal::schema() {
@@ -40,17 +42,8 @@ const PlantInfo& MeurLongitudinal::static_info() {
         "(Table 2.1 labels it 'frame mass', but (2.18) puts it at the wheel radius). theta_p is "
         "absolute, phi_dw is the wheel angle relative to the body. tau_lon is clipped to "
         "[-tau_max, tau_max]. The thesis integrates with RK4, 0.1 s.";
-    i.states = {
-        {"theta_p", "rad", "pitch angle from upright", -kInf, kInf},
-        {"dtheta_p", "rad/s", "pitch rate", -kInf, kInf},
-        {"phi_dw", "rad", "drive-wheel angle relative to the body", -kInf, kInf},
-        {"dphi_dw", "rad/s", "drive-wheel rate relative to the body", -kInf, kInf},
-    };
-    i.inputs = {{"tau_lon", "N m", "drive-wheel motor torque", -1.25, 1.25}};
+    describe_meur_axis(i, {"theta_p", "pitch", "phi_dw", "drive-wheel", "tau_lon", 1.25});
     i.params = schema().describe();
-    i.default_integrator = "rk4";  // the thesis: RK4 with a 0.1 s step
-    i.default_substeps = 1;
-    i.default_dt = 0.1;
     return i;
   }();
   return info;

@@ -104,19 +104,12 @@ std::vector<NpyArray> policy_arrays(const ExportedPolicy& p) {
     out.push_back(scalar("golden_tol", "<f4", g.golden_tol));
   out.push_back(strings("obs_names", p.obs_names, false));
   out.push_back(strings("obs_units", p.obs_units, false));
-  std::vector<std::string> names, units;
-  std::vector<double> lo, hi;
-  for (const auto& q : p.inputs) {
-    names.push_back(q.name);
-    units.push_back(q.unit);
-    lo.push_back(q.lo);
-    hi.push_back(q.hi);
-  }
+  const ChannelColumns in = channel_columns(p.inputs);
   const auto m = static_cast<std::int64_t>(p.inputs.size());
-  out.push_back(strings("input_names", names, false));
-  out.push_back(strings("input_units", units, false));
-  out.push_back(numeric("input_lo", "<f8", lo, {m}));
-  out.push_back(numeric("input_hi", "<f8", hi, {m}));
+  out.push_back(strings("input_names", in.names, false));
+  out.push_back(strings("input_units", in.units, false));
+  out.push_back(numeric("input_lo", "<f8", in.lo, {m}));
+  out.push_back(numeric("input_hi", "<f8", in.hi, {m}));
   out.push_back(scalar<std::uint8_t>("normalize_actions", "|b1", p.normalize_actions ? 1 : 0));
   if (!p.discrete_actions.empty()) {
     std::vector<double> table;

@@ -10,6 +10,17 @@
 
 namespace rlx {
 
+ChannelColumns channel_columns(const std::vector<ExportedChannel>& channels) {
+  ChannelColumns c;
+  for (const auto& q : channels) {
+    c.names.push_back(q.name);
+    c.units.push_back(q.unit);
+    c.lo.push_back(q.lo);
+    c.hi.push_back(q.hi);
+  }
+  return c;
+}
+
 std::string exportable_learners() {
   // Kept in step with the learners that override Learner::policy_graph; tests/test_export.cpp
   // checks this list against every registered learner.

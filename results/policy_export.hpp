@@ -36,6 +36,14 @@ struct ExportedPolicy {
   std::vector<std::vector<double>> discrete_actions;
 };
 
+// The input channels as parallel columns (in the order of ExportedPolicy::inputs), the form
+// both the C and the npz writer list them in.
+struct ChannelColumns {
+  std::vector<std::string> names, units;
+  std::vector<double> lo, hi;
+};
+ChannelColumns channel_columns(const std::vector<ExportedChannel>& channels);
+
 // The learners with a network policy (sorted), for messages.
 std::string exportable_learners();
 

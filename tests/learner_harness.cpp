@@ -81,6 +81,10 @@ EnvLoop::EnvLoop(Scenario sc, int n_envs, std::uint64_t seed) : scenario(std::mo
   for (int e = 0; e < n_envs; ++e) reset(e);
 }
 
+LearnerContext scenario_context(const Scenario& sc, long total_steps) {
+  return EnvLoop(sc, 0).context(total_steps);
+}
+
 LearnerContext EnvLoop::context(long total_steps) const {
   LearnerContext c;
   c.obs_dim = envs[0]->obs_dim();

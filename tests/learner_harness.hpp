@@ -43,6 +43,10 @@ std::unique_ptr<Learner> build_learner(const std::string& type, Values values,
 std::unique_ptr<Learner> build_learner(const std::string& type, Values values,
                                        const LearnerContext& ctx, std::uint64_t seed);
 
+// The context the trainer gives a learner on one env of `sc` (its dims, n_actions and dt)
+// with a training budget of `total_steps`.
+LearnerContext scenario_context(const Scenario& sc, long total_steps);
+
 // Wall time of f() in seconds (for the printed steps/s figures; no test asserts on it).
 template <class F>
 double seconds_of(F&& f) {

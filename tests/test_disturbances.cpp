@@ -15,45 +15,21 @@
 #include "results/simulate.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/double_integrator_plant.hpp"
 
 using namespace rlx;
 using Catch::Matchers::Contains;
 
 namespace {
 
-// A frictionless free mass: x' = v, v' = u, |u| <= 2. RK4 integrates it exactly for a
-// piecewise constant input (x is quadratic in t on each step).
-class FreeMass final : public Plant {
- public:
-  static const PlantInfo& spec() {
-    static const PlantInfo p = [] {
-      PlantInfo i;
-      i.name = "free_mass";
-      i.states = {{"x", "m", "position"}, {"v", "m/s", "velocity"}};
-      i.inputs = {{"u", "m/s^2", "acceleration", -2.0, 2.0}};
-      i.default_integrator = "rk4";
-      return i;
-    }();
-    return p;
-  }
-  const PlantInfo& info() const override { return spec(); }
-  void rhs(double, const double* x, const double* u, double* dx) const override {
-    dx[0] = x[1];
-    dx[1] = u[0];
-  }
-  OptionValues param_values() const override { return {}; }
-};
-
 constexpr double kDt = 0.1;
 
+// The frictionless free mass of tests/double_integrator_plant.hpp, |u| <= 2, observing x, v by
+// default and taking the input as it is.
 std::unique_ptr<Env> free_mass(EnvConfig cfg) {
-  IntegratorConfig ic;
-  ic.method = "rk4";
-  ic.substeps = 1;
   if (cfg.observe.empty()) cfg.observe = {"x", "v"};
   cfg.normalize_actions = false;
-  return std::make_unique<Env>(std::make_unique<FreeMass>(), make_integrator(ic, FreeMass::spec()),
-                               kDt, cfg);
+  return test::make_double_integrator_env(cfg, kDt);
 }
 
 DisturbanceConfig impulse(const std::string& var, double at, const std::string& value) {

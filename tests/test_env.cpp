@@ -3,40 +3,14 @@
 
 #include "core/config_error.hpp"
 #include "core/env/env.hpp"
+#include "tests/double_integrator_plant.hpp"
 
 using namespace rlx;
 
 namespace {
 
-// A double integrator with an input bounded to [-2, 2]: x' = v, v' = u.
-class DoubleIntegrator final : public Plant {
- public:
-  static const PlantInfo& spec() {
-    static const PlantInfo p = [] {
-      PlantInfo i;
-      i.name = "double_integrator";
-      i.states = {{"x", "m", "position"}, {"v", "m/s", "velocity"}};
-      i.inputs = {{"u", "m/s^2", "acceleration", -2.0, 2.0}};
-      i.params = {{"k", OptionKind::number, "3", "unused gain", -kInf, kInf, "-", {}, false}};
-      i.default_integrator = "rk4";
-      return i;
-    }();
-    return p;
-  }
-  const PlantInfo& info() const override { return spec(); }
-  void rhs(double, const double* x, const double* u, double* dx) const override {
-    dx[0] = x[1];
-    dx[1] = u[0];
-  }
-  OptionValues param_values() const override { return {{"k", "3"}}; }
-};
-
 std::unique_ptr<Env> make_test_env(const EnvConfig& cfg, double dt = 0.1) {
-  IntegratorConfig ic;
-  ic.method = "rk4";
-  ic.substeps = 1;
-  return std::make_unique<Env>(std::make_unique<DoubleIntegrator>(),
-                               make_integrator(ic, DoubleIntegrator::spec()), dt, cfg);
+  return test::make_double_integrator_env(cfg, dt);
 }
 
 class ExprReward final : public RewardTerm {

@@ -34,42 +34,15 @@
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"
+#include "tests/tiny_scenarios.hpp"
 
 using namespace rlx;
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kPendulum = R"(plant:
-  type: pendulum_gym
-env:
-  max_steps: 100
-  init:
-    theta: uniform(-pi, pi)
-    omega: uniform(-1, 1)
-  observe: [cos(theta), sin(theta), omega]
-reward:
-  term: gym_pendulum
-)";
-
-const char* const kCartPole = R"(plant:
-  type: cartpole_gym
-  integrator: {method: euler, substeps: 1}
-  dt: 0.02
-env:
-  max_steps: 100
-  init:
-    x: uniform(-0.05, 0.05)
-    x_dot: uniform(-0.05, 0.05)
-    theta: uniform(-0.05, 0.05)
-    theta_dot: uniform(-0.05, 0.05)
-  observe: [x, x_dot, theta, theta_dot]
-  actions: [-10, 10]
-  terminate_if: [abs(x) > 2.4, abs(theta) > 12*2*pi/360]
-reward:
-  term: expr
-  formula: "1"
-)";
+using test::kTinyCartPoleYaml;
+using test::kTinyPendulumYaml;
 
 int sh(const std::string& cmd) { return std::system(cmd.c_str()); }
 
@@ -235,7 +208,7 @@ double check_c_matches_rlx(const std::string& label, const fs::path& dir,
 
 TEST_CASE("rlx export --format c: SAC's tanh(mean) scaled to the torque bound", "[export]") {
   test::TempDir dir("export_sac");
-  const std::string ckpt = train_tiny(dir, "sac", kPendulum,
+  const std::string ckpt = train_tiny(dir, "sac", kTinyPendulumYaml,
                                       "learner:\n  type: sac\n  hidden: [16, 16]\n"
                                       "  learning_starts: 100\n  batch_size: 32\n",
                                       300);
@@ -244,7 +217,7 @@ TEST_CASE("rlx export --format c: SAC's tanh(mean) scaled to the torque bound", 
 
 TEST_CASE("rlx export --format c: TD3's tanh actor", "[export]") {
   test::TempDir dir("export_td3");
-  const std::string ckpt = train_tiny(dir, "td3", kPendulum,
+  const std::string ckpt = train_tiny(dir, "td3", kTinyPendulumYaml,
                                       "learner:\n  type: td3\n  hidden: [16, 16]\n"
                                       "  learning_starts: 100\n  batch_size: 32\n"
                                       "  policy_delay: 1\n",
@@ -254,7 +227,7 @@ TEST_CASE("rlx export --format c: TD3's tanh actor", "[export]") {
 
 TEST_CASE("rlx export --format c: PPO with observation normalisation, clipped mean", "[export]") {
   test::TempDir dir("export_ppo");
-  const std::string ckpt = train_tiny(dir, "ppo", kPendulum,
+  const std::string ckpt = train_tiny(dir, "ppo", kTinyPendulumYaml,
                                       "learner:\n  type: ppo\n  hidden: [16, 16]\n"
                                       "  n_steps: 64\n  batch_size: 32\n  n_epochs: 2\n"
                                       "  normalize_obs: true\n  learning_rate: 3e-3\n",
@@ -267,7 +240,7 @@ TEST_CASE("rlx export --format c: PPO with observation normalisation, clipped me
 
 TEST_CASE("rlx export --format c: DQN's argmax over Q picks env.actions", "[export]") {
   test::TempDir dir("export_dqn");
-  const std::string ckpt = train_tiny(dir, "dqn", kCartPole,
+  const std::string ckpt = train_tiny(dir, "dqn", kTinyCartPoleYaml,
                                       "learner:\n  type: dqn\n  hidden: [16, 16]\n"
                                       "  learning_starts: 100\n  batch_size: 32\n"
                                       "  train_freq: 4\n  target_update_interval: 50\n"
@@ -289,7 +262,7 @@ TEST_CASE("rlx export --format c: DQN's argmax over Q picks env.actions", "[expo
 
 TEST_CASE("rlx export --format c: dqn_continuous's golden-section search", "[export]") {
   test::TempDir dir("export_dqn_continuous");
-  const std::string ckpt = train_tiny(dir, "dqnc", kPendulum,
+  const std::string ckpt = train_tiny(dir, "dqnc", kTinyPendulumYaml,
                                       "learner:\n  type: dqn_continuous\n  hidden: [16, 16]\n"
                                       "  learning_starts: 64\n  batch_size: 32\n  epochs: 2\n"
                                       "  memory_window: 128\n",
@@ -319,13 +292,14 @@ TEST_CASE("rlx export --format c: DDPG, a2c_meur's tanh(mean) and REINFORCE's ta
     INFO(c.name);
     const fs::path sub = dir / c.name;
     fs::create_directories(sub);
-    check_c_matches_rlx(c.name, sub, train_tiny(sub, c.name, kPendulum, c.learner, c.steps), false);
+    check_c_matches_rlx(c.name, sub, train_tiny(sub, c.name, kTinyPendulumYaml, c.learner, c.steps),
+                        false);
   }
 }
 
 TEST_CASE("rlx export writes the same bytes for the same checkpoint", "[export]") {
   test::TempDir dir("export_bytes");
-  const std::string ckpt = train_tiny(dir, "a2c", kPendulum,
+  const std::string ckpt = train_tiny(dir, "a2c", kTinyPendulumYaml,
                                       "learner:\n  type: a2c\n  hidden: [8]\n"
                                       "  normalize_obs: true\n",
                                       100);
@@ -416,7 +390,7 @@ std::string utf32_text(const std::string& data) {
 
 TEST_CASE("rlx export --format npz holds the checkpoint's actor and statistics", "[export]") {
   test::TempDir dir("export_npz");
-  const std::string ckpt = train_tiny(dir, "ppo", kPendulum,
+  const std::string ckpt = train_tiny(dir, "ppo", kTinyPendulumYaml,
                                       "learner:\n  type: ppo\n  hidden: [8, 8]\n  n_steps: 32\n"
                                       "  batch_size: 32\n  n_epochs: 1\n  normalize_obs: true\n",
                                       128, 2);
@@ -520,7 +494,7 @@ TEST_CASE("every network learner's policy_graph reproduces its act_greedy", "[ex
 TEST_CASE("rlx export refuses a learner without a network and a bad checkpoint, writing nothing",
           "[export]") {
   test::TempDir dir("export_errors");
-  const std::string ckpt = train_tiny(dir, "q", kCartPole,
+  const std::string ckpt = train_tiny(dir, "q", kTinyCartPoleYaml,
                                       "learner:\n  type: q_learning\n  bins: [3, 3, 3, 3]\n"
                                       "  low: [-2.4, -3, -0.21, -3]\n  high: [2.4, 3, 0.21, 3]\n",
                                       100);

@@ -31,6 +31,7 @@
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"
+#include "tests/tiny_scenarios.hpp"
 
 using namespace rlx;
 namespace fs = std::filesystem;
@@ -44,42 +45,12 @@ struct ConformancePlant {
   std::vector<const char*> low, high;
 };
 
-// Gymnasium Pendulum-v1's twin: obs [cos(theta), sin(theta), omega], |omega| <= 8.
-const ConformancePlant kPendulum{R"(plant:
-  type: pendulum_gym
-env:
-  max_steps: 100
-  init:
-    theta: uniform(-pi, pi)
-    omega: uniform(-1, 1)
-  observe: [cos(theta), sin(theta), omega]
-reward:
-  term: gym_pendulum
-)",
-                                 {"-1", "-1", "-8"},
-                                 {"1", "1", "8"}};
+// Pendulum-v1's twin: |omega| <= 8.
+const ConformancePlant kPendulum{test::kTinyPendulumYaml, {"-1", "-1", "-8"}, {"1", "1", "8"}};
 
-// Gymnasium CartPole-v1's twin with two actions; the box is Barto et al.'s (x, angle limits).
-const ConformancePlant kCartPole{R"(plant:
-  type: cartpole_gym
-  integrator: {method: euler, substeps: 1}
-  dt: 0.02
-env:
-  max_steps: 100
-  init:
-    x: uniform(-0.05, 0.05)
-    x_dot: uniform(-0.05, 0.05)
-    theta: uniform(-0.05, 0.05)
-    theta_dot: uniform(-0.05, 0.05)
-  observe: [x, x_dot, theta, theta_dot]
-  actions: [-10, 10]
-  terminate_if: [abs(x) > 2.4, abs(theta) > 12*2*pi/360]
-reward:
-  term: expr
-  formula: "1"
-)",
-                                 {"-2.4", "-3", "-0.21", "-3"},
-                                 {"2.4", "3", "0.21", "3"}};
+// CartPole-v1's twin: the box is Barto et al.'s (x and angle limits).
+const ConformancePlant kCartPole{
+    test::kTinyCartPoleYaml, {"-2.4", "-3", "-0.21", "-3"}, {"2.4", "3", "0.21", "3"}};
 
 // The budget: 600 env steps, evaluated (2 greedy episodes) at 200, 400 and 600, checkpoints at
 // 250 and 500. The small options below make every learner update well before the

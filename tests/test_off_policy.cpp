@@ -28,14 +28,9 @@ namespace {
 
 const Scenario& pendulum() { return test::shipped_scenario("pendulum/gym.yaml"); }
 
+// obs 3, one continuous action, dt 0.05.
 LearnerContext pendulum_ctx(long total_steps = 20000) {
-  LearnerContext ctx;
-  ctx.obs_dim = 3;
-  ctx.act_dim = 1;
-  ctx.n_envs = 1;
-  ctx.total_steps = total_steps;
-  ctx.dt = 0.05f;
-  return ctx;
+  return test::scenario_context(pendulum(), total_steps);
 }
 
 std::unique_ptr<Learner> make(const std::string& type, Values values, std::uint64_t seed,

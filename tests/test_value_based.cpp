@@ -34,15 +34,9 @@ namespace {
 
 const Scenario& cartpole() { return test::shipped_scenario("cartpole/gym.yaml"); }
 
+// obs 4, two actions, dt 0.02.
 LearnerContext cartpole_ctx(long total_steps = 100000) {
-  LearnerContext ctx;
-  ctx.obs_dim = 4;
-  ctx.act_dim = 1;
-  ctx.n_actions = 2;
-  ctx.n_envs = 1;
-  ctx.total_steps = total_steps;
-  ctx.dt = 0.02f;
-  return ctx;
+  return test::scenario_context(cartpole(), total_steps);
 }
 
 std::unique_ptr<Learner> make(const std::string& type, Values values, std::uint64_t seed,

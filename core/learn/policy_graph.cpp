@@ -35,6 +35,16 @@ int PolicyGraph::action_dim() const {
   return head == PolicyHead::kArgmax || head == PolicyHead::kGoldenSection ? 1 : action_rows;
 }
 
+PolicyGraph network_policy(const std::string& network, const nn::Mlp<float>& net, PolicyHead head,
+                           int action_rows) {
+  PolicyGraph g;
+  g.network = network;
+  g.layers = policy_layers(net);
+  g.head = head;
+  g.action_rows = action_rows;
+  return g;
+}
+
 std::vector<PolicyLayer> policy_layers(const nn::Mlp<float>& net) {
   std::vector<PolicyLayer> out;
   for (int l = 0; l < net.num_layers(); ++l) {

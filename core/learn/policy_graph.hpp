@@ -56,6 +56,11 @@ struct PolicyGraph {
 // The layers of `net` (its hidden and output activations), weights transposed to row-major.
 std::vector<PolicyLayer> policy_layers(const nn::Mlp<float>& net);
 
+// The greedy policy of a learner whose act_greedy is `head` on the first `action_rows` outputs
+// of one network, stored in the checkpoint as `network`.<layer>.
+PolicyGraph network_policy(const std::string& network, const nn::Mlp<float>& net, PolicyHead head,
+                           int action_rows);
+
 // The graph evaluated in plain float loops, the same operations the exported C performs (a
 // reference for tests and a description of the numerics): obs (obs_dim) -> action
 // (action_dim; the index as a float for argmax). Throws std::invalid_argument for a graph
