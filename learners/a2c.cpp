@@ -103,10 +103,7 @@ namespace {
 
 std::unique_ptr<Learner> make_a2c(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
   const A2cConfig c = a2c_schema().read(cfg.values, "learner");
-  OnPolicyConfig net = on_policy_config(c.net, ctx);
-  net.n_steps = c.n_steps;
-  net.gamma = static_cast<float>(c.gamma);
-  net.gae_lambda = static_cast<float>(c.gae_lambda);
+  const OnPolicyConfig net = rollout_config(c, ctx);
   return std::make_unique<A2c>(c, net, rng);
 }
 
@@ -120,9 +117,7 @@ const Schema<A2cConfig>& a2c_schema() {
     t.integer("n_steps", &C::n_steps, "steps per env per update", 1, 1e8);
     t.number("gamma", &C::gamma, "", "discount factor", 0, 1);
     t.number("gae_lambda", &C::gae_lambda, "", "GAE lambda (1 = n-step returns)", 0, 1);
-    t.number("ent_coef", &C::ent_coef, "", "entropy bonus coefficient", -1e6, 1e6);
-    t.number("vf_coef", &C::vf_coef, "", "value loss coefficient", 0, 1e6);
-    t.number("max_grad_norm", &C::max_grad_norm, "", "global gradient norm clip", 1e-12, 1e12);
+    loss_weight_options(t);
     t.boolean("use_rms_prop", &C::use_rms_prop,
               "RMSprop (PyTorch, alpha 0.99) instead of Adam (eps 1e-5)");
     t.number("rms_prop_eps", &C::rms_prop_eps, "", "RMSprop epsilon (outside the sqrt)", 0, 1);

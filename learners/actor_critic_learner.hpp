@@ -8,6 +8,26 @@
 
 namespace rlx {
 
+// The rollout and networks of an A2C or PPO config C: its network options with its n_steps,
+// gamma and gae_lambda.
+template <class C>
+OnPolicyConfig rollout_config(const C& c, const LearnerContext& ctx) {
+  OnPolicyConfig net = on_policy_config(c.net, ctx);
+  net.n_steps = c.n_steps;
+  net.gamma = static_cast<float>(c.gamma);
+  net.gae_lambda = static_cast<float>(c.gae_lambda);
+  return net;
+}
+
+// ent_coef, vf_coef, max_grad_norm: the weights of SB3's actor-critic loss
+// pg + ent_coef (-H) + vf_coef mse and its gradient clip, for a config C with those members.
+template <class C>
+void loss_weight_options(Schema<C>& t) {
+  t.number("ent_coef", &C::ent_coef, "", "entropy bonus coefficient", -1e6, 1e6);
+  t.number("vf_coef", &C::vf_coef, "", "value loss coefficient", 0, 1e6);
+  t.number("max_grad_norm", &C::max_grad_norm, "", "global gradient norm clip", 1e-12, 1e12);
+}
+
 class ActorCriticLearner : public Learner {
  public:
   void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {

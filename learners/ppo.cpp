@@ -137,10 +137,7 @@ std::unique_ptr<Learner> make_ppo(const LearnerConfig& cfg, const LearnerContext
   PpoConfig c = ppo_schema().read(cfg.values, "learner");
   c.clip_range_vf_value = none_or_number(c.clip_range_vf, "clip_range_vf");
   c.target_kl_value = none_or_number(c.target_kl, "target_kl");
-  OnPolicyConfig net = on_policy_config(c.net, ctx);
-  net.n_steps = c.n_steps;
-  net.gamma = static_cast<float>(c.gamma);
-  net.gae_lambda = static_cast<float>(c.gae_lambda);
+  const OnPolicyConfig net = rollout_config(c, ctx);
   return std::make_unique<Ppo>(c, net, rng);
 }
 
@@ -160,9 +157,7 @@ const Schema<PpoConfig>& ppo_schema() {
     t.number("clip_range", &C::clip_range, "", "policy ratio clip epsilon (eq. 7)", 0, 10);
     t.text("clip_range_vf", &C::clip_range_vf, "value clip around the old value, or none");
     t.boolean("normalize_advantage", &C::normalize_advantage, "normalise advantages per minibatch");
-    t.number("ent_coef", &C::ent_coef, "", "entropy bonus coefficient", -1e6, 1e6);
-    t.number("vf_coef", &C::vf_coef, "", "value loss coefficient", 0, 1e6);
-    t.number("max_grad_norm", &C::max_grad_norm, "", "global gradient norm clip", 1e-12, 1e12);
+    loss_weight_options(t);
     t.text("target_kl", &C::target_kl, "stop the epochs when approx KL > 1.5 target_kl, or none");
     t.include(network_schema(), &C::net);
     return t;

@@ -20,22 +20,20 @@ LinearModel linearize(const Plant& plant, const Eigen::VectorXd& x0, const Eigen
     else
       plant.rhs(0.0, x.data(), u.data(), out.data());
   };
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd xp = x0, xm = x0;
-    xp(j) += h;
-    xm(j) -= h;
-    f(xp, u0, fp);
-    f(xm, u0, fm);
-    lm.A.col(j) = (fp - fm) / (2 * h);
-  }
-  for (int j = 0; j < m; ++j) {
-    Eigen::VectorXd up = u0, um = u0;
-    up(j) += h;
-    um(j) -= h;
-    f(x0, up, fp);
-    f(x0, um, fm);
-    lm.B.col(j) = (fp - fm) / (2 * h);
-  }
+  // Central differences in coordinate j of v (x or u, which f reads at x0 and u0 otherwise):
+  // (f(v + h e_j) - f(v - h e_j)) / 2h.
+  Eigen::VectorXd x = x0, u = u0;
+  auto central = [&](Eigen::VectorXd& v, int j) -> Eigen::VectorXd {
+    const double vj = v(j);
+    v(j) = vj + h;
+    f(x, u, fp);
+    v(j) = vj - h;
+    f(x, u, fm);
+    v(j) = vj;
+    return (fp - fm) / (2 * h);
+  };
+  for (int j = 0; j < n; ++j) lm.A.col(j) = central(x, j);
+  for (int j = 0; j < m; ++j) lm.B.col(j) = central(u, j);
   return lm;
 }
 

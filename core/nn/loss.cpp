@@ -25,6 +25,22 @@ void check_shapes(const char* where, const ConstMatrixRef<Scalar>& pred,
         std::to_string(target.cols()) + "; they must match and be non-empty");
 }
 
+// The mean over all elements of a loss that is applied per element: term(d) of d = pred -
+// target returns {loss_i, dloss_i / dpred_i / n}; grad holds the second parts.
+template <typename Scalar, typename Term>
+Scalar elementwise_mean_loss(const InRef<Scalar>& pred, const InRef<Scalar>& target,
+                             Matrix<Scalar>& grad, Term term) {
+  grad.resize(pred.rows(), pred.cols());
+  Scalar sum = 0;
+  for (Eigen::Index j = 0; j < pred.cols(); ++j)
+    for (Eigen::Index i = 0; i < pred.rows(); ++i) {
+      const auto [loss, g] = term(pred(i, j) - target(i, j));
+      sum += loss;
+      grad(i, j) = g;
+    }
+  return sum / static_cast<Scalar>(pred.size());
+}
+
 }  // namespace
 
 Loss loss_from_name(std::string_view name) {
@@ -76,21 +92,12 @@ Scalar huber_loss(const InRef<Scalar>& pred, const InRef<Scalar>& target, Matrix
   check_shapes<Scalar>("huber_loss", pred, target);
   if (!(delta > Scalar(0))) throw std::invalid_argument("huber_loss: delta must be positive");
   const Scalar n = static_cast<Scalar>(pred.size());
-  grad.resize(pred.rows(), pred.cols());
-  Scalar sum = 0;
-  for (Eigen::Index j = 0; j < pred.cols(); ++j)
-    for (Eigen::Index i = 0; i < pred.rows(); ++i) {
-      const Scalar d = pred(i, j) - target(i, j);
-      const Scalar a = std::abs(d);
-      if (a <= delta) {
-        sum += Scalar(0.5) * d * d;
-        grad(i, j) = d / n;
-      } else {
-        sum += delta * (a - Scalar(0.5) * delta);
-        grad(i, j) = (d > 0 ? delta : -delta) / n;
-      }
-    }
-  return sum / n;
+  return elementwise_mean_loss<Scalar>(
+      pred, target, grad, [&](Scalar d) -> std::pair<Scalar, Scalar> {
+        const Scalar a = std::abs(d);
+        if (a <= delta) return {Scalar(0.5) * d * d, d / n};
+        return {delta * (a - Scalar(0.5) * delta), (d > 0 ? delta : -delta) / n};
+      });
 }
 
 template <typename Scalar>
@@ -99,21 +106,12 @@ Scalar smooth_l1_loss(const InRef<Scalar>& pred, const InRef<Scalar>& target, Ma
   check_shapes<Scalar>("smooth_l1_loss", pred, target);
   if (!(beta > Scalar(0))) throw std::invalid_argument("smooth_l1_loss: beta must be positive");
   const Scalar n = static_cast<Scalar>(pred.size());
-  grad.resize(pred.rows(), pred.cols());
-  Scalar sum = 0;
-  for (Eigen::Index j = 0; j < pred.cols(); ++j)
-    for (Eigen::Index i = 0; i < pred.rows(); ++i) {
-      const Scalar d = pred(i, j) - target(i, j);
-      const Scalar a = std::abs(d);
-      if (a < beta) {
-        sum += Scalar(0.5) * d * d / beta;
-        grad(i, j) = d / (beta * n);
-      } else {
-        sum += a - Scalar(0.5) * beta;
-        grad(i, j) = (d > 0 ? Scalar(1) : Scalar(-1)) / n;
-      }
-    }
-  return sum / n;
+  return elementwise_mean_loss<Scalar>(
+      pred, target, grad, [&](Scalar d) -> std::pair<Scalar, Scalar> {
+        const Scalar a = std::abs(d);
+        if (a < beta) return {Scalar(0.5) * d * d / beta, d / (beta * n)};
+        return {a - Scalar(0.5) * beta, (d > 0 ? Scalar(1) : Scalar(-1)) / n};
+      });
 }
 
 template <typename Scalar>
