@@ -106,15 +106,25 @@ const std::string& read_state_name(Reader& r, const YAML::Node& n, const std::st
   return out;
 }
 
-SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path,
-                         const PlantInfo& info) {
+// The required `type` of the map n (a sensor or a disturbance, `what`), one of `types`; `hint`
+// lists them when it is missing.
+std::string read_type(Reader& r, const YAML::Node& n, const std::string& path, const char* what,
+                      const std::vector<std::string>& types, const char* hint) {
   r.require_map(n, path);
-  SensorConfig sc;
   const auto all = r.named_entries(n, path);
   const Entry* type = find_entry(all, "type");
-  if (!type)
-    r.fail(n, path, "missing required key 'type'", "type: gaussian, encoder, drop or freeze");
-  sc.type = r.text(type->value, type->path);
+  if (!type) r.fail(n, path, "missing required key 'type'", hint);
+  std::string t = r.text(type->value, type->path);
+  if (!contains(types, t))
+    r.fail_unknown(type->value, type->path, std::string("unknown ") + what + " type", t, types);
+  return t;
+}
+
+SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path,
+                         const PlantInfo& info) {
+  SensorConfig sc;
+  sc.type = read_type(r, n, path, "sensor", {"drop", "encoder", "freeze", "gaussian"},
+                      "type: gaussian, encoder, drop or freeze");
   std::vector<std::string> allowed;
   if (sc.type == "gaussian") {
     allowed = {"type", "variable", "sigma"};
@@ -124,9 +134,6 @@ SensorConfig read_sensor(Reader& r, const YAML::Node& n, const std::string& path
     allowed = {"type", "variable", "probability"};
   } else if (sc.type == "freeze") {
     allowed = {"type", "variable", "from", "until"};
-  } else {
-    r.fail_unknown(type->value, type->path, "unknown sensor type", sc.type,
-                   {"drop", "encoder", "freeze", "gaussian"});
   }
   const auto es = r.entries(n, path, allowed);
   for (const auto& required : allowed)
@@ -169,12 +176,8 @@ std::pair<double, double> read_breakpoint(Reader& r, const YAML::Node& n, const 
 
 DisturbanceConfig read_disturbance(Reader& r, const YAML::Node& n, const std::string& path,
                                    const PlantInfo& info) {
-  r.require_map(n, path);
   DisturbanceConfig dc;
-  const auto all = r.named_entries(n, path);
-  const Entry* type = find_entry(all, "type");
-  if (!type) r.fail(n, path, "missing required key 'type'", "type: impulse or input");
-  dc.type = r.text(type->value, type->path);
+  dc.type = read_type(r, n, path, "disturbance", {"impulse", "input"}, "type: impulse or input");
   std::vector<std::string> allowed, required;
   if (dc.type == "impulse") {
     allowed = {"type", "variable", "at", "value"};
@@ -182,9 +185,6 @@ DisturbanceConfig read_disturbance(Reader& r, const YAML::Node& n, const std::st
   } else if (dc.type == "input") {
     allowed = {"type", "input", "value", "steps"};
     required = {"type", "input"};
-  } else {
-    r.fail_unknown(type->value, type->path, "unknown disturbance type", dc.type,
-                   {"impulse", "input"});
   }
   const auto es = r.entries(n, path, allowed);
   for (const auto& key : required)
@@ -378,8 +378,8 @@ void read_control(Reader& r, const Entry& section, const PlantInfo& info, Contro
 
 // ----------------------------------------------------------------------------------- root
 
-const std::vector<std::string> kTopKeys = {"name",   "description", "plant",   "env",
-                                           "reward", "control",     "learner", "train", "metrics"};
+const std::vector<std::string> kTopKeys = {"name",    "description", "plant", "env",    "reward",
+                                           "control", "learner",     "train", "metrics"};
 
 Scenario read_scenario(const YAML::Node& root, const std::string& file,
                        const std::vector<std::string>& override_paths) {

@@ -330,17 +330,22 @@ TEST_CASE("cvode and cvode_adams meet their tolerance on the oscillator",
   }
 }
 
+namespace {
+// A continuous method, its substeps and the error it must stay under.
+struct MethodCase {
+  std::string method;
+  int substeps;
+  double tol;
+};
+}  // namespace
+
 TEST_CASE("every continuous method holds u over the period (ZOH exact solution)",
           "[integrators][physics]") {
   const Decay plant(2.0);
   const double dt = 0.1;
-  struct Case {
-    std::string method;
-    int substeps;
-    double tol;
-  };
-  for (const auto& c : {Case{"euler", 100, 2e-3}, Case{"rk4", 4, 1e-7}, Case{"dp45", 0, 1e-7},
-                        Case{"cvode", 0, 1e-6}, Case{"cvode_adams", 0, 1e-6}}) {
+  for (const auto& c :
+       {MethodCase{"euler", 100, 2e-3}, MethodCase{"rk4", 4, 1e-7}, MethodCase{"dp45", 0, 1e-7},
+        MethodCase{"cvode", 0, 1e-6}, MethodCase{"cvode_adams", 0, 1e-6}}) {
     auto integ = make(plant, c.method, c.substeps, 1e-9, 1e-12);
     double x = 0.5, ref = 0.5, worst = 0.0;
     const double decay = std::exp(-plant.k() * dt);
@@ -358,13 +363,9 @@ TEST_CASE("every continuous method holds u over the period (ZOH exact solution)"
 TEST_CASE("every continuous method passes the right times to rhs", "[integrators][physics]") {
   const Clock clock;
   const double t0 = 1.0, dt = 0.02;
-  struct Case {
-    std::string method;
-    int substeps;
-    double tol;
-  };
-  for (const auto& c : {Case{"euler", 10, 2e-3}, Case{"rk4", 1, 1e-9}, Case{"dp45", 0, 1e-7},
-                        Case{"cvode", 0, 1e-6}, Case{"cvode_adams", 0, 1e-6}}) {
+  for (const auto& c :
+       {MethodCase{"euler", 10, 2e-3}, MethodCase{"rk4", 1, 1e-9}, MethodCase{"dp45", 0, 1e-7},
+        MethodCase{"cvode", 0, 1e-6}, MethodCase{"cvode_adams", 0, 1e-6}}) {
     auto integ = make(clock, c.method, c.substeps, 1e-9, 1e-12);
     double x = std::sin(t0);
     for (int k = 0; k < 100; ++k) integ->advance(clock, t0 + k * dt, dt, nullptr, &x);

@@ -38,20 +38,20 @@ Linearisation linearise(const Plant& p, const State& x0, const State& u0, double
   const std::size_t n = x0.size(), m = u0.size();
   Linearisation lin{std::vector<std::vector<double>>(n, std::vector<double>(n)),
                     std::vector<std::vector<double>>(n, std::vector<double>(m))};
-  for (std::size_t j = 0; j < n; ++j) {
-    State xp = x0, xm = x0;
-    xp[j] += h;
-    xm[j] -= h;
-    const State fp = rhs_of(p, xp, u0), fm = rhs_of(p, xm, u0);
-    for (std::size_t i = 0; i < n; ++i) lin.A[i][j] = (fp[i] - fm[i]) / (2 * h);
-  }
-  for (std::size_t j = 0; j < m; ++j) {
-    State up = u0, um = u0;
-    up[j] += h;
-    um[j] -= h;
-    const State fp = rhs_of(p, x0, up), fm = rhs_of(p, x0, um);
-    for (std::size_t i = 0; i < n; ++i) lin.B[i][j] = (fp[i] - fm[i]) / (2 * h);
-  }
+  // Central differences in coordinate j of v (x or u; the other stays at x0 or u0) into
+  // column j of `out`.
+  State x = x0, u = u0;
+  auto central = [&](State& v, std::size_t j, std::vector<std::vector<double>>& out) {
+    const double vj = v[j];
+    v[j] = vj + h;
+    const State fp = rhs_of(p, x, u);
+    v[j] = vj - h;
+    const State fm = rhs_of(p, x, u);
+    v[j] = vj;
+    for (std::size_t i = 0; i < n; ++i) out[i][j] = (fp[i] - fm[i]) / (2 * h);
+  };
+  for (std::size_t j = 0; j < n; ++j) central(x, j, lin.A);
+  for (std::size_t j = 0; j < m; ++j) central(u, j, lin.B);
   return lin;
 }
 
