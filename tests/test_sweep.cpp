@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "results/diff.hpp"
 #include "scenarios/grid.hpp"
@@ -99,35 +100,39 @@ TEST_CASE("a grid is the cartesian product of its keys times zip groups", "[unit
 TEST_CASE("grid errors name the file, line, key and the nearest valid choice", "[unit][sweep]") {
   const test::TempDir tmp("test_sweep_errors");
   const std::string& dir = tmp.str();
-  auto error_of = [&](const std::string& body) { return load_error(write_grid(dir, body)); };
-  std::string e = error_of("seeds: 2\nmetrics: [eval.mean_retrun]\n");
-  CHECK_THAT(e, Catch::Contains("grid.yaml:4:") && Catch::Contains("eval.mean_return"));
-  e = error_of("grid: {learner.learning_rate: [0.5]}\nseeds: 2\nmetric: [eval.mean_return]\n");
-  CHECK_THAT(e, Catch::Contains("unknown key 'metric'") && Catch::Contains("metrics"));
-  e = error_of(
-      "zip:\n  - {learner.gamma: [0.9, 0.99], learner.learning_rate: [0.5]}\nseeds: 1\n"
-      "metrics: eval.mean_return\n");
-  CHECK_THAT(e, Catch::Contains("has 1 values but 'learner.gamma' has 2"));
-  // A varied key the scenario does not know is reported at the grid's line, with the
-  // scenario loader's suggestion.
-  e = error_of("grid:\n  learner.learnin_rate: [0.5, 0.1]\nseeds: 1\nmetrics: eval.mean_return\n");
-  CHECK_THAT(e, Catch::Contains("grid.yaml:4:") && Catch::Contains("learning_rate"));
-  e = error_of(
-      "grid: {learner.gamma: [0.9]}\nseeds: 1\nmetrics: eval.mean_return\n"
-      "table: {baseline: {learner.gamma: 0.5}}\n");
-  CHECK_THAT(e, Catch::Contains("baseline learner.gamma = 0.5 is not a setting"));
-  e = error_of("grid: {learner.gamma: [0.9]}\nseeds: [1, 1]\nmetrics: eval.mean_return\n");
-  CHECK_THAT(e, Catch::Contains("seed 1 is listed twice"));
-  e = error_of("seeds: 1\nmetrics:\n  - {name: m, value: mean_retrn}\n");
-  CHECK_THAT(e, Catch::Contains("mean_return"));
-  e = error_of(
-      "seeds: 1\nmetrics:\n  - {name: m, value: mean_return, evaluate: {set: "
-      "{env.init.thetta: 0}}}\n");
-  CHECK_THAT(e, Catch::Contains("evaluate.set") && Catch::Contains("theta"));
-  e = error_of(
-      "grid: {learner.gamma: [0.9]}\nseeds: 1\nmetrics:\n  - {name: seed, value: "
-      "mean_return}\n");
-  CHECK_THAT(e, Catch::Contains("also a column of results.csv"));
+  struct BadGrid {
+    const char* body;
+    std::vector<const char*> says;  // each must be in the message
+  };
+  const std::vector<BadGrid> cases = {
+      {"seeds: 2\nmetrics: [eval.mean_retrun]\n", {"grid.yaml:4:", "eval.mean_return"}},
+      {"grid: {learner.learning_rate: [0.5]}\nseeds: 2\nmetric: [eval.mean_return]\n",
+       {"unknown key 'metric'", "metrics"}},
+      {"zip:\n  - {learner.gamma: [0.9, 0.99], learner.learning_rate: [0.5]}\nseeds: 1\n"
+       "metrics: eval.mean_return\n",
+       {"has 1 values but 'learner.gamma' has 2"}},
+      // A varied key the scenario does not know is reported at the grid's line, with the
+      // scenario loader's suggestion.
+      {"grid:\n  learner.learnin_rate: [0.5, 0.1]\nseeds: 1\nmetrics: eval.mean_return\n",
+       {"grid.yaml:4:", "learning_rate"}},
+      {"grid: {learner.gamma: [0.9]}\nseeds: 1\nmetrics: eval.mean_return\n"
+       "table: {baseline: {learner.gamma: 0.5}}\n",
+       {"baseline learner.gamma = 0.5 is not a setting"}},
+      {"grid: {learner.gamma: [0.9]}\nseeds: [1, 1]\nmetrics: eval.mean_return\n",
+       {"seed 1 is listed twice"}},
+      {"seeds: 1\nmetrics:\n  - {name: m, value: mean_retrn}\n", {"mean_return"}},
+      {"seeds: 1\nmetrics:\n  - {name: m, value: mean_return, evaluate: {set: "
+       "{env.init.thetta: 0}}}\n",
+       {"evaluate.set", "theta"}},
+      {"grid: {learner.gamma: [0.9]}\nseeds: 1\nmetrics:\n  - {name: seed, value: "
+       "mean_return}\n",
+       {"also a column of results.csv"}},
+  };
+  for (const BadGrid& c : cases) {
+    INFO(c.body);
+    const std::string e = load_error(write_grid(dir, c.body));
+    for (const char* part : c.says) CHECK_THAT(e, Catch::Contains(part));
+  }
   const std::string missing = dir + "/missing_base.yaml";
   std::ofstream(missing) << "base: nowhere.yaml\nseeds: 1\nmetrics: eval.mean_return\n";
   CHECK_THAT(load_error(missing), Catch::Contains("no such file"));
