@@ -16,14 +16,10 @@ A2c::A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng)
   if (cfg.use_rms_prop) {
     // SB3 A2C: th.optim.RMSprop(alpha=0.99, eps=rms_prop_eps, weight_decay=0).
     const RmsPropConfig rc{cfg.learning_rate, 0.99, cfg.rms_prop_eps};
-    rms_actor_ = RmsProp(ac_.actor.num_params(), rc);
-    rms_critic_ = RmsProp(ac_.critic.num_params(), rc);
-    rms_log_std_ = RmsProp(ac_.log_std.size(), rc);
+    rms_ = ActorCriticOptimisers<RmsProp>(ac_, rc);
   } else {
     const nn::AdamConfig adam{cfg.learning_rate, 0.9, 0.999, 1e-5};
-    adam_actor_ = nn::Adam<float>(ac_.actor.num_params(), adam);
-    adam_critic_ = nn::Adam<float>(ac_.critic.num_params(), adam);
-    adam_log_std_ = nn::Adam<float>(ac_.log_std.size(), adam);
+    adam_ = ActorCriticOptimisers<nn::Adam<float>>(ac_, adam);
   }
   const int n = ac_.buffer.size();
   order_.resize(static_cast<std::size_t>(n));
@@ -33,15 +29,10 @@ A2c::A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng)
 }
 
 void A2c::step_optimisers() {
-  if (cfg_.use_rms_prop) {
-    rms_actor_.step(ac_.actor.params(), ac_.actor.grad());
-    rms_critic_.step(ac_.critic.params(), ac_.critic.grad());
-    rms_log_std_.step(ac_.log_std, ac_.log_std_grad);
-  } else {
-    adam_actor_.step(ac_.actor.params(), ac_.actor.grad());
-    adam_critic_.step(ac_.critic.params(), ac_.critic.grad());
-    adam_log_std_.step(ac_.log_std, ac_.log_std_grad);
-  }
+  if (cfg_.use_rms_prop)
+    rms_.step(ac_);
+  else
+    adam_.step(ac_);
 }
 
 bool A2c::update(Rng&, LearnerMetrics& metrics) {
@@ -86,15 +77,10 @@ bool A2c::update(Rng&, LearnerMetrics& metrics) {
 
 void A2c::visit_state(StateVisitor& v) {
   ac_.visit_state(v, "");
-  if (cfg_.use_rms_prop) {
-    rms_actor_.visit_state(v, "rmsprop.actor");
-    rms_critic_.visit_state(v, "rmsprop.critic");
-    rms_log_std_.visit_state(v, "rmsprop.log_std");
-  } else {
-    visit_adam(v, "adam.actor", adam_actor_);
-    visit_adam(v, "adam.critic", adam_critic_);
-    visit_adam(v, "adam.log_std", adam_log_std_);
-  }
+  if (cfg_.use_rms_prop)
+    rms_.visit_state(v, "rmsprop");
+  else
+    adam_.visit_state(v, "adam");
   v.value("a2c.n_updates", n_updates_);
   v.value("a2c.ready", ready_);
 }

@@ -41,10 +41,8 @@ class A2c final : public ActorCriticLearner {
   void step_optimisers();
 
   A2cConfig cfg_;
-  // One optimiser per trainable vector: torch's optimisers are element-wise, so this equals
-  // one optimiser over all parameters.
-  RmsProp rms_actor_, rms_critic_, rms_log_std_;
-  nn::Adam<float> adam_actor_, adam_critic_, adam_log_std_;
+  ActorCriticOptimisers<RmsProp> rms_;
+  ActorCriticOptimisers<nn::Adam<float>> adam_;
   std::int64_t n_updates_ = 0;
   std::vector<int> order_;
   Eigen::VectorXf dlogp_, dvalue_;

@@ -2,9 +2,13 @@
 // What A2C and PPO share: a GaussianActorCritic that acts, collects the rollout and describes
 // the greedy policy; the learners differ only in how they update from a full rollout.
 #include <optional>
+#include <string>
 
 #include "core/learn/learner.hpp"
+#include "core/nn/mlp_store.hpp"
+#include "core/nn/optim.hpp"
 #include "learners/gaussian_policy.hpp"
+#include "learners/rmsprop.hpp"
 
 namespace rlx {
 
@@ -27,6 +31,41 @@ void loss_weight_options(Schema<C>& t) {
   t.number("vf_coef", &C::vf_coef, "", "value loss coefficient", 0, 1e6);
   t.number("max_grad_norm", &C::max_grad_norm, "", "global gradient norm clip", 1e-12, 1e12);
 }
+
+// One optimiser (nn::Adam<float> or RmsProp) per trainable vector of a GaussianActorCritic:
+// torch's optimisers are element-wise, so this equals one optimiser over all three.
+template <class Opt>
+struct ActorCriticOptimisers {
+  Opt actor, critic, log_std;
+
+  ActorCriticOptimisers() = default;
+  template <class Config>
+  ActorCriticOptimisers(const GaussianActorCritic& ac, const Config& c)
+      : actor(ac.actor.num_params(), c),
+        critic(ac.critic.num_params(), c),
+        log_std(ac.log_std.size(), c) {}
+
+  // One step of each on the gradients in `ac`.
+  void step(GaussianActorCritic& ac) {
+    actor.step(ac.actor.params(), ac.actor.grad());
+    critic.step(ac.critic.params(), ac.critic.grad());
+    log_std.step(ac.log_std, ac.log_std_grad);
+  }
+  // `<prefix>.actor`, `<prefix>.critic`, `<prefix>.log_std`.
+  void visit_state(StateVisitor& v, const std::string& prefix) {
+    visit_one(v, prefix + ".actor", actor);
+    visit_one(v, prefix + ".critic", critic);
+    visit_one(v, prefix + ".log_std", log_std);
+  }
+
+ private:
+  static void visit_one(StateVisitor& v, const std::string& name, nn::Adam<float>& o) {
+    visit_adam(v, name, o);
+  }
+  static void visit_one(StateVisitor& v, const std::string& name, RmsProp& o) {
+    o.visit_state(v, name);
+  }
+};
 
 class ActorCriticLearner : public Learner {
  public:

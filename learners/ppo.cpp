@@ -13,9 +13,7 @@ namespace rlx {
 Ppo::Ppo(const PpoConfig& cfg, const OnPolicyConfig& net, Rng& rng)
     : ActorCriticLearner(net, rng), cfg_(cfg) {
   const nn::AdamConfig adam{cfg.learning_rate, 0.9, 0.999, 1e-5};  // SB3: Adam eps 1e-5
-  opt_actor_ = nn::Adam<float>(ac_.actor.num_params(), adam);
-  opt_critic_ = nn::Adam<float>(ac_.critic.num_params(), adam);
-  opt_log_std_ = nn::Adam<float>(ac_.log_std.size(), adam);
+  adam_ = ActorCriticOptimisers<nn::Adam<float>>(ac_, adam);  // = one torch Adam over all three
   dlogp_.resize(cfg.batch_size);
   dvalue_.resize(cfg.batch_size);
 }
@@ -75,9 +73,7 @@ bool Ppo::minibatch_step(const int* idx, int n, Sums& sums) {
   ac.zero_grad();
   ac.backward_minibatch(dlogp_.head(n), dvalue_.head(n), -static_cast<float>(cfg_.ent_coef));
   ac.clip_grad_norm(static_cast<float>(cfg_.max_grad_norm));
-  opt_actor_.step(ac.actor.params(), ac.actor.grad());
-  opt_critic_.step(ac.critic.params(), ac.critic.grad());
-  opt_log_std_.step(ac.log_std, ac.log_std_grad);
+  adam_.step(ac);
   sums.pg += pg;
   sums.vf += vf;
   sums.kl += kl;
@@ -124,9 +120,7 @@ bool Ppo::update(Rng& rng, LearnerMetrics& metrics) {
 
 void Ppo::visit_state(StateVisitor& v) {
   ac_.visit_state(v, "");
-  visit_adam(v, "adam.actor", opt_actor_);
-  visit_adam(v, "adam.critic", opt_critic_);
-  visit_adam(v, "adam.log_std", opt_log_std_);
+  adam_.visit_state(v, "adam");
   v.value("ppo.n_updates", n_updates_);
   v.value("ppo.ready", ready_);
 }

@@ -46,7 +46,7 @@ class Ppo final : public ActorCriticLearner {
   bool minibatch_step(const int* idx, int n, Sums& sums);
 
   PpoConfig cfg_;
-  nn::Adam<float> opt_actor_, opt_critic_, opt_log_std_;  // = one torch Adam over all three
+  ActorCriticOptimisers<nn::Adam<float>> adam_;
   std::int64_t n_updates_ = 0;
   std::vector<int> perm_;
   Eigen::VectorXf dlogp_, dvalue_;
