@@ -206,25 +206,6 @@ double check_c_matches_rlx(const std::string& label, const fs::path& dir,
 
 }  // namespace
 
-TEST_CASE("rlx export --format c: SAC's tanh(mean) scaled to the torque bound", "[export]") {
-  test::TempDir dir("export_sac");
-  const std::string ckpt = train_tiny(dir, "sac", kTinyPendulumYaml,
-                                      "learner:\n  type: sac\n  hidden: [16, 16]\n"
-                                      "  learning_starts: 100\n  batch_size: 32\n",
-                                      300);
-  check_c_matches_rlx("sac", dir, ckpt, false);
-}
-
-TEST_CASE("rlx export --format c: TD3's tanh actor", "[export]") {
-  test::TempDir dir("export_td3");
-  const std::string ckpt = train_tiny(dir, "td3", kTinyPendulumYaml,
-                                      "learner:\n  type: td3\n  hidden: [16, 16]\n"
-                                      "  learning_starts: 100\n  batch_size: 32\n"
-                                      "  policy_delay: 1\n",
-                                      300);
-  check_c_matches_rlx("td3", dir, ckpt, false, "td3_pendulum");
-}
-
 TEST_CASE("rlx export --format c: PPO with observation normalisation, clipped mean", "[export]") {
   test::TempDir dir("export_ppo");
   const std::string ckpt = train_tiny(dir, "ppo", kTinyPendulumYaml,
@@ -260,25 +241,29 @@ TEST_CASE("rlx export --format c: DQN's argmax over Q picks env.actions", "[expo
   CHECK(left < 1000);
 }
 
-TEST_CASE("rlx export --format c: dqn_continuous's golden-section search", "[export]") {
-  test::TempDir dir("export_dqn_continuous");
-  const std::string ckpt = train_tiny(dir, "dqnc", kTinyPendulumYaml,
-                                      "learner:\n  type: dqn_continuous\n  hidden: [16, 16]\n"
-                                      "  learning_starts: 64\n  batch_size: 32\n  epochs: 2\n"
-                                      "  memory_window: 128\n",
-                                      300);
-  check_c_matches_rlx("dqn_continuous", dir, ckpt, false);
-}
-
-TEST_CASE("rlx export --format c: DDPG, a2c_meur's tanh(mean) and REINFORCE's tanh squash",
-          "[export]") {
-  test::TempDir dir("export_more");
+// The network policies on the pendulum: SAC's tanh(mean) scaled to the torque bound, TD3's tanh
+// actor (under another --prefix), dqn_continuous's golden-section search, DDPG, a2c_meur's
+// tanh(mean) and REINFORCE's tanh squash.
+TEST_CASE("rlx export --format c: every continuous network policy acts as in rlx", "[export]") {
+  test::TempDir dir("export_continuous");
   struct Case {
     const char* name;
     std::string learner;
     long steps;
+    std::string prefix = "rlx_policy";
   };
   const std::vector<Case> cases = {
+      {"sac",
+       "learner:\n  type: sac\n  hidden: [16, 16]\n  learning_starts: 100\n  batch_size: 32\n",
+       300},
+      {"td3",
+       "learner:\n  type: td3\n  hidden: [16, 16]\n  learning_starts: 100\n  batch_size: 32\n"
+       "  policy_delay: 1\n",
+       300, "td3_pendulum"},
+      {"dqn_continuous",
+       "learner:\n  type: dqn_continuous\n  hidden: [16, 16]\n  learning_starts: 64\n"
+       "  batch_size: 32\n  epochs: 2\n  memory_window: 128\n",
+       300},
       {"ddpg",
        "learner:\n  type: ddpg\n  hidden: [16, 16]\n  learning_starts: 100\n  batch_size: 32\n",
        300},
@@ -293,7 +278,7 @@ TEST_CASE("rlx export --format c: DDPG, a2c_meur's tanh(mean) and REINFORCE's ta
     const fs::path sub = dir / c.name;
     fs::create_directories(sub);
     check_c_matches_rlx(c.name, sub, train_tiny(sub, c.name, kTinyPendulumYaml, c.learner, c.steps),
-                        false);
+                        false, c.prefix);
   }
 }
 
