@@ -230,9 +230,7 @@ TEST_CASE("Gaussian log-prob gradients match finite differences", "[unit]") {
 
 TEST_CASE("A truncated episode is bootstrapped in the reward, a terminated one is not", "[unit]") {
   Rng rng(2);
-  rlx::LearnerContext ctx;
-  ctx.obs_dim = 3;
-  ctx.act_dim = 1;
+  rlx::LearnerContext ctx = rlx::test::scenario_context(pendulum(), 0);  // obs 3, one action
   ctx.n_envs = 2;
   auto l = make("ppo", {{"n_steps", "4"}, {"gamma", "0.9"}}, ctx, rng);
   auto& ppo = dynamic_cast<rlx::Ppo&>(*l);
