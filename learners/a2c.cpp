@@ -11,18 +11,15 @@
 
 namespace rlx {
 
-A2c::A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng) : cfg_(cfg), ac_(net, rng) {
+A2c::A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng)
+    : ActorCriticLearner(net, rng), cfg_(cfg) {
   if (cfg.use_rms_prop) {
     // SB3 A2C: th.optim.RMSprop(alpha=0.99, eps=rms_prop_eps, weight_decay=0).
     const RmsPropConfig rc{cfg.learning_rate, 0.99, cfg.rms_prop_eps};
-    rms_actor_ = RmsProp(ac_.actor.num_params(), rc);
-    rms_critic_ = RmsProp(ac_.critic.num_params(), rc);
-    rms_log_std_ = RmsProp(ac_.log_std.size(), rc);
+    rms_ = ActorCriticOptimisers<RmsProp>(ac_, rc);
   } else {
     const nn::AdamConfig adam{cfg.learning_rate, 0.9, 0.999, 1e-5};
-    adam_actor_ = nn::Adam<float>(ac_.actor.num_params(), adam);
-    adam_critic_ = nn::Adam<float>(ac_.critic.num_params(), adam);
-    adam_log_std_ = nn::Adam<float>(ac_.log_std.size(), adam);
+    adam_ = ActorCriticOptimisers<nn::Adam<float>>(ac_, adam);
   }
   const int n = ac_.buffer.size();
   order_.resize(static_cast<std::size_t>(n));
@@ -32,15 +29,10 @@ A2c::A2c(const A2cConfig& cfg, const OnPolicyConfig& net, Rng& rng) : cfg_(cfg),
 }
 
 void A2c::step_optimisers() {
-  if (cfg_.use_rms_prop) {
-    rms_actor_.step(ac_.actor.params(), ac_.actor.grad());
-    rms_critic_.step(ac_.critic.params(), ac_.critic.grad());
-    rms_log_std_.step(ac_.log_std, ac_.log_std_grad);
-  } else {
-    adam_actor_.step(ac_.actor.params(), ac_.actor.grad());
-    adam_critic_.step(ac_.critic.params(), ac_.critic.grad());
-    adam_log_std_.step(ac_.log_std, ac_.log_std_grad);
-  }
+  if (cfg_.use_rms_prop)
+    rms_.step(ac_);
+  else
+    adam_.step(ac_);
 }
 
 bool A2c::update(Rng&, LearnerMetrics& metrics) {
@@ -85,15 +77,10 @@ bool A2c::update(Rng&, LearnerMetrics& metrics) {
 
 void A2c::visit_state(StateVisitor& v) {
   ac_.visit_state(v, "");
-  if (cfg_.use_rms_prop) {
-    rms_actor_.visit_state(v, "rmsprop.actor");
-    rms_critic_.visit_state(v, "rmsprop.critic");
-    rms_log_std_.visit_state(v, "rmsprop.log_std");
-  } else {
-    visit_adam(v, "adam.actor", adam_actor_);
-    visit_adam(v, "adam.critic", adam_critic_);
-    visit_adam(v, "adam.log_std", adam_log_std_);
-  }
+  if (cfg_.use_rms_prop)
+    rms_.visit_state(v, "rmsprop");
+  else
+    adam_.visit_state(v, "adam");
   v.value("a2c.n_updates", n_updates_);
   v.value("a2c.ready", ready_);
 }
@@ -102,10 +89,7 @@ namespace {
 
 std::unique_ptr<Learner> make_a2c(const LearnerConfig& cfg, const LearnerContext& ctx, Rng& rng) {
   const A2cConfig c = a2c_schema().read(cfg.values, "learner");
-  OnPolicyConfig net = on_policy_config(c.net, ctx);
-  net.n_steps = c.n_steps;
-  net.gamma = static_cast<float>(c.gamma);
-  net.gae_lambda = static_cast<float>(c.gae_lambda);
+  const OnPolicyConfig net = rollout_config(c, ctx);
   return std::make_unique<A2c>(c, net, rng);
 }
 
@@ -119,9 +103,7 @@ const Schema<A2cConfig>& a2c_schema() {
     t.integer("n_steps", &C::n_steps, "steps per env per update", 1, 1e8);
     t.number("gamma", &C::gamma, "", "discount factor", 0, 1);
     t.number("gae_lambda", &C::gae_lambda, "", "GAE lambda (1 = n-step returns)", 0, 1);
-    t.number("ent_coef", &C::ent_coef, "", "entropy bonus coefficient", -1e6, 1e6);
-    t.number("vf_coef", &C::vf_coef, "", "value loss coefficient", 0, 1e6);
-    t.number("max_grad_norm", &C::max_grad_norm, "", "global gradient norm clip", 1e-12, 1e12);
+    loss_weight_options(t);
     t.boolean("use_rms_prop", &C::use_rms_prop,
               "RMSprop (PyTorch, alpha 0.99) instead of Adam (eps 1e-5)");
     t.number("rms_prop_eps", &C::rms_prop_eps, "", "RMSprop epsilon (outside the sqrt)", 0, 1);

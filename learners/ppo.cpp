@@ -10,11 +10,10 @@
 
 namespace rlx {
 
-Ppo::Ppo(const PpoConfig& cfg, const OnPolicyConfig& net, Rng& rng) : cfg_(cfg), ac_(net, rng) {
+Ppo::Ppo(const PpoConfig& cfg, const OnPolicyConfig& net, Rng& rng)
+    : ActorCriticLearner(net, rng), cfg_(cfg) {
   const nn::AdamConfig adam{cfg.learning_rate, 0.9, 0.999, 1e-5};  // SB3: Adam eps 1e-5
-  opt_actor_ = nn::Adam<float>(ac_.actor.num_params(), adam);
-  opt_critic_ = nn::Adam<float>(ac_.critic.num_params(), adam);
-  opt_log_std_ = nn::Adam<float>(ac_.log_std.size(), adam);
+  adam_ = ActorCriticOptimisers<nn::Adam<float>>(ac_, adam);  // = one torch Adam over all three
   dlogp_.resize(cfg.batch_size);
   dvalue_.resize(cfg.batch_size);
 }
@@ -74,9 +73,7 @@ bool Ppo::minibatch_step(const int* idx, int n, Sums& sums) {
   ac.zero_grad();
   ac.backward_minibatch(dlogp_.head(n), dvalue_.head(n), -static_cast<float>(cfg_.ent_coef));
   ac.clip_grad_norm(static_cast<float>(cfg_.max_grad_norm));
-  opt_actor_.step(ac.actor.params(), ac.actor.grad());
-  opt_critic_.step(ac.critic.params(), ac.critic.grad());
-  opt_log_std_.step(ac.log_std, ac.log_std_grad);
+  adam_.step(ac);
   sums.pg += pg;
   sums.vf += vf;
   sums.kl += kl;
@@ -123,9 +120,7 @@ bool Ppo::update(Rng& rng, LearnerMetrics& metrics) {
 
 void Ppo::visit_state(StateVisitor& v) {
   ac_.visit_state(v, "");
-  visit_adam(v, "adam.actor", opt_actor_);
-  visit_adam(v, "adam.critic", opt_critic_);
-  visit_adam(v, "adam.log_std", opt_log_std_);
+  adam_.visit_state(v, "adam");
   v.value("ppo.n_updates", n_updates_);
   v.value("ppo.ready", ready_);
 }
@@ -136,10 +131,7 @@ std::unique_ptr<Learner> make_ppo(const LearnerConfig& cfg, const LearnerContext
   PpoConfig c = ppo_schema().read(cfg.values, "learner");
   c.clip_range_vf_value = none_or_number(c.clip_range_vf, "clip_range_vf");
   c.target_kl_value = none_or_number(c.target_kl, "target_kl");
-  OnPolicyConfig net = on_policy_config(c.net, ctx);
-  net.n_steps = c.n_steps;
-  net.gamma = static_cast<float>(c.gamma);
-  net.gae_lambda = static_cast<float>(c.gae_lambda);
+  const OnPolicyConfig net = rollout_config(c, ctx);
   return std::make_unique<Ppo>(c, net, rng);
 }
 
@@ -159,9 +151,7 @@ const Schema<PpoConfig>& ppo_schema() {
     t.number("clip_range", &C::clip_range, "", "policy ratio clip epsilon (eq. 7)", 0, 10);
     t.text("clip_range_vf", &C::clip_range_vf, "value clip around the old value, or none");
     t.boolean("normalize_advantage", &C::normalize_advantage, "normalise advantages per minibatch");
-    t.number("ent_coef", &C::ent_coef, "", "entropy bonus coefficient", -1e6, 1e6);
-    t.number("vf_coef", &C::vf_coef, "", "value loss coefficient", 0, 1e6);
-    t.number("max_grad_norm", &C::max_grad_norm, "", "global gradient norm clip", 1e-12, 1e12);
+    loss_weight_options(t);
     t.text("target_kl", &C::target_kl, "stop the epochs when approx KL > 1.5 target_kl, or none");
     t.include(network_schema(), &C::net);
     return t;
