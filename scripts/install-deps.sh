@@ -12,6 +12,8 @@ packages=(
   # The [browser] test opens a report in headless Chromium (large: ~100 MB installed).
   chromium
 )
+# scripts/test-slurm.sh: a one-node Slurm cluster for tests/slurm/run.sh.
+[ "${RLX_WITH_SLURM:-0}" = 1 ] && packages+=(slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
