@@ -95,6 +95,14 @@ SweepManifest read_manifest(const std::string& path) {
     m.shard_index = j.at("shard").at("index").get<int>();
     m.shard_count = j.at("shard").at("count").get<int>();
     if (m.seeds.empty() || m.settings.empty()) throw std::runtime_error("no trials");
+    // Every count later used as an index or divisor is checked here, once.
+    for (std::size_t i = 0; i < m.settings.size(); ++i)
+      if (m.settings[i].size() != m.keys.size())
+        throw std::runtime_error(fmt::format("setting {} has {} values for {} keys", i,
+                                             m.settings[i].size(), m.keys.size()));
+    if (m.shard_count < 1 || m.shard_index < 1 || m.shard_index > m.shard_count)
+      throw std::runtime_error(
+          fmt::format("shard {}/{}: expected K/N with 1 <= K <= N", m.shard_index, m.shard_count));
     return m;
   } catch (const std::exception& e) {
     throw std::runtime_error("'" + path + "' is not a valid sweep manifest (" + e.what() + ")");

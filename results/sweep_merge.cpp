@@ -10,6 +10,44 @@
 #include "scenarios/scenario.hpp"
 
 namespace rlx {
+namespace {
+
+bool same_metrics(const SweepManifest& a, const SweepManifest& b) {
+  if (a.metrics.size() != b.metrics.size()) return false;
+  for (std::size_t i = 0; i < a.metrics.size(); ++i)
+    if (a.metrics[i].name != b.metrics[i].name || a.metrics[i].time != b.metrics[i].time)
+      return false;
+  return true;
+}
+
+// The grid's hash alone does not prove that a shard's sweep.json describes that grid (the
+// file may be edited or damaged): every count and list merge indexes with must agree with the
+// first input's, so a trial index valid for the shard is valid for the merged table.
+void check_same_grid(const SweepManifest& m, const SweepManifest& first, const std::string& dir,
+                     const std::string& first_dir) {
+  std::string what;
+  if (m.keys != first.keys)
+    what = "keys";
+  else if (m.settings != first.settings)
+    what = fmt::format("settings ({} against {})", m.settings.size(), first.settings.size());
+  else if (m.seeds != first.seeds)
+    what = fmt::format("seeds ({} against {})", m.seeds.size(), first.seeds.size());
+  else if (!same_metrics(m, first))
+    what = "metrics";
+  else if (m.table_rows != first.table_rows || m.baseline != first.baseline)
+    what = "table";
+  else if (m.name != first.name)
+    what = "name";
+  else if (m.shard_count != first.shard_count)
+    what = fmt::format("shard count ({} against {})", m.shard_count, first.shard_count);
+  if (!what.empty())
+    throw ScenarioError(fmt::format(
+        "{}/sweep.json: claims grid hash {} of {}/sweep.json but lists other {}; expected "
+        "unedited shard directories of one grid",
+        dir, m.hash, first_dir, what));
+}
+
+}  // namespace
 
 MergeSummary merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw ScenarioError("rlx merge: no input directories");
@@ -39,9 +77,16 @@ MergeSummary merge_sweeps(const std::vector<std::string>& dirs, const std::strin
           "{}/sweep.json: grid hash {} differs from {} in {}/sweep.json; expected shards of one "
           "grid (same grid file, base scenario and --set values)",
           dir, m.hash, merged.hash, dirs.front()));
+    } else {
+      check_same_grid(m, merged, dir, dirs.front());
     }
     ++sum.inputs;
     for (auto& r : rs) {
+      if (r.trial >= by_trial.size())  // read_sweep_results checks it against m; m is merged's
+        throw ScenarioError(
+            fmt::format("{}/results.csv: trial {} is not one of the {} trials of "
+                        "the grid",
+                        dir, r.trial, by_trial.size()));
       if (by_trial[r.trial])
         throw ScenarioError(fmt::format("trial {} is in both {} and {}; expected disjoint shards",
                                         r.trial, owner[r.trial], dir));

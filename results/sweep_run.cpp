@@ -175,6 +175,11 @@ ShardTrials read_shard(const Grid& g, const SweepManifest& m, const SweepOptions
     } catch (const std::runtime_error& e) {
       throw ScenarioError(e.what());
     }
+    if (t.results[k] && t.results[k]->trial != t.mine[k])  // the index merge and tables use
+      throw ScenarioError(
+          fmt::format("'{}' holds trial {}, expected trial {}; delete it to "
+                      "rerun the trial",
+                      path, t.results[k]->trial, t.mine[k]));
     if (t.results[k]) {
       ++sum.skipped;
       sum.failed += t.results[k]->status != "ok";
