@@ -3,15 +3,20 @@
 // checkpoint stores. Format 1: checkpoints written before the option schema (no
 // `rlx.format` entry); their tensors are laid out as format 2's, so they load. Format 2: the
 // resolved scenario is written by the option schemas (every default in its schema's text).
+// Format 3: as format 2, plus "rlx.header_crc32" over the JSON header (core/io/safetensors),
+// so an edited stored scenario is refused instead of silently evaluated; format 2 files have
+// no header checksum and still load.
 #include <string>
 #include <vector>
 
+#include "core/io/safetensors.hpp"
 #include "core/io/tensor_store.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace rlx {
 
-inline constexpr int kCheckpointFormat = 2;
+inline constexpr int kCheckpointFormat = 3;
+static_assert(kCheckpointFormat >= kFirstFormatWithHeaderCrc);
 
 // Marks `store` as written in kCheckpointFormat.
 void stamp_checkpoint_format(TensorStore& store);

@@ -23,7 +23,7 @@ CheckpointPolicy::CheckpointPolicy(const std::string& path, const Env& env) {
   learner_ = make_learner(trained, *trained_env, 1, init_rng);
   try {
     learner_->load(store);
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // any load failure names the tensor
     throw CheckpointError("'" + path + "': " + e.what());
   }
   learner_name_ = trained.learner.type;

@@ -19,7 +19,7 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   auto learner = make_learner(s, *env, s.train.n_envs, init_rng);
   try {
     learner->load(store);
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // any load failure names the tensor
     throw CheckpointError("'" + checkpoint + "': " + e.what());
   }
 

@@ -24,7 +24,7 @@ ExportedPolicy load_exported_policy(const std::string& checkpoint) {
   const auto learner = make_learner(s, *env, s.train.n_envs, init_rng);
   try {
     learner->load(store);
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // any load failure names the tensor
     throw CheckpointError("'" + checkpoint + "': " + e.what());
   }
   auto graph = learner->policy_graph();

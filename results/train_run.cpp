@@ -229,8 +229,12 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
       throw ScenarioError(ckpt_path +
                           ": --resume: the checkpoint was written by a different scenario "
                           "(or other --set values); refusing to mix them. Use another --out.");
-    learner->load(store);
-    trainer.load(store);
+    try {  // a tensor of another shape or a damaged count: a checkpoint error naming it
+      learner->load(store);
+      trainer.load(store);
+    } catch (const std::exception& e) {
+      throw CheckpointError("'" + ckpt_path + "': " + e.what());
+    }
     const auto walls = read_timing(out.dir + "/timing.csv");
     std::ifstream sj(out.dir + "/summary.json");
     double elapsed = walls.empty() ? 0.0 : walls.back();
@@ -282,8 +286,8 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
                         (opt.stop_after_step > 0 && trainer.step() >= opt.stop_after_step);
       if (stop && !trainer.finished()) {
         out.status = "interrupted";
-        progress.message(fmt::format("seed {}: interrupted at step {}; continue with --resume",
-                                     seed, trainer.step()));
+        progress.message(
+            fmt::format("seed {}: interrupted at step {} (checkpointed)", seed, trainer.step()));
         log->warn("interrupted at step {}; checkpointed for --resume", trainer.step());
         break;
       }

@@ -35,6 +35,26 @@ std::string crc_of(const std::string& s, std::size_t from) {
   return buf;
 }
 
+constexpr const char* kDataCrc = "rlx.crc32";
+constexpr const char* kHeaderCrc = "rlx.header_crc32";
+
+// CRC-32 of the header as nlohmann::json writes it (keys sorted, no spaces) without the
+// header checksum itself: a parsed header dumps back to the same text, so any changed
+// byte of a name, shape, offset or metadata value changes it.
+std::string header_crc(nlohmann::json header) {
+  header["__metadata__"].erase(kHeaderCrc);
+  return crc_of(header.dump(), 0);
+}
+
+// The rlx.format number of a metadata value ("3"), 0 when absent or not a whole number.
+int format_number(const std::map<std::string, std::string>& meta) {
+  const auto it = meta.find("rlx.format");
+  if (it == meta.end() || it->second.empty() || it->second.size() > 6 ||
+      it->second.find_first_not_of("0123456789") != std::string::npos)
+    return 0;
+  return std::stoi(it->second);
+}
+
 }  // namespace
 
 std::string serialize_safetensors(const TensorStore& store) {
@@ -47,9 +67,11 @@ std::string serialize_safetensors(const TensorStore& store) {
         {"dtype", dtype_name(t.dtype)}, {"shape", t.shape}, {"data_offsets", {begin, data.size()}}};
   }
   nlohmann::json meta = nlohmann::json::object();
-  for (const auto& [k, v] : store.metadata()) meta[k] = v;
-  meta["rlx.crc32"] = crc_of(data, 0);
+  for (const auto& [k, v] : store.metadata())
+    if (k != kDataCrc && k != kHeaderCrc) meta[k] = v;
+  meta[kDataCrc] = crc_of(data, 0);
   header["__metadata__"] = meta;
+  header["__metadata__"][kHeaderCrc] = header_crc(header);
   std::string json = header.dump();
   while ((8 + json.size()) % 8 != 0) json += ' ';  // align the data section to 8 bytes
   std::string out(8, '\0');
@@ -83,11 +105,24 @@ TensorStore parse_safetensors(const std::string& bytes, const std::string& what)
     if (header.contains("__metadata__"))
       for (const auto& [k, v] : header["__metadata__"].items())
         store.metadata()[k] = v.get<std::string>();
-    const auto crc = store.metadata().find("rlx.crc32");
+    const auto crc = store.metadata().find(kDataCrc);
     if (crc == store.metadata().end()) fail("no rlx.crc32 checksum in the metadata");
     if (crc->second != crc_of(data, 0))
       fail("checksum mismatch (the file is truncated or corrupted)");
-    store.metadata().erase("rlx.crc32");
+    store.metadata().erase(kDataCrc);
+    // Checkpoint format 3 added the header checksum; files of formats 1 and 2 (without it)
+    // still load, but a file claiming format 3 or later must carry it.
+    const auto hcrc = store.metadata().find(kHeaderCrc);
+    if (hcrc != store.metadata().end()) {
+      if (hcrc->second != header_crc(header))
+        fail(
+            "header checksum mismatch (the JSON header, which holds the stored scenario, "
+            "was edited or corrupted)");
+      store.metadata().erase(hcrc);
+    } else if (format_number(store.metadata()) >= kFirstFormatWithHeaderCrc) {
+      fail("no rlx.header_crc32 checksum in the header of a format " +
+           store.metadata().at("rlx.format") + " file (the header was edited or corrupted)");
+    }
     for (const auto& [name, info] : header.items()) {
       if (name == "__metadata__") continue;
       Tensor t;
@@ -106,8 +141,16 @@ TensorStore parse_safetensors(const std::string& bytes, const std::string& what)
       const auto off = info.at("data_offsets").get<std::vector<std::size_t>>();
       if (off.size() != 2 || off[0] > off[1] || off[1] > data.size())
         fail("tensor '" + name + "' lies outside the data section");
+      // Each dimension is checked before the product, so a huge or negative one cannot wrap
+      // the element count round to a size that matches.
       std::size_t count = 1;
-      for (auto d : t.shape) count *= static_cast<std::size_t>(d);
+      for (auto d : t.shape) {
+        if (d < 0 || static_cast<std::uint64_t>(d) > data.size())
+          fail("tensor '" + name + "' has dimension " + std::to_string(d) + ", outside [0, " +
+               std::to_string(data.size()) + "]");
+        count *= static_cast<std::size_t>(d);
+        if (count > data.size()) fail("tensor '" + name + "' is larger than the data section");
+      }
       if (count * dtype_size(t.dtype) != off[1] - off[0])
         fail("tensor '" + name + "' size does not match its shape");
       t.bytes.assign(data.begin() + static_cast<std::ptrdiff_t>(off[0]),

@@ -3,13 +3,19 @@
 // little-endian header length N, N bytes of JSON {name: {dtype, shape, data_offsets},
 // "__metadata__": {string: string}}, then the tensor bytes. Python reads rlx checkpoints with
 // `safetensors.numpy.load_file`. rlx adds metadata "rlx.crc32" over the data section and
-// "rlx.header_crc32" over the JSON header without those two keys, so truncation and
-// corruption are detected on load.
+// "rlx.header_crc32" over the JSON header (as nlohmann::json dumps it, without that one key),
+// so truncation and corruption of either are detected on load. Files without the header
+// checksum (checkpoint formats 1 and 2, results/checkpoint_format.hpp) still load; a file
+// whose "rlx.format" is kFirstFormatWithHeaderCrc or later must have it. Neither checksum
+// key is in the store that parse_safetensors returns.
 #include <string>
 
 #include "core/io/tensor_store.hpp"
 
 namespace rlx {
+
+// The checkpoint format (results/checkpoint_format.hpp) that added "rlx.header_crc32".
+inline constexpr int kFirstFormatWithHeaderCrc = 3;
 
 class CheckpointError : public std::runtime_error {
  public:

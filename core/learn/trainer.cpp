@@ -255,6 +255,10 @@ void Trainer::save(TensorStore& out) const {
 void Trainer::load(const TensorStore& in) {
   step_ = in.get_int("trainer.step");
   evals_done_ = in.get_int("trainer.evals_done");
+  // Counts read from the file are checked before anything is sized or indexed by them.
+  if (step_ < 0 || evals_done_ < 0)
+    throw std::runtime_error("trainer.step " + std::to_string(step_) + " or trainer.evals_done " +
+                             std::to_string(evals_done_) + " is negative");
   auto get_rng = [&](const std::string& name, Rng& rng) {
     std::int64_t w[5];
     in.get_i64(name + ".words", w, 5);
@@ -278,6 +282,8 @@ void Trainer::load(const TensorStore& in) {
   // Rows of (episode, steps, return, length, success); checkpoints written before the
   // success column existed have 4 columns and read back as unsuccessful episodes.
   const auto& et = in.at("trainer.episodes");
+  if (et.shape.empty() || in.at("trainer.evals").shape.empty())
+    throw std::runtime_error("trainer.episodes and trainer.evals must be tables (rows x columns)");
   const std::size_t cols = et.shape.size() > 1 ? static_cast<std::size_t>(et.shape[1]) : 4;
   if (cols != 4 && cols != 5)
     throw std::runtime_error("trainer.episodes has " + std::to_string(cols) +
