@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/run_guarded.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/eval_run.hpp"
@@ -14,23 +15,20 @@ namespace rlx::cli {
 int run_eval(const std::string& checkpoint, const std::vector<std::string>& overrides, int episodes,
              unsigned long long seed, const std::string& out) {
   EvalOutcome r;
-  try {
-    EvalOptions opt;
-    opt.episodes = episodes;
-    opt.seed = seed;
-    opt.overrides = overrides;
-    r = evaluate_checkpoint(checkpoint, opt);
-    if (!out.empty()) write_file_atomic(out + "/eval.csv", r.csv);
-  } catch (const CheckpointError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const ScenarioError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  // Everything that fails here is about the checkpoint or the scenario: exit 2.
+  const int code = run_guarded(
+      "eval",
+      [&] {
+        EvalOptions opt;
+        opt.episodes = episodes;
+        opt.seed = seed;
+        opt.overrides = overrides;
+        r = evaluate_checkpoint(checkpoint, opt);
+        if (!out.empty()) write_file_atomic(out + "/eval.csv", r.csv);
+        return 0;
+      },
+      2);
+  if (code != 0) return code;
   std::cout << fmt::format("{} ({} after {} steps): {} episodes, return {:.6g} +- {:.3g} (std)",
                            r.scenario_name, r.learner, r.trained_steps, r.episodes, r.mean_return,
                            r.std_return);

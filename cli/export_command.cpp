@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/export_run.hpp"
 #include "scenarios/scenario.hpp"
@@ -13,16 +14,18 @@ namespace rlx::cli {
 int run_export(const std::string& checkpoint, const std::string& format, const std::string& out,
                const std::string& name) {
   ExportOutcome r;
-  try {
-    ExportOptions opt;
-    opt.format = format;
-    opt.out_dir = out;
-    opt.prefix = name;
-    r = export_policy(checkpoint, opt);
-  } catch (const std::exception& e) {  // CheckpointError, ScenarioError, ExportError, ...
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  const int code = run_guarded(
+      "export",
+      [&] {  // CheckpointError, ScenarioError, ExportError
+        ExportOptions opt;
+        opt.format = format;
+        opt.out_dir = out;
+        opt.prefix = name;
+        r = export_policy(checkpoint, opt);
+        return 0;
+      },
+      2);
+  if (code != 0) return code;
   const PolicyGraph& g = r.policy.graph;
   std::cout << fmt::format(
       "{} ({} after {} steps): {} observations -> {} inputs, {} layers, {} head",

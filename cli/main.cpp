@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/logging.hpp"
+#include "cli/run_guarded.hpp"
 
 namespace {
 
@@ -64,7 +65,8 @@ Command add_simulate(CLI::App& app, Overrides& overrides) {
                   "controller's name or the checkpoint's trial directory)");
   cmd->add_flag("--stochastic", o->args.stochastic,
                 "Sample a checkpoint's exploration policy instead of its greedy action");
-  cmd->add_option("--steps", o->args.steps, "Control steps (default: env.max_steps)");
+  cmd->add_option("--steps", o->args.steps, "Control steps, >= 1 (default: env.max_steps)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->args.seed, "Seed of the initial-state and goal sampling")
       ->capture_default_str();
   cmd->add_option("--out", o->args.out,
@@ -308,6 +310,6 @@ int main(int argc, char** argv) {
   }
   rlx::cli::setup_logging(log_level, quiet);
   for (const auto& c : commands)
-    if (c.app->parsed()) return c.run();
+    if (c.app->parsed()) return rlx::cli::run_guarded(c.app->get_name(), c.run);
   return 2;
 }

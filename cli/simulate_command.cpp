@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/run_guarded.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/simulate.hpp"
@@ -84,39 +85,40 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
 
   std::vector<SimulateResult> runs;
   std::string units;
-  try {
-    const Scenario s = load_scenario(file, overrides);
-    for (const auto& p : args.policies) {
-      SimulateOptions opt;
-      opt.policy = p;
-      opt.stochastic = args.stochastic;
-      opt.steps = args.steps;
-      opt.seed = args.seed;
-      runs.push_back(simulate(s, opt));  // every rollout from the same initial state
-    }
-    units = trajectory_units_csv(s);
-  } catch (const ScenarioError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const CheckpointError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  const int input_code = run_guarded(
+      "simulate",
+      [&] {
+        const Scenario s = load_scenario(file, overrides);
+        for (const auto& p : args.policies) {
+          SimulateOptions opt;
+          opt.policy = p;
+          opt.stochastic = args.stochastic;
+          opt.steps = args.steps;
+          opt.seed = args.seed;
+          runs.push_back(simulate(s, opt));  // every rollout from the same initial state
+        }
+        units = trajectory_units_csv(s);
+        return 0;
+      },
+      2);
+  if (input_code != 0) return input_code;
   if (!args.out.empty()) {
-    try {
-      if (one_file) {
-        write_file_atomic(args.out, runs[0].csv);
-      } else {
-        std::filesystem::create_directories(args.out);
-        for (std::size_t i = 0; i < runs.size(); ++i)
-          write_file_atomic(args.out + "/" + labels[i] + ".csv", runs[i].csv);
-        write_file_atomic(args.out + "/metrics.csv", simulate_metrics_csv(labels, runs));
-        write_file_atomic(args.out + "/units.csv", units);
-      }
-    } catch (const std::exception& e) {
-      spdlog::error("{}", e.what());
-      return 2;
-    }
+    const int write_code = run_guarded(
+        "simulate",
+        [&] {
+          if (one_file) {
+            write_file_atomic(args.out, runs[0].csv);
+          } else {
+            std::filesystem::create_directories(args.out);
+            for (std::size_t i = 0; i < runs.size(); ++i)
+              write_file_atomic(args.out + "/" + labels[i] + ".csv", runs[i].csv);
+            write_file_atomic(args.out + "/metrics.csv", simulate_metrics_csv(labels, runs));
+            write_file_atomic(args.out + "/units.csv", units);
+          }
+          return 0;
+        },
+        2);
+    if (write_code != 0) return write_code;
   }
   print_table(labels, runs);
   if (!args.out.empty())

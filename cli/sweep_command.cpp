@@ -8,7 +8,9 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/logging.hpp"
+#include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
+#include "results/resume_hint.hpp"
 #include "results/sweep_merge.hpp"
 #include "results/sweep_run.hpp"
 
@@ -41,7 +43,8 @@ bool parse_shard(const std::string& text, int& k, int& n) {
 
 int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, int jobs, bool resume, const std::string& shard) {
-  try {
+  // Bad input exits 2; the sweep's own I/O (disk full, permissions) 1.
+  return run_guarded("sweep", [&] {
     SweepOptions opt;
     if (!parse_shard(shard, opt.shard_index, opt.shard_count)) {
       spdlog::error("--shard {}: expected K/N with 1 <= K <= N, e.g. --shard 2/4",
@@ -57,10 +60,11 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
     opt.stop_requested = install_interrupt_handler();
     const SweepSummary s = run_sweep(g, opt);
     if (s.interrupted) {
-      spdlog::warn(
-          "sweep: interrupted; {} of {} trials finished; continue with rlx sweep {} --out {} "
-          "--resume",
-          s.skipped + s.ran, s.trials, file, s.out_dir);
+      std::vector<std::string> extra;
+      if (!shard.empty()) extra = {"--shard", shard};
+      spdlog::warn("sweep: interrupted; {} of {} trials finished; continue with {}",
+                   s.skipped + s.ran, s.trials,
+                   resume_command("sweep", file, s.out_dir, overrides, extra));
       return 130;
     }
     std::cout << fmt::format(
@@ -68,31 +72,16 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
         "table.md\n",
         g.name, s.trials, s.ran, s.skipped, s.failed, s.out_dir);
     return s.failed ? 1 : 0;
-  } catch (const ScenarioError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const CheckpointError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {  // the sweep's own I/O (disk full, permissions)
-    spdlog::error("rlx sweep: {}", e.what());
-    return 1;
-  }
+  });
 }
 
 int run_merge(const std::vector<std::string>& dirs, const std::string& out) {
-  try {
+  return run_guarded("merge", [&] {
     const MergeSummary s = merge_sweeps(dirs, out);
     std::cout << fmt::format("merged {} directories: {} trials, {} failed -> {}/results.csv\n",
                              s.inputs, s.trials, s.failed, out);
     return 0;
-  } catch (const ScenarioError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {
-    spdlog::error("rlx merge: {}", e.what());
-    return 1;
-  }
+  });
 }
 
 }  // namespace rlx::cli

@@ -8,14 +8,17 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/logging.hpp"
+#include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
+#include "results/resume_hint.hpp"
 #include "results/statistics.hpp"
 #include "results/train_run.hpp"
 
 namespace rlx::cli {
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, const std::vector<unsigned long long>& seeds, bool resume) {
-  try {
+  // Bad input exits 2; the trial's own I/O (disk full, permissions) 1.
+  return run_guarded("train", [&] {
     Scenario s = load_scenario(file, overrides);
     if (!seeds.empty()) s.train.seeds.assign(seeds.begin(), seeds.end());
     TrainOptions opt;
@@ -31,7 +34,13 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
       opt.trial_number = static_cast<int>(i + 1);
       opt.trial_count = static_cast<int>(s.train.seeds.size());
       const TrialOutcome t = train_trial(s, seed, opt);
-      if (t.status == "interrupted") return 130;
+      if (t.status == "interrupted") {
+        std::vector<std::string> extra;
+        for (const auto k : seeds) extra.insert(extra.end(), {"--seed", std::to_string(k)});
+        spdlog::warn("train: interrupted; continue with {}",
+                     resume_command("train", file, out, overrides, extra));
+        return 130;
+      }
       if (t.status != "ok") ++failed;
       if (t.status == "ok") finals.push_back(t.final_eval.mean_return);
       std::cout << fmt::format(
@@ -49,16 +58,7 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
           "std over seeds {:.3g}\n",
           finals.size(), mean_of(finals), ci95_half_width(finals), sample_std(finals));
     return failed ? 1 : 0;
-  } catch (const ScenarioError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const CheckpointError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {  // the trial's own I/O (disk full, permissions)
-    spdlog::error("rlx train: {}", e.what());
-    return 1;
-  }
+  });
 }
 
 }  // namespace rlx::cli
