@@ -1,5 +1,7 @@
 #include "core/env/env.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -233,9 +235,25 @@ void Env::evaluate_defines() {
   for (std::size_t i = 0; i < defines_.size(); ++i) *define_slot_[i] = defines_[i].eval();
 }
 
+namespace {
+
+// An infinite or NaN observation would reach the learner and surface as "the learner
+// diverged"; the observation that caused it is the useful message.
+void check_finite_observation(const double* obs, const std::vector<std::string>& names, int step,
+                              double t) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!std::isfinite(obs[i]))
+      throw std::runtime_error(
+          fmt::format("observation {} became non-finite ({}) at step {} of the episode (t={})",
+                      names[i], obs[i], step, t));
+}
+
+}  // namespace
+
 void Env::observe(Rng& rng, double* obs, bool first) {
   if (!has_sensors_) {
     observation_.eval(obs);
+    check_finite_observation(obs, obs_names_, step_, t_);
     return;
   }
   x_measured_ = x_;
@@ -275,6 +293,7 @@ void Env::observe(Rng& rng, double* obs, bool first) {
   for (std::size_t i = 0; i < sensor_defines_.size(); ++i)
     *sensor_define_slot_[i] = sensor_defines_[i].eval();
   observation_.eval(obs);
+  check_finite_observation(obs, obs_names_, step_, t_);
 }
 
 void Env::reset(Rng& rng, double* obs) {
