@@ -1,6 +1,7 @@
 #include "learners/tabular.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -46,6 +47,10 @@ void finish_epsilon(EpsilonSchedule& e, const LearnerContext& ctx) {
                       "the linear schedule needs the training budget (train.steps > 0)");
 }
 
+namespace {
+constexpr long kMaxCells = 100'000'000;
+}  // namespace
+
 Discretiser::Discretiser(std::vector<int> bins, std::vector<double> low, std::vector<double> high)
     : bins_(std::move(bins)), low_(std::move(low)), high_(std::move(high)) {
   if (low_.size() != bins_.size() || high_.size() != bins_.size())
@@ -58,7 +63,11 @@ Discretiser::Discretiser(std::vector<int> bins, std::vector<double> low, std::ve
       throw std::invalid_argument(
           fmt::format("discretiser: dimension {}: low {} must be < high {}", i, low_[i], high_[i]));
     n_cells_ *= bins_[i];
-    if (n_cells_ > 100'000'000) throw std::invalid_argument("discretiser: more than 1e8 cells");
+    if (n_cells_ > kMaxCells)  // checked per factor: the product cannot overflow first
+      throw ConfigError("learner.bins",
+                        fmt::format("bins [{}] make more than 1e8 cells, the limit (a Q "
+                                    "table of 1e8 cells takes 800 MB per action); use fewer bins",
+                                    fmt::join(bins_, ", ")));
   }
 }
 

@@ -387,7 +387,7 @@ bool is_grid_file(const std::string& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["base"];
-  } catch (const YAML::Exception&) {
+  } catch (const std::exception&) {  // YAML errors, or reading a directory: not a grid
     return false;
   }
 }

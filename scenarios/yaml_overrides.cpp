@@ -14,6 +14,8 @@ struct Segment {
   bool is_index = false;
 };
 
+constexpr std::size_t kMaxOverrideIndex = 1000000;
+
 [[noreturn]] void bad(const std::string& key, const std::string& what,
                       const std::string& expected = "") {
   std::string msg = "--set " + key + ": " + what;
@@ -36,6 +38,10 @@ std::vector<Segment> parse_path(const std::string& key) {
       const std::string digits = close == std::string::npos ? "" : key.substr(j + 1, close - j - 1);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
         bad(key, "bad list index in '" + key + "'", "[i] with a whole number i >= 0");
+      // No scenario list is anywhere near this long; the bound also keeps stoul in range.
+      if (digits.size() > 6)
+        bad(key, "list index [" + digits + "] in '" + key + "' is too large",
+            "an index below " + std::to_string(kMaxOverrideIndex));
       Segment s;
       s.is_index = true;
       s.index = std::stoul(digits);

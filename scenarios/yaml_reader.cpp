@@ -8,6 +8,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -54,6 +55,10 @@ std::string join_names(const std::vector<std::string>& names) {
 }
 
 std::string read_text_file(const std::string& path) {
+  // A directory opens as a stream on Linux and reads as nothing (or fails mid-read).
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError("'" + path + "' is a directory; expected a YAML file");
   std::ifstream in(path);
   if (!in) throw ScenarioError("cannot open '" + path + "': " + std::strerror(errno));
   std::stringstream buf;

@@ -1,7 +1,11 @@
 #include "core/nn/mlp.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 #include <utility>
+
+#include "core/config_error.hpp"
 
 namespace rlx::nn {
 namespace {
@@ -31,6 +35,11 @@ void dense_forward(const Eigen::Map<const Matrix<Scalar>>& w,
   apply_activation<Scalar>(act, out);
 }
 
+// The most weights and biases one network may have: 2.5e7 floats are 100 MB, and a learner
+// keeps several copies (gradients, Adam moments, target networks), so a learner at the limit
+// needs a few GB. The largest default network (td3, [400, 300]) has about 1.2e5.
+constexpr double kMaxMlpParameters = 2.5e7;
+
 }  // namespace
 
 template <typename Scalar>
@@ -44,6 +53,16 @@ Mlp<Scalar>::Mlp(std::vector<int> sizes, Activation hidden, Activation output)
       throw std::invalid_argument("Mlp: layer size " + std::to_string(i) + " is " +
                                   std::to_string(sizes_[i]) + " in " + join_sizes(sizes_) +
                                   "; sizes must be positive");
+  // Counted in double so that [200000, 200000] cannot overflow before it is refused.
+  double weights = 0;
+  for (std::size_t i = 0; i + 1 < sizes_.size(); ++i)
+    weights += (static_cast<double>(sizes_[i]) + 1) * sizes_[i + 1];
+  if (weights > kMaxMlpParameters)
+    throw ConfigError("learner.hidden",
+                      fmt::format("a network of layer sizes {} has {:.3g} parameters; at most "
+                                  "{:.3g} (docs/scenario-format.md, size limits): choose "
+                                  "narrower or fewer hidden layers",
+                                  join_sizes(sizes_), weights, kMaxMlpParameters));
   Eigen::Index n = 0;
   for (int l = 0; l < num_layers(); ++l) {
     offsets_.push_back(n);
