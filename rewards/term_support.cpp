@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/config/names.hpp"
+#include "core/expr/formula_tokens.hpp"
 #include "core/random/distribution.hpp"
 
 namespace rlx::reward_detail {
@@ -45,39 +46,19 @@ Formula::Formula(const std::string& text, VarTable& vars) : text_(trim(text)) {
 }
 
 std::string rename_to_prev(const std::string& text, const VarTable& vars, int* renamed) {
-  // Same tokenisation as identifiers_in, but the text between tokens is kept verbatim.
+  // identifiers_in's tokens (core/expr/formula_tokens.hpp), the text between names verbatim.
   std::string out;
   int count = 0;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t j = i;
-    if (std::isalpha(c) || c == '_') {
-      while (j < text.size() &&
-             (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
-        ++j;
-      const std::string id = text.substr(i, j - i);
-      if (vars.find("prev_" + id) >= 0) {
-        out += "prev_" + id;
-        ++count;
-      } else {
-        out += id;
-      }
-    } else if (std::isdigit(c) || c == '.') {
-      while (j < text.size() &&
-             (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.'))
-        ++j;
-      if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
-        ++j;
-        if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
-        while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
-      }
-      out.append(text, i, j - i);
+  for (std::size_t i = 0; i < text.size();) {
+    const FormulaToken t = formula_token_at(text, i);
+    const std::string token = text.substr(t.begin, t.end - t.begin);
+    if (t.kind == FormulaToken::Kind::identifier && vars.find("prev_" + token) >= 0) {
+      out += "prev_" + token;
+      ++count;
     } else {
-      j = i + 1;
-      out += text[i];
+      out += token;
     }
-    i = j;
+    i = t.end;
   }
   if (renamed) *renamed = count;
   return out;

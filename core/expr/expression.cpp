@@ -6,6 +6,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/expr/formula_tokens.hpp"
+
 namespace rlx {
 namespace {
 
@@ -54,32 +56,13 @@ std::unique_ptr<mu::Parser> make_parser(const std::string& text, VarTable& vars)
 
 std::vector<std::string> identifiers_in(const std::string& text) {
   std::vector<std::string> out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (std::isalpha(c) || c == '_') {
-      std::size_t j = i;
-      while (j < text.size() &&
-             (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
-        ++j;
-      std::string id = text.substr(i, j - i);
+  for (std::size_t i = 0; i < text.size();) {
+    const FormulaToken t = formula_token_at(text, i);
+    if (t.kind == FormulaToken::Kind::identifier) {
+      std::string id = text.substr(t.begin, t.end - t.begin);
       if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
-      i = j;
-    } else if (std::isdigit(c) || c == '.') {
-      // Skip a number, including an exponent such as 1e-3, so 'e' is not taken as a name.
-      std::size_t j = i;
-      while (j < text.size() &&
-             (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.'))
-        ++j;
-      if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
-        ++j;
-        if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
-        while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
-      }
-      i = j;
-    } else {
-      ++i;
     }
+    i = t.end;
   }
   return out;
 }
