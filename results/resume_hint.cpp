@@ -14,10 +14,19 @@ std::string shell_quote(const std::string& text) {
 std::string resume_command(const std::string& command, const std::string& file,
                            const std::string& out, const std::vector<std::string>& overrides,
                            const std::vector<std::string>& extra) {
-  std::string cmd = "rlx " + command + " " + shell_quote(file) + " --out " + shell_quote(out);
-  for (const auto& e : extra) cmd += " " + shell_quote(e);
-  for (const auto& o : overrides) cmd += " --set " + shell_quote(o);
-  return cmd + " --resume";
+  // Appended word by word (GCC 12 warns falsely, -Wrestrict, on "literal" + temporary).
+  std::string cmd = "rlx " + command;
+  auto word = [&cmd](const std::string& w) { cmd.append(" ").append(w); };
+  word(shell_quote(file));
+  word("--out");
+  word(shell_quote(out));
+  for (const auto& e : extra) word(shell_quote(e));
+  for (const auto& o : overrides) {
+    word("--set");
+    word(shell_quote(o));
+  }
+  word("--resume");
+  return cmd;
 }
 
 }  // namespace rlx
