@@ -31,7 +31,10 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 # GCC 12 raises false -Wmaybe-uninitialized warnings inside its own AVX-512 headers (GCC bug
 # 105593) for every Eigen user; they drown real warnings.
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang does not know the flag
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 if(RLX_NATIVE)
   add_compile_options(-march=native)
 endif()

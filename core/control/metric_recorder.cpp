@@ -34,8 +34,10 @@ MetricRecorder::MetricRecorder(Env& env, const ControlMetricsConfig& cfg) : env_
     if (slot < 0)
       throw ConfigError("metrics.limits." + name,
                         unknown_name_message("variable", name, vars.names()));
-    const bool input =
-        std::any_of(inputs.begin(), inputs.end(), [&](const auto& q) { return q.name == name; });
+    // A named copy: clang before 16 cannot capture a structured binding in a lambda.
+    const std::string& limit_name = name;
+    const bool input = std::any_of(inputs.begin(), inputs.end(),
+                                   [&](const auto& q) { return q.name == limit_name; });
     limits_.push_back({slot, range.first, range.second, input});
   }
 }
