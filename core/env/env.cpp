@@ -418,14 +418,17 @@ void Env::load_state(const std::vector<double>& s) {
   if (s.size() < fixed) throw std::runtime_error("saved env state does not match this env");
   std::size_t k = 0;
   t_ = s[k++];
+  if (!(s[k] >= 0 && s[k] <= INT_MAX))  // the step counter, checked before the cast
+    throw std::runtime_error("saved env state has step " + std::to_string(s[k]));
   step_ = static_cast<int>(s[k++]);
   for (auto& v : x_) v = s[k++];
   for (auto& v : u_) v = s[k++];
   for (int i = 0; i < vars_.size(); ++i) vars_[i] = s[k++];
   for (auto& sensor : sensors_) sensor.memory = s[k++];
   for (auto& d : disturbances_) d.drawn = s[k++];
-  const auto n_mem = static_cast<std::size_t>(s[k++]);
-  if (s.size() != fixed + n_mem)
+  // The integrator's memory length, a count read from the checkpoint: compared as a double
+  // before any cast (a NaN or negative one would make the cast undefined).
+  if (s[k++] != static_cast<double>(s.size() - fixed))
     throw std::runtime_error("saved env state does not match this env");
   integrator_->set_memory(std::vector<double>(s.begin() + static_cast<std::ptrdiff_t>(k), s.end()));
 }
