@@ -1,5 +1,7 @@
 #include "core/env/env.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -233,9 +235,25 @@ void Env::evaluate_defines() {
   for (std::size_t i = 0; i < defines_.size(); ++i) *define_slot_[i] = defines_[i].eval();
 }
 
+namespace {
+
+// An infinite or NaN observation would reach the learner and surface as "the learner
+// diverged"; the observation that caused it is the useful message.
+void check_finite_observation(const double* obs, const std::vector<std::string>& names, int step,
+                              double t) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!std::isfinite(obs[i]))
+      throw std::runtime_error(
+          fmt::format("observation {} became non-finite ({}) at step {} of the episode (t={})",
+                      names[i], obs[i], step, t));
+}
+
+}  // namespace
+
 void Env::observe(Rng& rng, double* obs, bool first) {
   if (!has_sensors_) {
     observation_.eval(obs);
+    check_finite_observation(obs, obs_names_, step_, t_);
     return;
   }
   x_measured_ = x_;
@@ -275,6 +293,7 @@ void Env::observe(Rng& rng, double* obs, bool first) {
   for (std::size_t i = 0; i < sensor_defines_.size(); ++i)
     *sensor_define_slot_[i] = sensor_defines_[i].eval();
   observation_.eval(obs);
+  check_finite_observation(obs, obs_names_, step_, t_);
 }
 
 void Env::reset(Rng& rng, double* obs) {
@@ -399,14 +418,17 @@ void Env::load_state(const std::vector<double>& s) {
   if (s.size() < fixed) throw std::runtime_error("saved env state does not match this env");
   std::size_t k = 0;
   t_ = s[k++];
+  if (!(s[k] >= 0 && s[k] <= INT_MAX))  // the step counter, checked before the cast
+    throw std::runtime_error("saved env state has step " + std::to_string(s[k]));
   step_ = static_cast<int>(s[k++]);
   for (auto& v : x_) v = s[k++];
   for (auto& v : u_) v = s[k++];
   for (int i = 0; i < vars_.size(); ++i) vars_[i] = s[k++];
   for (auto& sensor : sensors_) sensor.memory = s[k++];
   for (auto& d : disturbances_) d.drawn = s[k++];
-  const auto n_mem = static_cast<std::size_t>(s[k++]);
-  if (s.size() != fixed + n_mem)
+  // The integrator's memory length, a count read from the checkpoint: compared as a double
+  // before any cast (a NaN or negative one would make the cast undefined).
+  if (s[k++] != static_cast<double>(s.size() - fixed))
     throw std::runtime_error("saved env state does not match this env");
   integrator_->set_memory(std::vector<double>(s.begin() + static_cast<std::ptrdiff_t>(k), s.end()));
 }
