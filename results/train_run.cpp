@@ -171,6 +171,45 @@ void log_finish(spdlog::logger& log, const Trainer& t, const std::string& status
              t.wall_seconds(), t.step() / std::max(1e-9, t.wall_seconds()), split);
 }
 
+// Loads a trial's checkpoint for --resume: the scenario must be the one asked for; the
+// wall clock continues from timing.csv / summary.json.
+void restore_trial(const std::string& ckpt_path, const std::string& dir,
+                   const std::string& scenario_yaml, Learner& learner, Trainer& trainer) {
+  const TensorStore store = load_safetensors(ckpt_path);
+  checkpoint_format(store, ckpt_path);
+  if (!stores_scenario(store, scenario_yaml))
+    throw ScenarioError(ckpt_path +
+                        ": --resume: the checkpoint was written by a different scenario "
+                        "(or other --set values); refusing to mix them. Use another --out.");
+  try {  // a tensor of another shape or a damaged count: a checkpoint error naming it
+    learner.load(store);
+    trainer.load(store);
+  } catch (const std::exception& e) {
+    throw CheckpointError("'" + ckpt_path + "': " + e.what());
+  }
+  const auto walls = read_timing(dir + "/timing.csv");
+  std::ifstream sj(dir + "/summary.json");
+  double elapsed = walls.empty() ? 0.0 : walls.back();
+  try {
+    elapsed = std::max(elapsed, nlohmann::json::parse(sj).value("wall_s", elapsed));
+  } catch (const std::exception&) {
+  }
+  trainer.restore_wall(walls, elapsed);
+}
+
+void log_start(spdlog::logger& log, const Scenario& s, const Trainer& trainer, std::uint64_t seed,
+               const std::string& ckpt_path) {
+  if (trainer.step() > 0)
+    log.info("resuming at step {} from {}", trainer.step(), ckpt_path);
+  else
+    log.info("rlx {} train: scenario '{}' from {}, plant {}, learner {}, {} steps", RLX_VERSION,
+             s.name, s.source_file, s.plant.type, s.learner.type, s.train.steps);
+  log.info(
+      "seed {}: RNG streams derived from it (docs/architecture.md): learner 0, network init "
+      "7, env 100+i, evaluation 1000000+k",
+      seed);
+}
+
 }  // namespace
 
 std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_envs, Rng& rng) {
@@ -223,26 +262,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   Trainer trainer(std::move(envs), std::move(eval_env), *learner, s.train, seed);
 
   if (opt.resume && fs::exists(ckpt_path)) {
-    const TensorStore store = load_safetensors(ckpt_path);
-    checkpoint_format(store, ckpt_path);
-    if (!stores_scenario(store, scenario_yaml))
-      throw ScenarioError(ckpt_path +
-                          ": --resume: the checkpoint was written by a different scenario "
-                          "(or other --set values); refusing to mix them. Use another --out.");
-    try {  // a tensor of another shape or a damaged count: a checkpoint error naming it
-      learner->load(store);
-      trainer.load(store);
-    } catch (const std::exception& e) {
-      throw CheckpointError("'" + ckpt_path + "': " + e.what());
-    }
-    const auto walls = read_timing(out.dir + "/timing.csv");
-    std::ifstream sj(out.dir + "/summary.json");
-    double elapsed = walls.empty() ? 0.0 : walls.back();
-    try {
-      elapsed = std::max(elapsed, nlohmann::json::parse(sj).value("wall_s", elapsed));
-    } catch (const std::exception&) {
-    }
-    trainer.restore_wall(walls, elapsed);
+    restore_trial(ckpt_path, out.dir, scenario_yaml, *learner, trainer);
     if (trainer.finished()) {
       out.skipped = true;
       out.steps = trainer.step();
@@ -254,15 +274,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   fs::create_directories(out.dir);
   write_file_atomic(out.dir + "/config.yaml", scenario_yaml);
   const auto log = open_run_log(out.dir);
-  if (trainer.step() > 0)
-    log->info("resuming at step {} from {}", trainer.step(), ckpt_path);
-  else
-    log->info("rlx {} train: scenario '{}' from {}, plant {}, learner {}, {} steps", RLX_VERSION,
-              s.name, s.source_file, s.plant.type, s.learner.type, s.train.steps);
-  log->info(
-      "seed {}: RNG streams derived from it (docs/architecture.md): learner 0, network init "
-      "7, env 100+i, evaluation 1000000+k",
-      seed);
+  log_start(*log, s, trainer, seed, ckpt_path);
   std::size_t evals_logged = trainer.evals().size();
 
   ProgressLine progress(opt.log, opt.tty);
