@@ -47,9 +47,9 @@ void CheckpointPolicy::input(const Env& env, const std::vector<double>& obs, boo
     std::copy(set.begin(), set.end(), u);
     return;
   }
-  std::vector<double> a(static_cast<std::size_t>(env.act_dim()));
-  for (int i = 0; i < env.act_dim(); ++i) a[static_cast<std::size_t>(i)] = action_(i, 0);
-  env.action_to_input(a.data(), u);
+  action_d_.resize(static_cast<std::size_t>(env.act_dim()));
+  for (int i = 0; i < env.act_dim(); ++i) action_d_[static_cast<std::size_t>(i)] = action_(i, 0);
+  env.action_to_input(action_d_.data(), u);
 }
 
 }  // namespace rlx

@@ -27,6 +27,7 @@ class CheckpointPolicy {
   std::unique_ptr<Learner> learner_;
   std::string learner_name_;
   Eigen::MatrixXf obs_, action_;
+  std::vector<double> action_d_;  // the action in double, as the env takes it
 };
 
 }  // namespace rlx
