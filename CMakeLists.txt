@@ -13,6 +13,8 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(RLX_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(RLX_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RLX_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RLX_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(RLX_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -37,6 +39,24 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang does not know the flag
 endif()
 if(RLX_NATIVE)
   add_compile_options(-march=native)
+endif()
+
+# Sanitizer and fuzzing builds (docs/reliability.md, scripts/test-sanitize.sh). Every report
+# is fatal (-fno-sanitize-recover), so a report fails the test that caused it; line tables
+# only (-g1, clang's -gline-tables-only) keep the symbolised reports readable without the
+# cost of full debug information.
+if(RLX_SANITIZE)
+  set(RLX_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(${RLX_SANITIZERS} -fno-omit-frame-pointer -g1)
+  add_link_options(${RLX_SANITIZERS})
+endif()
+if(RLX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RLX_FUZZ needs clang (libFuzzer): CXX=clang++-14 cmake ...")
+  endif()
+  # Coverage instrumentation for everything; only the fuzz targets link libFuzzer's main
+  # (-fsanitize=fuzzer), so rlx and rlx_tests built here stay ordinary programs.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # One library per folder would over-split a small project; one static library holds
@@ -72,10 +92,25 @@ if(RLX_BUILD_TESTS)
   # suite: everything except [slow] (`ctest -LE slow`); `ctest -L slow` or `rlx_tests [slow]`
   # runs the rest. The list is written after each build of rlx_tests.
   set(RLX_CTEST_FILE "${CMAKE_CURRENT_BINARY_DIR}/rlx_tests_list.cmake")
+  # A sanitized test and every rlx it starts (children inherit the environment) stop at the
+  # first report with exit code 86, which no rlx command uses, so a report in a child fails
+  # the test even where the test expects exit 1 or 2; each report is also written to
+  # sanitizer-reports/ in the build folder (scripts/test-sanitize.sh fails on any file there,
+  # which catches children whose output a test discards).
+  set(RLX_TEST_ENV "")
+  if(RLX_SANITIZE)
+    set(report_dir "${CMAKE_CURRENT_BINARY_DIR}/sanitizer-reports")
+    file(MAKE_DIRECTORY "${report_dir}")  # the runtimes do not create it
+    set(common "halt_on_error=1:exitcode=86:log_path=${report_dir}/report")
+    set(RLX_TEST_ENV
+        "ASAN_OPTIONS=${common}:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
+        "UBSAN_OPTIONS=${common}:print_stacktrace=1")
+  endif()
+  string(REPLACE ";" "|" RLX_TEST_ENV_ARG "${RLX_TEST_ENV}")  # one argument through COMMAND
   add_custom_command(TARGET rlx_tests POST_BUILD
     BYPRODUCTS "${RLX_CTEST_FILE}"
     COMMAND "${CMAKE_COMMAND}" -D "TEST_EXECUTABLE=$<TARGET_FILE:rlx_tests>"
-            -D "CTEST_FILE=${RLX_CTEST_FILE}"
+            -D "CTEST_FILE=${RLX_CTEST_FILE}" -D "TEST_ENV=${RLX_TEST_ENV_ARG}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/scripts/discover_catch_tests.cmake"
     VERBATIM)
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rlx_tests_include.cmake"
@@ -83,6 +118,10 @@ if(RLX_BUILD_TESTS)
     "  add_test(rlx_tests_NOT_BUILT rlx_tests_NOT_BUILT)\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
     "${CMAKE_CURRENT_BINARY_DIR}/rlx_tests_include.cmake")
+endif()
+
+if(RLX_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(RLX_BUILD_BENCH)

@@ -3,6 +3,8 @@
 // varies (a cartesian product, plus zip groups varied together), the seeds, the metrics to
 // report and the table layout. The format is documented in docs/sweeps.md.
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -66,5 +68,15 @@ bool is_grid_file(const std::string& path);
 // Loads and validates a grid and every setting's scenario. `overrides` (--set) apply to the
 // base of every setting, before the varied keys. Throws ScenarioError (file:line:col: key).
 Grid load_grid(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The base scenario's text for its resolved path (the grid's folder / base:), or std::nullopt
+// when there is no such file.
+using GridBaseReader = std::function<std::optional<std::string>(const std::string& path)>;
+
+// Same as load_grid, from the grid's text (the fuzz targets: no file is read); `path` is
+// where the grid would be, for messages and for resolving base:.
+Grid load_grid_text(const std::string& text, const std::string& path,
+                    const GridBaseReader& read_base,
+                    const std::vector<std::string>& overrides = {});
 
 }  // namespace rlx

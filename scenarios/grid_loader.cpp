@@ -212,18 +212,20 @@ void read_table(Reader& r, const Entry& e, Grid& g) {
 
 // The grid's own keys: name, description and the base scenario (resolved from the grid's
 // folder).
-void read_header(Reader& r, const std::string& path, const YAML::Node& root,
-                 const std::vector<Entry>& es, Grid& g) {
+std::string read_header(Reader& r, const std::string& path, const YAML::Node& root,
+                        const std::vector<Entry>& es, const GridBaseReader& read_base, Grid& g) {
   if (const Entry* e = find_entry(es, "name")) g.name = r.text(e->value, e->path);
   if (const Entry* e = find_entry(es, "description")) g.description = r.text(e->value, e->path);
   const Entry* base = find_entry(es, "base");
   if (!base) r.fail(root, "", "missing required key 'base'", "base: the scenario file to vary");
   const std::filesystem::path base_rel = r.text(base->value, base->path);
   g.base_file = (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
-  if (!std::filesystem::exists(g.base_file))
+  std::optional<std::string> base_text = read_base(g.base_file);
+  if (!base_text)
     r.fail(base->value, base->path, "no such file '" + g.base_file + "'",
            "a scenario path relative to the grid file's folder");
   if (g.name.empty()) g.name = std::filesystem::path(path).stem().string();
+  return std::move(*base_text);
 }
 
 // The axes of grid: then zip:, their keys into g.keys (each key varied once, and not also
@@ -279,8 +281,8 @@ const Entry* read_seeds_and_metrics(Reader& r, const YAML::Node& root, const std
 // Setting `i` of the cartesian product, the first axis slowest (like nested loops in written
 // order), with its scenario loaded and validated.
 GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
-                         const std::vector<Axis>& axes, const std::vector<std::string>& fixed,
-                         std::size_t i) {
+                         const std::string& base_text, const std::vector<Axis>& axes,
+                         const std::vector<std::string>& fixed, std::size_t i) {
   GridSetting s;
   s.overrides = fixed;
   std::size_t rest = i;
@@ -298,7 +300,7 @@ GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
       label += (label.empty() ? "" : ", ") + axes[a].keys[k] + " = " + v;
     }
   try {
-    s.scenario = load_scenario(g.base_file, s.overrides);
+    s.scenario = load_scenario_text(base_text, g.base_file, s.overrides);
   } catch (const ScenarioError& e) {
     // Point at the grid value the scenario loader blamed ("--set KEY: ..."), else at the
     // first varied value of the setting.
@@ -393,7 +395,16 @@ bool is_grid_file(const std::string& path) {
 }
 
 Grid load_grid(const std::string& path, const std::vector<std::string>& overrides) {
-  const YAML::Node root = scenario_detail::parse_yaml(scenario_detail::read_text_file(path), path);
+  const GridBaseReader read_base = [](const std::string& base) -> std::optional<std::string> {
+    if (!std::filesystem::exists(base)) return std::nullopt;
+    return scenario_detail::read_text_file(base);
+  };
+  return load_grid_text(scenario_detail::read_text_file(path), path, read_base, overrides);
+}
+
+Grid load_grid_text(const std::string& text, const std::string& path,
+                    const GridBaseReader& read_base, const std::vector<std::string>& overrides) {
+  const YAML::Node root = scenario_detail::parse_yaml(text, path);
   Grid g;
   g.source_file = path;
   std::map<std::string, SourceLocation> locations;
@@ -402,7 +413,7 @@ Grid load_grid(const std::string& path, const std::vector<std::string>& override
     r.fail(root, "", "the grid is " + scenario_detail::describe(root),
            "a mapping with base:, grid: and metrics:");
   const auto es = r.entries(root, "", kGridKeys);
-  read_header(r, path, root, es, g);
+  const std::string base_text = read_header(r, path, root, es, read_base, g);
 
   std::vector<std::string> fixed;
   if (const Entry* e = find_entry(es, "set")) fixed = read_overrides(r, *e);
@@ -414,7 +425,7 @@ Grid load_grid(const std::string& path, const std::vector<std::string>& override
   std::size_t total = 1;
   for (const auto& a : axes) total *= a.values.size();
   for (std::size_t i = 0; i < total; ++i)
-    g.settings.push_back(load_setting(r, path, g, axes, fixed, i));
+    g.settings.push_back(load_setting(r, path, g, base_text, axes, fixed, i));
   check_baselines(r, g, es);
   check_evaluation_overrides(r, g, *metrics);
   g.hash = grid_hash(g);

@@ -28,6 +28,12 @@ endforeach()
 # mmap/munmap and page faults each time (REINFORCE on pendulum: 2.2 s alone with these fixed
 # thresholds, 7.4 s without). Fixed thresholds make every test run as it does in the suite.
 set(env "MALLOC_MMAP_THRESHOLD_=134217728;MALLOC_TRIM_THRESHOLD_=134217728")
+# TEST_ENV: more NAME=value pairs ('|'-separated), e.g. the sanitizer options of an
+# RLX_SANITIZE build; every rlx the test starts inherits them.
+if(DEFINED TEST_ENV AND NOT TEST_ENV STREQUAL "")
+  string(REPLACE "|" ";" extra "${TEST_ENV}")
+  list(APPEND env ${extra})
+endif()
 set(script "")
 foreach(listed IN LISTS all)
   if(listed STREQUAL "")

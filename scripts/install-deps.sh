@@ -14,6 +14,9 @@ packages=(
 )
 # scripts/test-slurm.sh: a one-node Slurm cluster for tests/slurm/run.sh.
 [ "${RLX_WITH_SLURM:-0}" = 1 ] && packages+=(slurm-wlm munge)
+# scripts/test-sanitize.sh clang and scripts/fuzz.sh: clang 14 with its sanitizer and
+# libFuzzer runtimes (about 50 MB to download, 300 MB installed).
+[ "${RLX_WITH_CLANG:-0}" = 1 ] && packages+=(clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
