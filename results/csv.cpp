@@ -9,7 +9,9 @@
 namespace rlx {
 
 std::string csv_escape(const std::string& v) {
-  if (v.find_first_of(",\"\n") == std::string::npos) return v;
+  // '\r' too: parse_csv drops it outside quotes (CRLF files), so an unquoted one would not
+  // read back (fuzz/regressions/fuzz_csv/carriage_return_in_quoted_cell).
+  if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
   std::string out = "\"";
   for (char c : v) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
   return out + "\"";

@@ -43,7 +43,7 @@ if [ ! -f "$seeds/.done" ]; then
   "$build/rlx" train "$root/scenarios/pendulum/gym_sac.yaml" --out "$runs/sac" --quiet "${tiny[@]}" \
     --set "learner.hidden=[8]"
   "$build/rlx" train "$root/scenarios/pendulum/gym_ppo.yaml" --out "$runs/ppo" --quiet "${tiny[@]}" \
-    --set "learner.hidden=[8]"
+    --set "learner.hidden=[8]" --set learner.n_steps=64 --set learner.batch_size=32
   for kind in q sac ppo; do
     find "$runs/$kind" -name checkpoint.safetensors -exec cp {} "$seeds/fuzz_safetensors/$kind.safetensors" \;
     find "$runs/$kind" -name '*.csv' | while IFS= read -r c; do cp "$c" "$seeds/fuzz_csv/${kind}_$(basename "$c")"; done

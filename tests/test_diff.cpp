@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "results/csv.hpp"
 #include "results/diff.hpp"
 
 using namespace rlx;
@@ -10,6 +11,19 @@ TEST_CASE("CSV parsing handles quotes and rejects ragged rows", "[unit][diff]") 
   CHECK(t.rows[0][1] == "x, \"y\"");
   CHECK_THROWS_WITH(parse_csv("a,b\n1\n", "t.csv"), Catch::Contains("t.csv:2: 1 cells"));
   CHECK_THROWS_WITH(parse_csv("", "e.csv"), Catch::Contains("empty file"));
+}
+
+TEST_CASE("a written CSV cell reads back, carriage returns included", "[unit][diff]") {
+  // Found by fuzz_csv: an unquoted '\r' was dropped by the reader (which skips CRLF's '\r').
+  for (const char* text : {"a\rb", "\r", "x,y", "say \"hi\"", "two\nlines"}) {
+    const std::string cell = text;
+    CsvWriter w({"key", "value"});
+    w.add(cell).add(cell).end_row();
+    const CsvTable t = parse_csv(w.text(), "t.csv");
+    REQUIRE(t.rows.size() == 1);
+    CHECK(t.header == std::vector<std::string>{"key", "value"});
+    CHECK(t.rows[0] == std::vector<std::string>{cell, cell});
+  }
 }
 
 TEST_CASE("diff matches rows by key, within tolerance, and skips time columns", "[unit][diff]") {
