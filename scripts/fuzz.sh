@@ -67,7 +67,7 @@ for t in "${targets[@]}"; do
   mapfile -t dirs < <(seed_dirs "$t")
   start=$(date +%s)
   rc=0
-  "$build/$t" "$corpus" "${dirs[@]}" -max_total_time="$secs" -timeout=25 -rss_limit_mb=1024 \
+  "$build/fuzz/$t" "$corpus" "${dirs[@]}" -max_total_time="$secs" -timeout=25 -rss_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || rc=$?
   wall=$(($(date +%s) - start))
   stat() { sed -n "s/^stat::$1: *//p" "$log" | tail -n 1; }
