@@ -21,8 +21,15 @@ jobs=$(nproc 2>/dev/null || echo 2)
 targets=(fuzz_scenario fuzz_grid fuzz_overrides fuzz_expression fuzz_safetensors fuzz_csv)
 [ -n "${RLX_FUZZ_TARGETS:-}" ] && read -ra targets <<<"$RLX_FUZZ_TARGETS"
 
+# The rlx that trains the checkpoint seeds: this build's, or RLX_BIN (any rlx of this
+# checkout writes the same format).
+rlx=${RLX_BIN:-$build/rlx}
 RLX_WITH_CLANG=1 "$root/scripts/install-deps.sh"
-"$root/scripts/build-sanitize.sh" clang fuzz_targets rlx >/dev/null
+if [ -n "${RLX_BIN:-}" ]; then
+  "$root/scripts/build-sanitize.sh" clang fuzz_targets >/dev/null
+else
+  "$root/scripts/build-sanitize.sh" clang fuzz_targets rlx >/dev/null
+fi
 
 # Seeds, made once per build folder.
 seeds="$build/fuzz/seeds"
@@ -39,10 +46,10 @@ if [ ! -f "$seeds/.done" ]; then
   runs="$build/fuzz/seed-runs"
   rm -rf "$runs"
   tiny=(--set train.steps=300 --set "train.seeds=[0]" --set "train.eval={every: 150, episodes: 1}")
-  "$build/rlx" train "$root/scenarios/cartpole/gym_q_learning.yaml" --out "$runs/q" --quiet "${tiny[@]}"
-  "$build/rlx" train "$root/scenarios/pendulum/gym_sac.yaml" --out "$runs/sac" --quiet "${tiny[@]}" \
+  "$rlx" train "$root/scenarios/cartpole/gym_q_learning.yaml" --out "$runs/q" --quiet >/dev/null "${tiny[@]}"
+  "$rlx" train "$root/scenarios/pendulum/gym_sac.yaml" --out "$runs/sac" --quiet >/dev/null "${tiny[@]}" \
     --set "learner.hidden=[8]"
-  "$build/rlx" train "$root/scenarios/pendulum/gym_ppo.yaml" --out "$runs/ppo" --quiet "${tiny[@]}" \
+  "$rlx" train "$root/scenarios/pendulum/gym_ppo.yaml" --out "$runs/ppo" --quiet >/dev/null "${tiny[@]}" \
     --set "learner.hidden=[8]" --set learner.n_steps=64 --set learner.batch_size=32
   for kind in q sac ppo; do
     find "$runs/$kind" -name checkpoint.safetensors -exec cp {} "$seeds/fuzz_safetensors/$kind.safetensors" \;
