@@ -20,7 +20,8 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
                  const SimulateArgs& args);
 
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
-              const std::string& out, const std::vector<unsigned long long>& seeds, bool resume);
+              const std::string& out, const std::vector<unsigned long long>& seeds, bool resume,
+              bool force);
 int run_eval(const std::string& checkpoint, const std::vector<std::string>& overrides, int episodes,
              unsigned long long seed, const std::string& out);
 

@@ -82,17 +82,20 @@ Command add_train(CLI::App& app, Overrides& overrides) {
   struct Opts {
     std::string file, out = "runs";
     std::vector<unsigned long long> seeds;
-    bool resume = false;
+    bool resume = false, force = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scenario", o->file, "Scenario YAML file")->required();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_option("--seed", o->seeds, "Train only these seeds (repeatable; default train.seeds)");
   cmd->add_flag("--resume", o->resume,
-                "Continue the trials in --out from their checkpoints (same scenario required)");
+                "Continue the trials in --out from their checkpoints (same scenario required; a "
+                "raised train.steps extends a finished run)");
+  cmd->add_flag("--force", o->force,
+                "Delete the trials' existing directories in --out and start over");
   cmd->add_option("--set", overrides, kSetHelp);
   return {cmd, [o, &overrides] {
-            return rlx::cli::run_train(o->file, overrides, o->out, o->seeds, o->resume);
+            return rlx::cli::run_train(o->file, overrides, o->out, o->seeds, o->resume, o->force);
           }};
 }
 

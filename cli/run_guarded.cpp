@@ -2,10 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include <filesystem>
 #include <new>
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/safetensors.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -25,6 +27,10 @@ int run_guarded(const std::string& command, const std::function<int()>& body, in
         "rlx {}: out of memory building what the input describes (a network, table or buffer "
         "size too large for this machine); reduce it",
         command);
+  } catch (const IoError& e) {  // disk full, --out a file or under /proc: fix and rerun
+    spdlog::error("rlx {}: {}", command, e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    spdlog::error("rlx {}: {}", command, e.what());
   } catch (const std::logic_error& e) {  // invalid_argument, out_of_range, length_error
     spdlog::error("rlx {}: {}", command, e.what());
   } catch (const std::exception& e) {

@@ -3,7 +3,9 @@
 // and each kind of failure maps to one exit code:
 //   ScenarioError, CheckpointError, ConfigError, std::logic_error (a value a component
 //   refused), std::bad_alloc (a size too large to build)          -> 2, bad input;
-//   any other std::exception (the command's own I/O: disk full, permissions) -> `io_code`.
+//   IoError, std::filesystem::error (an output that cannot be written: disk full, --out a
+//   file or under /proc; nothing half-written is left, the last checkpoint is intact)  -> 2;
+//   any other std::exception                                        -> `io_code`.
 #include <functional>
 #include <string>
 

@@ -43,7 +43,7 @@ bool parse_shard(const std::string& text, int& k, int& n) {
 
 int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, int jobs, bool resume, const std::string& shard) {
-  // Bad input exits 2; the sweep's own I/O (disk full, permissions) 1.
+  // Bad input and outputs that cannot be written (disk full, --out a file) exit 2.
   return run_guarded("sweep", [&] {
     SweepOptions opt;
     if (!parse_shard(shard, opt.shard_index, opt.shard_count)) {

@@ -16,11 +16,15 @@
 
 namespace rlx::cli {
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
-              const std::string& out, const std::vector<unsigned long long>& seeds, bool resume) {
-  // Bad input exits 2; the trial's own I/O (disk full, permissions) 1.
+              const std::string& out, const std::vector<unsigned long long>& seeds, bool resume,
+              bool force) {
+  // Bad input and outputs that cannot be written (disk full, --out a file) exit 2.
   return run_guarded("train", [&] {
+    if (resume && force)
+      throw ScenarioError("--resume and --force exclude each other: continue or start over");
     Scenario s = load_scenario(file, overrides);
     if (!seeds.empty()) s.train.seeds.assign(seeds.begin(), seeds.end());
+    prepare_train_out(out, s.train.seeds, resume, force);
     TrainOptions opt;
     opt.out_dir = out;
     opt.resume = resume;

@@ -108,6 +108,9 @@ class Progress {
 
 void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
   const std::string manifest_path = opt.out_dir + "/sweep.json";
+  std::error_code ec;
+  if (fs::exists(opt.out_dir, ec) && !fs::is_directory(opt.out_dir, ec))
+    throw IoError("--out '" + opt.out_dir + "' is a file; expected a directory");
   if (fs::exists(manifest_path)) {
     if (!opt.resume)
       throw ScenarioError(opt.out_dir +
@@ -129,13 +132,17 @@ void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
       throw ScenarioError(fmt::format(
           "{}: --resume: this directory holds shard {}/{}, not {}/{}; expected the same --shard",
           manifest_path, old.shard_index, old.shard_count, m.shard_index, m.shard_count));
+    // What a killed writer left ("<file>.tmp.<pid>"), here and in every trial directory.
+    if (const int n = remove_stale_temporaries(opt.out_dir); n > 0 && opt.log)
+      *opt.log << fmt::format("sweep: removed {} temporary file{} a killed run left\n", n,
+                              n == 1 ? "" : "s");
     return;
   }
   if (fs::exists(opt.out_dir) && !fs::is_empty(opt.out_dir))
     throw ScenarioError(opt.out_dir +
                         ": exists and is not empty (and holds no sweep.json); expected a new or "
                         "empty --out directory");
-  fs::create_directories(opt.out_dir);
+  create_directory(opt.out_dir);
   write_file_atomic(manifest_path, manifest_json(m));
 }
 
@@ -159,6 +166,15 @@ struct ShardTrials {
   std::vector<std::size_t> todo;                    // positions in `mine` without a result
 };
 
+// A failure of the sweep's own output (disk full), as rlx before 0.1 recorded it in a trial's
+// result.json: no result of the trial, so --resume runs it again. (This rlx stops the sweep on
+// such an error instead of recording it.) A diverging trial (NaN, solver failure) stays failed.
+bool is_io_failure(const std::string& status) {
+  return status.rfind("failed: cannot write '", 0) == 0 ||
+         status.find("No space left on device") != std::string::npos ||
+         status.find("Disk quota exceeded") != std::string::npos;
+}
+
 ShardTrials read_shard(const Grid& g, const SweepManifest& m, const SweepOptions& opt,
                        SweepSummary& sum) {
   ShardTrials t;
@@ -180,7 +196,10 @@ ShardTrials read_shard(const Grid& g, const SweepManifest& m, const SweepOptions
           fmt::format("'{}' holds trial {}, expected trial {}; delete it to "
                       "rerun the trial",
                       path, t.results[k]->trial, t.mine[k]));
-    if (t.results[k]) {
+    if (t.results[k] && is_io_failure(t.results[k]->status)) {
+      t.results[k].reset();  // recorded by an rlx that kept I/O failures: run it again
+      t.todo.push_back(k);
+    } else if (t.results[k]) {
       ++sum.skipped;
       sum.failed += t.results[k]->status != "ok";
     } else {

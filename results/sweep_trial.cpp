@@ -98,6 +98,12 @@ std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
       if (std::isinf(v)) throw std::runtime_error("metric " + m.name + " is infinite");
       if (!std::isnan(v)) r.values[i] = v;
     }
+  } catch (const IoError&) {
+    // The trial's files cannot be written (disk full): no result of the trial. It stops the
+    // sweep (exit 2), and --resume runs the trial again once there is space.
+    throw;
+  } catch (const std::filesystem::filesystem_error&) {
+    throw;
   } catch (const std::exception& e) {
     r.status = "failed: " + one_line(e.what());
     r.values.assign(g.metrics.size(), std::nullopt);
@@ -112,7 +118,7 @@ void write_trial_result(const std::string& path, const TrialResult& r,
   for (std::size_t i = 0; i < metrics.size(); ++i)
     values[metrics[i].name] = r.values[i] ? nlohmann::json(*r.values[i]) : nlohmann::json();
   j["metrics"] = values;
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  create_directory(std::filesystem::path(path).parent_path().string());
   write_file_atomic(path, j.dump(2) + "\n");
 }
 

@@ -19,7 +19,9 @@
 #include "results/csv.hpp"
 #include "results/progress_line.hpp"
 #include "results/run_log.hpp"
+#include "results/trial_marker.hpp"
 #include "scenarios/build_env.hpp"
+#include "scenarios/yaml_diff.hpp"
 
 namespace rlx {
 namespace {
@@ -77,23 +79,45 @@ std::vector<double> read_timing(const std::string& path) {
   return out;
 }
 
+// One commit of a trial's files, each atomic, in this order: the checkpoint (unless
+// `with_checkpoint` is false: a failed trial keeps its last good one, which is no state to
+// continue from), summary.json, then the CSVs. A kill between two of them leaves files that
+// disagree; they are never read as a result, because a trial is finished only once its
+// completion marker, written after the last commit, is on disk (write_completion_marker), and
+// --resume rewrites them all from the checkpoint otherwise.
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
 void write_outputs(const Scenario& s, const std::string& dir, const Trainer& trainer,
                    const Learner& learner, std::uint64_t seed, const std::string& status,
-                   const std::string& scenario_yaml) {
-  const bool has_success = !s.env.success_if.empty();
-  write_file_atomic(dir + "/episodes.csv", episodes_csv(trainer.episodes(), has_success));
-  write_file_atomic(dir + "/timing.csv", timing_csv(trainer.episodes()));
-  write_file_atomic(dir + "/evals.csv", evals_csv(trainer.evals()));
-  TensorStore store;
-  learner.save(store);
-  trainer.save(store);
-  stamp_checkpoint_format(store);
-  store.metadata()["rlx.version"] = RLX_VERSION;
-  store.metadata()["rlx.scenario"] = scenario_yaml;
-  store.metadata()["rlx.learner"] = s.learner.type;
-  store.metadata()["rlx.seed"] = std::to_string(seed);
-  store.metadata()["rlx.step"] = std::to_string(trainer.step());
-  save_safetensors(dir + "/checkpoint.safetensors", store);
+                   const std::string& scenario_yaml, const LearnerMetrics& last,
+                   bool with_checkpoint = true) {
+  // The learner's losses etc. from its last update (e.g. dqn_continuous's validation loss).
+  nlohmann::json last_update = nlohmann::json::object();
+  nlohmann::json last_pairs = nlohmann::json::array();  // in order, for the checkpoint
+  for (const auto& [k, v] : last.values) {
+    last_update[k] = v;
+    last_pairs.push_back({k, v});
+  }
+  if (with_checkpoint) {
+    TensorStore store;
+    learner.save(store);
+    trainer.save(store);
+    stamp_checkpoint_format(store);
+    store.metadata()["rlx.version"] = RLX_VERSION;
+    store.metadata()["rlx.scenario"] = scenario_yaml;
+    store.metadata()["rlx.learner"] = s.learner.type;
+    store.metadata()["rlx.seed"] = std::to_string(seed);
+    store.metadata()["rlx.step"] = std::to_string(trainer.step());
+    // Not the trainer's state, but summary.json reports it: a commit rewritten from this
+    // checkpoint (--resume after a kill before the marker) must say the same.
+    store.metadata()["rlx.last_update"] = last_pairs.dump();
+    save_safetensors(dir + "/checkpoint.safetensors", store);
+  }
 
   long successful = 0;
   for (const auto& e : trainer.episodes()) successful += e.success ? 1 : 0;
@@ -113,9 +137,6 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
         {"env", trainer.timings().env_s},
         {"update", trainer.timings().update_s},
         {"eval", trainer.timings().eval_s}}}};
-  // The learner's losses etc. from its last update (e.g. dqn_continuous's validation loss).
-  nlohmann::json last_update = nlohmann::json::object();
-  for (const auto& [k, v] : trainer.last_metrics().values) last_update[k] = v;
   summary["last_update"] = last_update;
   if (!trainer.evals().empty()) {
     summary["final_eval"] = eval_json(trainer.evals().back());
@@ -125,6 +146,11 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
     summary["best_eval"] = eval_json(*best);
   }
   write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+
+  const bool has_success = !s.env.success_if.empty();
+  write_file_atomic(dir + "/episodes.csv", episodes_csv(trainer.episodes(), has_success));
+  write_file_atomic(dir + "/timing.csv", timing_csv(trainer.episodes()));
+  write_file_atomic(dir + "/evals.csv", evals_csv(trainer.evals()));
 }
 
 // "seed 0 (1/3): step 2000/10000 (20%), 5321 steps/s, eval -12.3 +- 4.5 (std over 10
@@ -171,30 +197,68 @@ void log_finish(spdlog::logger& log, const Trainer& t, const std::string& status
              t.wall_seconds(), t.step() / std::max(1e-9, t.wall_seconds()), split);
 }
 
+// Refuses to continue a checkpoint written for another scenario, naming the first key that
+// differs. Only train.steps may change: raising it extends a run (finished or not).
+void check_resume_scenario(const TensorStore& store, const std::string& ckpt_path,
+                           const Scenario& s, const std::string& scenario_yaml) {
+  if (stores_scenario(store, scenario_yaml)) return;
+  const auto it = store.metadata().find("rlx.scenario");
+  std::string detail = "(or other --set values)";
+  if (it != store.metadata().end()) {
+    try {
+      Scenario same_budget = s;
+      same_budget.train.steps = stored_scenario(store, ckpt_path).train.steps;
+      if (stores_scenario(store, scenario_to_yaml(same_budget))) return;
+    } catch (const ScenarioError&) {  // a stored scenario this rlx no longer reads: differs
+    }
+    if (const auto d = first_yaml_difference(it->second, scenario_yaml))
+      detail = fmt::format("({} is {} in the checkpoint, {} now)", d->key, d->first, d->second);
+  }
+  throw ScenarioError(ckpt_path +
+                      ": --resume: the checkpoint was written by a different scenario " + detail +
+                      "; refusing to mix them (only train.steps may change, to extend a run). "
+                      "Use another --out, or --force to start over.");
+}
+
 // Loads a trial's checkpoint for --resume: the scenario must be the one asked for; the
 // wall clock continues from timing.csv / summary.json.
-void restore_trial(const std::string& ckpt_path, const std::string& dir,
-                   const std::string& scenario_yaml, Learner& learner, Trainer& trainer) {
+LearnerMetrics restore_trial(const std::string& ckpt_path, const std::string& dir,
+                             const Scenario& s, const std::string& scenario_yaml, Learner& learner,
+                             Trainer& trainer) {
   const TensorStore store = load_safetensors(ckpt_path);
   checkpoint_format(store, ckpt_path);
-  if (!stores_scenario(store, scenario_yaml))
-    throw ScenarioError(ckpt_path +
-                        ": --resume: the checkpoint was written by a different scenario "
-                        "(or other --set values); refusing to mix them. Use another --out.");
+  check_resume_scenario(store, ckpt_path, s, scenario_yaml);
   try {  // a tensor of another shape or a damaged count: a checkpoint error naming it
     learner.load(store);
     trainer.load(store);
   } catch (const std::exception& e) {
     throw CheckpointError("'" + ckpt_path + "': " + e.what());
   }
-  const auto walls = read_timing(dir + "/timing.csv");
-  std::ifstream sj(dir + "/summary.json");
-  double elapsed = walls.empty() ? 0.0 : walls.back();
+  if (trainer.step() > s.train.steps)
+    throw ScenarioError(fmt::format(
+        "{}: --resume: train.steps {} is below the step the checkpoint reached ({}); expected "
+        "train.steps >= {}",
+        ckpt_path, s.train.steps, trainer.step(), trainer.step()));
+  std::vector<double> walls;  // wall-clock only: a damaged timing.csv costs the times, no more
+  double elapsed = 0.0;
   try {
+    walls = read_timing(dir + "/timing.csv");
+    if (!walls.empty()) elapsed = walls.back();
+    std::ifstream sj(dir + "/summary.json");
     elapsed = std::max(elapsed, nlohmann::json::parse(sj).value("wall_s", elapsed));
   } catch (const std::exception&) {
   }
   trainer.restore_wall(walls, elapsed);
+  LearnerMetrics last;
+  if (const auto it = store.metadata().find("rlx.last_update"); it != store.metadata().end()) {
+    try {
+      for (const auto& p : nlohmann::json::parse(it->second))
+        last.set(p.at(0).get<std::string>(), p.at(1).get<double>());
+    } catch (const std::exception& e) {
+      throw CheckpointError("'" + ckpt_path + "': rlx.last_update: " + e.what());
+    }
+  }
+  return last;
 }
 
 void log_start(spdlog::logger& log, const Scenario& s, const Trainer& trainer, std::uint64_t seed,
@@ -243,6 +307,51 @@ std::unique_ptr<Learner> make_learner(const Scenario& s, const Env& env, int n_e
   }
 }
 
+namespace {
+
+// What --resume finds in a trial directory: nothing to do (a completion marker: the trial
+// ended, `out` says how), or a trainer to continue (possibly already at its budget, when a
+// kill came between the final checkpoint and the marker: the commit is then written again).
+bool resume_trial(const Scenario& s, const std::string& scenario_yaml, const std::string& ckpt_path,
+                  const TrainOptions& opt, Learner& learner, Trainer& trainer, TrialOutcome& out,
+                  LearnerMetrics& last) {
+  if (const int n = remove_stale_temporaries(out.dir); n > 0)
+    spdlog::info("{}: removed {} temporary file{} a killed run left", out.dir, n,
+                 n == 1 ? "" : "s");
+  const std::optional<TrialMarker> done = read_trial_marker(out.dir);
+  const bool have_checkpoint = fs::exists(ckpt_path);
+  if (have_checkpoint) {
+    last = restore_trial(ckpt_path, out.dir, s, scenario_yaml, learner, trainer);
+  } else if (done && fs::exists(out.dir + "/config.yaml")) {  // failed before a checkpoint
+    const std::string written = read_text(out.dir + "/config.yaml");
+    if (const auto d = first_yaml_difference(written, scenario_yaml))
+      throw ScenarioError(fmt::format(
+          "{}/config.yaml: --resume: the trial was run with a different scenario ({} is {} "
+          "there, {} now); use another --out, or --force to start over",
+          out.dir, d->key, d->first, d->second));
+  }
+  if (done) {
+    // A finished trial continues only to extend it: train.steps raised past its end.
+    const bool extend = done->status == "ok" && have_checkpoint && !trainer.finished();
+    if (!extend) {
+      out.skipped = true;
+      out.status = done->status;
+      out.steps = have_checkpoint ? trainer.step() : done->steps;
+      if (!trainer.evals().empty()) out.final_eval = trainer.evals().back();
+      return false;
+    }
+    remove_file_durably(trial_marker_path(out.dir));  // before anything of the extension
+    if (opt.log)
+      *opt.log << "seed " << out.seed << ": extending from step " << trainer.step() << " to "
+               << s.train.steps << "\n";
+  } else if (have_checkpoint && opt.log) {
+    *opt.log << "seed " << out.seed << ": resuming at step " << trainer.step() << "\n";
+  }
+  return true;
+}
+
+}  // namespace
+
 TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const TrainOptions& opt) {
   // The trial's own scenario names only its seed, so its config.yaml (and the resume check)
   // does not depend on which other seeds were trained beside it.
@@ -250,7 +359,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   s.train.seeds = {seed};
   TrialOutcome out;
   out.seed = seed;
-  out.dir = opt.out_dir + "/seed" + std::to_string(seed);
+  out.dir = trial_dir(opt.out_dir, seed);
   const std::string scenario_yaml = scenario_to_yaml(s);
   const std::string ckpt_path = out.dir + "/checkpoint.safetensors";
 
@@ -261,17 +370,14 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   auto learner = make_learner(s, *envs[0], s.train.n_envs, init_rng);
   Trainer trainer(std::move(envs), std::move(eval_env), *learner, s.train, seed);
 
-  if (opt.resume && fs::exists(ckpt_path)) {
-    restore_trial(ckpt_path, out.dir, scenario_yaml, *learner, trainer);
-    if (trainer.finished()) {
-      out.skipped = true;
-      out.steps = trainer.step();
-      if (!trainer.evals().empty()) out.final_eval = trainer.evals().back();
-      return out;
-    }
-    if (opt.log) *opt.log << "seed " << seed << ": resuming at step " << trainer.step() << "\n";
-  }
-  fs::create_directories(out.dir);
+  LearnerMetrics restored_last;  // the last update's metrics as the checkpoint recorded them
+  if (opt.resume &&
+      !resume_trial(s, scenario_yaml, ckpt_path, opt, *learner, trainer, out, restored_last))
+    return out;
+  auto last_update = [&]() -> const LearnerMetrics& {
+    return trainer.last_metrics().values.empty() ? restored_last : trainer.last_metrics();
+  };
+  create_directory(out.dir);
   write_file_atomic(out.dir + "/config.yaml", scenario_yaml);
   const auto log = open_run_log(out.dir);
   log_start(*log, s, trainer, seed, ckpt_path);
@@ -284,7 +390,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
     while (!trainer.finished()) {
       trainer.run_for(chunk);
       if (trainer.at_checkpoint() && !trainer.finished())
-        write_outputs(s, out.dir, trainer, *learner, seed, "running", scenario_yaml);
+        write_outputs(s, out.dir, trainer, *learner, seed, "running", scenario_yaml, last_update());
       // A terminal gets a live line; a log file a line per 10 % of the budget.
       const long decile = trainer.step() * 10 / s.train.steps;
       if (opt.tty || decile > last_logged_decile)
@@ -305,18 +411,55 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
       }
     }
     progress.finish(progress_text(seed, trainer, s.train.steps, opt, s.train.eval.episodes));
+  } catch (const IoError&) {
+    throw;  // the outputs cannot be written (disk full): no result; --resume retries it
+  } catch (const std::filesystem::filesystem_error&) {
+    throw;
   } catch (const std::exception& e) {
     // A diverging trial (solver failure, NaN) is recorded as failed; the rest go on.
     out.status = std::string("failed: ") + e.what();
     progress.message(fmt::format("seed {}: {}", seed, out.status));
   }
   log_evals(*log, trainer, evals_logged);
-  write_outputs(s, out.dir, trainer, *learner, seed, out.status, scenario_yaml);
-  if (out.status != "interrupted") log_finish(*log, trainer, out.status);
+  // A failed trial's state is mid-update: its last good checkpoint stays the resume point.
+  const bool failed = out.status.rfind("failed", 0) == 0;
+  write_outputs(s, out.dir, trainer, *learner, seed, out.status, scenario_yaml, last_update(),
+                !failed);
+  if (out.status != "interrupted") {
+    write_trial_marker(out.dir, {out.status, trainer.step()});
+    log_finish(*log, trainer, out.status);
+  }
   out.steps = trainer.step();
   out.wall_s = trainer.wall_seconds();
   if (!trainer.evals().empty()) out.final_eval = trainer.evals().back();
   return out;
+}
+
+std::string trial_dir(const std::string& out_dir, std::uint64_t seed) {
+  return out_dir + "/seed" + std::to_string(seed);
+}
+
+void prepare_train_out(const std::string& out_dir, const std::vector<std::uint64_t>& seeds,
+                       bool resume, bool force) {
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+    throw IoError("--out '" + out_dir + "' is a file; expected a directory");
+  for (auto seed : seeds) {
+    const std::string dir = trial_dir(out_dir, seed);
+    if (!fs::exists(dir, ec)) continue;
+    if (!fs::is_directory(dir, ec))
+      throw IoError("'" + dir + "' is a file; expected a trial directory");
+    if (force) {
+      fs::remove_all(dir, ec);
+      if (ec) throw IoError("--force: cannot remove '" + dir + "': " + ec.message());
+      continue;
+    }
+    if (!resume && !fs::is_empty(dir, ec))
+      throw ScenarioError(
+          "'" + dir +
+          "' already holds a run; continue it with --resume, start it over with --force (which "
+          "deletes it), or choose another --out");
+  }
 }
 
 }  // namespace rlx

@@ -6,6 +6,8 @@
 //   summary.json  final and best evaluation, steps/s, status
 //   config.yaml   the fully resolved scenario
 //   checkpoint.safetensors  weights, optimiser and loop state, scenario in the metadata
+//   complete.json the completion marker, written last (results/trial_marker.hpp): only a
+//                 trial that has one is finished for --resume
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -46,7 +48,20 @@ struct TrialOutcome {
   bool skipped = false;  // --resume found it finished
 };
 
+// With opt.resume: a trial with a completion marker is skipped (or extended, when
+// train.steps was raised past its end); one without continues from its checkpoint; stale
+// temporaries of a killed writer are removed first. Throws IoError when its outputs cannot
+// be written (disk full): that is no result of the trial, and --resume retries it.
 TrialOutcome train_trial(const Scenario& s, std::uint64_t seed, const TrainOptions& opt);
+
+// DIR/seed<k>.
+std::string trial_dir(const std::string& out_dir, std::uint64_t seed);
+
+// Before `rlx train` writes anything: --out must be a directory (or not exist yet), and a
+// trial directory that already holds files is refused unless `resume` (continue it) or
+// `force` (delete it first). Throws ScenarioError or IoError.
+void prepare_train_out(const std::string& out_dir, const std::vector<std::uint64_t>& seeds,
+                       bool resume, bool force);
 
 // Builds the learner a scenario describes for an env (throws ScenarioError on a bad
 // hyperparameter, with the file:line:col of the key).

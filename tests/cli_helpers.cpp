@@ -54,12 +54,20 @@ int signal_and_wait(pid_t pid, int signal) {
   return status;
 }
 
-TempDir::TempDir(const std::string& stem) {
-  std::string pattern =
-      (std::filesystem::temp_directory_path() / ("rlx_" + stem + "_XXXXXX")).string();
+TempDir::TempDir(const std::string& stem) : TempDir(stem, std::filesystem::temp_directory_path()) {}
+
+TempDir::TempDir(const std::string& stem, const std::filesystem::path& parent) {
+  std::string pattern = (parent / ("rlx_" + stem + "_XXXXXX")).string();
   if (!mkdtemp(pattern.data()))
     throw std::runtime_error("mkdtemp " + pattern + ": " + std::strerror(errno));
   path_ = pattern;
+}
+
+std::filesystem::path memory_temp_root() {
+  std::error_code ec;
+  if (std::filesystem::is_directory("/dev/shm", ec) && ::access("/dev/shm", W_OK) == 0)
+    return "/dev/shm";
+  return std::filesystem::temp_directory_path();
 }
 
 TempDir::~TempDir() {

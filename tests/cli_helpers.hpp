@@ -26,6 +26,9 @@ int signal_and_wait(pid_t pid, int signal);
 class TempDir {
  public:
   explicit TempDir(const std::string& stem);
+  // Under `parent` instead (e.g. memory_temp_root(), for tests that write many small files:
+  // on a tmpfs their fsyncs cost nothing).
+  TempDir(const std::string& stem, const std::filesystem::path& parent);
   ~TempDir();
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
@@ -39,5 +42,8 @@ class TempDir {
  private:
   std::string path_;
 };
+
+// /dev/shm when it is a writable directory (a tmpfs on Linux), else the system temp directory.
+std::filesystem::path memory_temp_root();
 
 }  // namespace rlx::test

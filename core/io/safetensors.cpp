@@ -90,6 +90,12 @@ TensorStore parse_safetensors(const std::string& bytes, const std::string& what)
   for (int i = 0; i < 8; ++i)
     n |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[static_cast<std::size_t>(i)]))
          << (8 * i);
+  // A safetensors file is an 8-byte length and a JSON object: anything else (a CSV, a YAML
+  // file, text) is no checkpoint at all, which says more than a nonsensical length.
+  if (bytes.size() < 10 || bytes[8] != '{')
+    throw CheckpointError("'" + what +
+                          "' is not a safetensors file (no JSON header after the 8-byte length; "
+                          "expected a checkpoint.safetensors written by rlx train)");
   if (n > bytes.size() - 8)
     fail("header length " + std::to_string(n) + " exceeds the file (truncated)");
   nlohmann::json header;
