@@ -1,6 +1,7 @@
 #include "results/sweep_run.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <atomic>
@@ -149,7 +150,10 @@ void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
 }  // namespace
 
 void check_grid_builds(const Grid& g) {
-  for (const auto& s : g.settings) {
+  for (std::size_t i = 0; i < g.settings.size(); ++i) {
+    const auto& s = g.settings[i];
+    if (g.settings.size() >= 2000 && i > 0 && i % 1000 == 0)
+      spdlog::info("{}: built {} of {} settings", g.source_file, i, g.settings.size());
     auto env = make_env(s.scenario);
     make_metric_recorder(s.scenario, *env);
     Rng rng(0);

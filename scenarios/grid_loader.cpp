@@ -2,10 +2,12 @@
 // zip lists, unknown metrics and table keys are errors with file:line:col, and every
 // setting's scenario is loaded and validated before anything runs. Format: docs/sweeps.md.
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 
 #include "scenarios/grid.hpp"
 #include "scenarios/yaml_reader.hpp"
@@ -101,17 +103,24 @@ std::vector<std::uint64_t> read_seeds(Reader& r, const Entry& e) {
   std::vector<std::uint64_t> seeds;
   if (e.value.IsScalar()) {
     const int n = r.integer(e.value, e.path, 1);
+    if (static_cast<std::size_t>(n) > scenario_detail::kMaxSeeds)
+      r.fail(e.value, e.path, fmt::format("{} seeds are too many", n),
+             fmt::format("at most {} seeds", scenario_detail::kMaxSeeds));
     for (int i = 0; i < n; ++i) seeds.push_back(static_cast<std::uint64_t>(i));
     return seeds;
   }
   if (!e.value.IsSequence() || e.value.size() == 0)
     r.fail(e.value, e.path, "is " + scenario_detail::describe(e.value),
            "a count (seeds: 5 means 0..4) or a non-empty list of seeds");
+  if (e.value.size() > scenario_detail::kMaxSeeds)
+    r.fail(e.value, e.path, fmt::format("lists {} seeds", e.value.size()),
+           fmt::format("at most {} seeds", scenario_detail::kMaxSeeds));
   const auto els = r.elements(e.value, e.path);
+  std::set<std::uint64_t> seen;  // a set: a long list is checked in n log n, not n^2
   for (std::size_t i = 0; i < els.size(); ++i) {
     const auto s =
         static_cast<std::uint64_t>(r.integer(els[i], scenario_detail::index_path(e.path, i), 0));
-    if (std::find(seeds.begin(), seeds.end(), s) != seeds.end())
+    if (!seen.insert(s).second)
       r.fail(els[i], scenario_detail::index_path(e.path, i),
              fmt::format("seed {} is listed twice", s), "distinct seeds");
     seeds.push_back(s);
@@ -279,8 +288,8 @@ const Entry* read_seeds_and_metrics(Reader& r, const YAML::Node& root, const std
 // Setting `i` of the cartesian product, the first axis slowest (like nested loops in written
 // order), with its scenario loaded and validated.
 GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
-                         const std::vector<Axis>& axes, const std::vector<std::string>& fixed,
-                         std::size_t i) {
+                         const std::string& base_text, const std::vector<Axis>& axes,
+                         const std::vector<std::string>& fixed, std::size_t i) {
   GridSetting s;
   s.overrides = fixed;
   std::size_t rest = i;
@@ -298,7 +307,7 @@ GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
       label += (label.empty() ? "" : ", ") + axes[a].keys[k] + " = " + v;
     }
   try {
-    s.scenario = load_scenario(g.base_file, s.overrides);
+    s.scenario = load_scenario_text(base_text, g.base_file, s.overrides);
   } catch (const ScenarioError& e) {
     // Point at the grid value the scenario loader blamed ("--set KEY: ..."), else at the
     // first varied value of the setting.
@@ -320,19 +329,14 @@ GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
 // values on its keys and the same values elsewhere.
 void check_baselines(Reader& r, const Grid& g, const std::vector<Entry>& es) {
   if (g.baseline.empty()) return;
+  std::set<std::vector<std::string>> present;  // n log n: grids of 10^4 settings stay fast
+  for (const auto& s : g.settings) present.insert(s.values);
   for (const auto& s : g.settings) {
-    bool found = false;
-    for (const auto& t : g.settings) {
-      bool match = true;
-      for (std::size_t k = 0; k < g.keys.size() && match; ++k) {
-        std::string want = s.values[k];
-        for (const auto& [bk, bv] : g.baseline)
-          if (bk == g.keys[k]) want = bv;
-        match = t.values[k] == want;
-      }
-      found = found || match;
-    }
-    if (!found) {
+    std::vector<std::string> want = s.values;
+    for (std::size_t k = 0; k < g.keys.size(); ++k)
+      for (const auto& [bk, bv] : g.baseline)
+        if (bk == g.keys[k]) want[k] = bv;
+    if (!present.count(want)) {
       std::string listed;
       for (const auto& [bk, bv] : g.baseline)
         listed += (listed.empty() ? "" : ", ") + bk + " = " + bv;
@@ -385,7 +389,8 @@ std::string grid_hash(const Grid& g) {
 
 bool is_grid_file(const std::string& path) {
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    // Bounded read (a /dev/zero "grid" must not grow memory); any error: not a grid.
+    const YAML::Node root = YAML::Load(scenario_detail::read_text_file(path));
     return root.IsMap() && root["base"];
   } catch (const std::exception&) {  // YAML errors, or reading a directory: not a grid
     return false;
@@ -412,9 +417,27 @@ Grid load_grid(const std::string& path, const std::vector<std::string>& override
   if (const Entry* e = find_entry(es, "table")) read_table(r, *e, g);
 
   std::size_t total = 1;
-  for (const auto& a : axes) total *= a.values.size();
-  for (std::size_t i = 0; i < total; ++i)
-    g.settings.push_back(load_setting(r, path, g, axes, fixed, i));
+  for (const auto& a : axes) {
+    total *= a.values.size();  // each axis has >= 1 value; stop before it can overflow
+    if (total > scenario_detail::kMaxGridSettings)
+      r.fail(root, "grid",
+             fmt::format("has more than {} settings (the product of the value lists)",
+                         scenario_detail::kMaxGridSettings),
+             "a grid of at most that many settings (split it into several grids)");
+  }
+  if (total * g.seeds.size() > scenario_detail::kMaxSweepTrials)
+    r.fail(root, "seeds",
+           fmt::format("{} settings x {} seeds are {} trials", total, g.seeds.size(),
+                       total * g.seeds.size()),
+           fmt::format("at most {} trials in one sweep", scenario_detail::kMaxSweepTrials));
+  // The base file is read once (a grid of 10^4 settings re-read it 10^4 times before), and a
+  // large grid says how far it got.
+  const std::string base_text = scenario_detail::read_text_file(g.base_file);
+  for (std::size_t i = 0; i < total; ++i) {
+    if (total >= 2000 && i > 0 && i % 1000 == 0)
+      spdlog::info("{}: loaded {} of {} settings", path, i, total);
+    g.settings.push_back(load_setting(r, path, g, base_text, axes, fixed, i));
+  }
   check_baselines(r, g, es);
   check_evaluation_overrides(r, g, *metrics);
   g.hash = grid_hash(g);

@@ -84,11 +84,19 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
                  {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every"})) {
     if (e.key == "steps") tc.steps = read_count(r, e, 1);
     if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
-    if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
+    if (e.key == "n_envs") {
+      tc.n_envs = r.integer(e.value, e.path, 1);
+      if (tc.n_envs > kMaxEnvs)
+        r.fail(e.value, e.path, fmt::format("{} envs are too many", tc.n_envs),
+               fmt::format("at most {} envs stepped in lockstep", kMaxEnvs));
+    }
     if (e.key == "checkpoint_every") tc.checkpoint_every = read_count(r, e, 0);
     if (e.key == "seeds") {
       tc.seeds.clear();
       if (e.value.IsSequence()) {
+        if (e.value.size() > kMaxSeeds)
+          r.fail(e.value, e.path, fmt::format("lists {} seeds", e.value.size()),
+                 fmt::format("at most {} seeds", kMaxSeeds));
         const auto items = r.elements(e.value, e.path);
         for (std::size_t i = 0; i < items.size(); ++i)
           tc.seeds.push_back(
@@ -98,6 +106,9 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
       } else {
         // `seeds: 3` means seeds 0, 1, 2.
         const int n = r.integer(e.value, e.path, 1);
+        if (static_cast<std::size_t>(n) > kMaxSeeds)
+          r.fail(e.value, e.path, fmt::format("{} seeds are too many", n),
+                 fmt::format("at most {} seeds", kMaxSeeds));
         for (int i = 0; i < n; ++i) tc.seeds.push_back(static_cast<std::uint64_t>(i));
       }
     }

@@ -59,21 +59,68 @@ std::string read_text_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ScenarioError("'" + path + "' is a directory; expected a YAML file");
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError("cannot open '" + path + "': " + std::strerror(errno));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+  // Read at most one byte past the limit, so /dev/zero or a runaway file cannot fill memory.
+  std::string text;
+  char buf[65536];
+  while (in && text.size() <= kMaxScenarioFileBytes) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+  }
+  if (text.size() > kMaxScenarioFileBytes)
+    throw ScenarioError(fmt::format(
+        "'{}' is larger than {} MiB; expected a scenario or grid file (YAML text) of at most "
+        "that size",
+        path, kMaxScenarioFileBytes >> 20));
+  if (text.find('\0') != std::string::npos)
+    throw ScenarioError("'" + path + "' holds NUL bytes: a binary file, not YAML text");
+  return text;
 }
 
+namespace {
+
+// Walks the tree as the readers will (aliases expanded), failing past kMaxYamlNodes nodes
+// (an alias bomb: a few lines that expand to billions) or kMaxYamlDepth levels.
+void check_tree_size(const YAML::Node& n, const std::string& name, std::size_t depth,
+                     std::size_t& visited) {
+  if (++visited > kMaxYamlNodes)
+    throw ScenarioError(fmt::format(
+        "{}: expands to more than {} YAML nodes (aliases repeating aliases?); expected a "
+        "scenario of a reasonable size",
+        name, kMaxYamlNodes));
+  if (depth > kMaxYamlDepth) {
+    const auto& m = n.Mark();
+    throw ScenarioError(fmt::format("{}:{}:{}: nested deeper than {} levels; expected a scenario",
+                                    name, std::max(0, m.line) + 1, std::max(0, m.column) + 1,
+                                    kMaxYamlDepth));
+  }
+  if (n.IsMap())
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      check_tree_size(it->first, name, depth + 1, visited);
+      check_tree_size(it->second, name, depth + 1, visited);
+    }
+  else if (n.IsSequence())
+    for (auto it = n.begin(); it != n.end(); ++it) check_tree_size(*it, name, depth + 1, visited);
+}
+
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::string& name) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(fmt::format("{}:{}:{}: invalid YAML: {}; expected well-formed YAML", name,
                                     std::max(0, e.mark.line) + 1, std::max(0, e.mark.column) + 1,
                                     e.msg));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(
+        fmt::format("{}: invalid YAML: {}; expected well-formed YAML", name, e.what()));
   }
+  std::size_t visited = 0;
+  check_tree_size(root, name, 0, visited);
+  return root;
 }
 
 const Entry* find_entry(const std::vector<Entry>& es, const std::string& key) {
@@ -190,10 +237,22 @@ std::string Reader::text(const YAML::Node& n, const std::string& path) const {
 std::string Reader::formula(const YAML::Node& n, const std::string& path) const {
   const std::string t = rlx::trim(text(n, path));
   if (t.empty()) fail(n, path, "is empty", "a formula");
+  if (t.size() > kMaxFormulaChars)
+    fail(n, path, fmt::format("is a formula of {} characters", t.size()),
+         fmt::format("at most {} (define: names parts of a long formula)", kMaxFormulaChars));
   if (!parens_balanced(t))
     fail(n, path, "'" + t + "' has unbalanced parentheses",
          "a complete formula (inside [ ] or { } a comma ends a value, so quote values that "
          "contain commas: \"uniform(-1, 1)\")");
+  // muParser reads "a, b" as two results; one entry must be one value, never a shifted column.
+  int depth = 0;
+  for (char c : t) {
+    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+    if (c == ',' && depth == 0)
+      fail(n, path, "'" + t + "' is more than one formula (a comma outside parentheses)",
+           "one formula per entry: write each value as an entry of its own, e.g. "
+           "[cos(theta), sin(theta)]");
+  }
   return t;
 }
 

@@ -83,9 +83,24 @@ class Reader {
   std::map<std::string, SourceLocation>& locations_;
 };
 
-// A file's text; ScenarioError "cannot open 'PATH': reason" when it cannot be read.
+// Bounds on what a scenario may make rlx read (a 16 MiB scenario is already absurd; the
+// bounds keep /dev/zero or a generated file from filling memory).
+inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{16} << 20;
+inline constexpr std::size_t kMaxFormulaChars = 4096;
+inline constexpr std::size_t kMaxYamlNodes = 1000000;  // after expanding aliases
+inline constexpr std::size_t kMaxYamlDepth = 64;
+// Seeds of one train or sweep, settings of one grid, trials (settings x seeds) of one sweep,
+// envs stepped in lockstep.
+inline constexpr std::size_t kMaxSeeds = 10000;
+inline constexpr std::size_t kMaxGridSettings = 10000;
+inline constexpr std::size_t kMaxSweepTrials = 100000;
+inline constexpr int kMaxEnvs = 4096;
+
+// A file's text; ScenarioError "cannot open 'PATH': reason" when it cannot be read, is larger
+// than kMaxScenarioFileBytes or holds NUL bytes (binary).
 std::string read_text_file(const std::string& path);
-// YAML text -> tree; ScenarioError "NAME:LINE:COL: invalid YAML: ..." on a syntax error.
+// YAML text -> tree; ScenarioError "NAME:LINE:COL: invalid YAML: ..." on a syntax error, and
+// for a tree past kMaxYamlNodes nodes or kMaxYamlDepth levels.
 YAML::Node parse_yaml(const std::string& text, const std::string& name);
 
 // The entry for `key` among a mapping's entries, or nullptr.
