@@ -318,8 +318,12 @@ GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
         if (where == path && what.find("--set " + k) != std::string::npos)
           where = r.locate(axes[a].nodes[step[a]], "");
     if (where == path && !axes.empty()) where = r.locate(axes[0].nodes[step[0]], "");
-    throw ScenarioError(where + ": setting " + (label.empty() ? "(base)" : label) + ": " +
-                        e.what());
+    const std::string what_text = e.what();
+    // Name the base file when the loader's message does not (an override that cannot apply).
+    const std::string base =
+        what_text.find(g.base_file) == std::string::npos ? " of base " + g.base_file : "";
+    throw ScenarioError(where + ": setting " + (label.empty() ? "(base)" : label) + base + ": " +
+                        what_text);
   }
   s.scenario.train.seeds = {0};  // a trial trains one seed; the grid lists them
   return s;
