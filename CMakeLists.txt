@@ -25,6 +25,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Boost REQUIRED)  # header-only parts (Boost.Math's distributions)
 find_package(Threads REQUIRED)
+# MuJoCo (the crane plant, plants/crane*): Debian's libmujoco-dev; its package config needs
+# libqhull-dev installed.
+find_package(mujoco REQUIRED)
 # PLplot (rlx plot, rlx report) ships no CMake package config on Debian, only pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
@@ -53,7 +56,7 @@ target_compile_definitions(rlx_lib PUBLIC RLX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rlx_lib PUBLIC
   Eigen3::Eigen yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
   SUNDIALS::sunmatrixdense spdlog::spdlog fmt::fmt muparser::muparser nlohmann_json::nlohmann_json ZLIB::ZLIB
-  Boost::headers Threads::Threads PkgConfig::PLPLOT)
+  Boost::headers Threads::Threads PkgConfig::PLPLOT mujoco::mujoco)
 
 file(GLOB RLX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(rlx ${RLX_CLI_SOURCES})

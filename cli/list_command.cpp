@@ -35,6 +35,7 @@ void print_plant(const PlantInfo& p, bool full) {
   std::cout << "  implements: " << p.equation << "\n";
   print_quantities("states", p.states);
   print_quantities("inputs", p.inputs);
+  if (!p.outputs.empty()) print_quantities("outputs (computed from the state)", p.outputs);
   print_options("params (plant.params.<name>)", p.params);
   std::cout << fmt::format(
       "  default: integrator {}{}, dt {} s\n", p.default_integrator,

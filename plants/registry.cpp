@@ -4,6 +4,7 @@
 #include "plants/cartpole.hpp"
 #include "plants/cartpole_gym.hpp"
 #include "plants/continuum3.hpp"
+#include "plants/crane.hpp"
 #include "plants/meur_lateral.hpp"
 #include "plants/meur_longitudinal.hpp"
 #include "plants/pendulum.hpp"
@@ -17,6 +18,7 @@ const std::vector<PlantEntry>& plant_registry() {
       {&CartPole::static_info, &CartPole::make},
       {&CartPoleGym::static_info, &CartPoleGym::make},
       {&Continuum3::static_info, &Continuum3::make},
+      {&Crane::static_info, &Crane::make},
       {&MeurLateral::static_info, &MeurLateral::make},
       {&MeurLongitudinal::static_info, &MeurLongitudinal::make},
       {&Pendulum::static_info, &Pendulum::make},

@@ -16,7 +16,7 @@
 namespace rlx {
 
 const std::vector<std::string>& scripted_policy_names() {
-  static const std::vector<std::string> names{"zero", "random", "lqr", "pd"};
+  static const std::vector<std::string> names{"zero", "random", "lqr", "pd", "grasp", "grasp_early"};
   return names;
 }
 

@@ -18,6 +18,8 @@ std::vector<RewardSpec> make_registry() {
       continuum_r2_spec(),      continuum_r3_spec(),    continuum_r4_spec(), expr_spec(),
       exponential_spec(),       gym_pendulum_spec(),    linear_decay_spec(), meur_lateral_spec(),
       meur_longitudinal_spec(), product_spec(),         sparse_spec(),       sum_spec(),
+      crane_rc_spec(),          crane_rd_spec(),        crane_ro_spec(),     crane_rt_spec(),
+      crane_rl_spec(),
   };
   // Kept sorted by name whatever the order above, for `rlx list rewards`.
   std::sort(r.begin(), r.end(),

@@ -23,6 +23,12 @@ RewardSpec continuum_r1_spec();
 RewardSpec continuum_r2_spec();
 RewardSpec continuum_r3_spec();
 RewardSpec continuum_r4_spec();
+// crane_terms.cpp: 001 eqs. (4.7)-(4.11).
+RewardSpec crane_rc_spec();
+RewardSpec crane_rd_spec();
+RewardSpec crane_ro_spec();
+RewardSpec crane_rt_spec();
+RewardSpec crane_rl_spec();
 // gym_pendulum_term.cpp: Gymnasium Pendulum-v1.
 RewardSpec gym_pendulum_spec();
 // combinators.cpp

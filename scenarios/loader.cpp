@@ -58,6 +58,7 @@ struct TakenNames {
   std::vector<std::pair<std::string, std::string>> names;  // name -> what it is
   explicit TakenNames(const PlantInfo& info) {
     for (const auto& s : info.states) names.emplace_back(s.name, "a state of " + info.name);
+    for (const auto& y : info.outputs) names.emplace_back(y.name, "an output of " + info.name);
     for (const auto& u : info.inputs) names.emplace_back(u.name, "an input of " + info.name);
     for (const auto& p : info.params) names.emplace_back(p.name, "a parameter of " + info.name);
     // Bound by the env itself (core/env/env.cpp) and by the formula language.

@@ -6,6 +6,8 @@ packages=(
   build-essential cmake
   libeigen3-dev libyaml-cpp-dev libcli11-dev libsundials-dev libspdlog-dev libfmt-dev
   catch2 libmuparser-dev nlohmann-json3-dev zlib1g-dev libbenchmark-dev libboost-dev
+  # The crane plant: MuJoCo (its CMake package config needs qhull's headers).
+  libmujoco-dev libqhull-dev
   # rlx plot / rlx report: PLplot with its cairo driver (PNG) and one fixed font, so PNG
   # text renders the same on every machine that installs this list.
   libplplot-dev plplot-driver-cairo fonts-dejavu-core

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "core/control/grasp_policy.hpp"
 #include "core/control/lqr.hpp"
 
 namespace rlx {
@@ -122,7 +123,10 @@ std::unique_ptr<ScriptedPolicy> make_scripted_policy(const std::string& name, En
   if (name == "random") return std::make_unique<RandomPolicy>();
   if (name == "lqr") return std::make_unique<LqrPolicy>(env, cfg.lqr);
   if (name == "pd") return std::make_unique<PdPolicy>(env, cfg.pd);
-  throw std::invalid_argument("unknown policy '" + name + "'; expected zero, random, lqr or pd");
+  if (name == "grasp") return std::make_unique<GraspPolicy>(env, false);
+  if (name == "grasp_early") return std::make_unique<GraspPolicy>(env, true);
+  throw std::invalid_argument("unknown policy '" + name +
+                              "'; expected zero, random, lqr, pd, grasp or grasp_early");
 }
 
 }  // namespace rlx

@@ -16,7 +16,8 @@ class ScriptedPolicy {
   virtual void act(const Env& env, Rng& rng, double* u) = 0;
 };
 
-// name: zero | random | lqr | pd. Throws ConfigError("control....", ...) on a bad setting and
+// name: zero | random | lqr | pd | grasp | grasp_early (the crane's scripted grasp,
+// core/control/grasp_policy.hpp). Throws ConfigError("control....", ...) on a bad setting and
 // std::invalid_argument for an unknown name.
 std::unique_ptr<ScriptedPolicy> make_scripted_policy(const std::string& name, Env& env,
                                                      const ControlConfig& cfg);

@@ -78,6 +78,9 @@ Env::Env(std::unique_ptr<Plant> plant, std::unique_ptr<Integrator> integrator, d
     return vars_.address(vars_.add(name));
   };
   for (const auto& s : info.states) state_slot_.push_back(add(s.name, "plant.type"));
+  for (const auto& y : info.outputs) output_slot_.push_back(add(y.name, "plant.type"));
+  y_.assign(info.outputs.size(), 0.0);
+  if (!y_.empty()) workspace_ = plant_->make_workspace();
   for (const auto& in : info.inputs) input_slot_.push_back(add(in.name, "plant.type"));
   for (std::size_t i = 0; i < cfg_.goals.size(); ++i)
     goal_slot_.push_back(add(cfg_.goals[i].first, "env.goals." + cfg_.goals[i].first));
@@ -231,6 +234,12 @@ void Env::write_state_slots() {
   *step_slot_ = step_;
 }
 
+void Env::compute_outputs() {
+  if (y_.empty()) return;
+  plant_->outputs(workspace_.get(), x_.data(), y_.data());
+  for (std::size_t i = 0; i < y_.size(); ++i) *output_slot_[i] = y_[i];
+}
+
 void Env::evaluate_defines() {
   for (std::size_t i = 0; i < defines_.size(); ++i) *define_slot_[i] = defines_[i].eval();
 }
@@ -304,6 +313,7 @@ void Env::reset(Rng& rng, double* obs) {
   for (std::size_t i = 0; i < cfg_.init.size(); ++i)
     x_[init_index_[i]] = cfg_.init[i].second.sample(rng);
   plant_->complete_state(x_.data());
+  compute_outputs();
   for (std::size_t i = 0; i < cfg_.goals.size(); ++i)
     *goal_slot_[i] = cfg_.goals[i].second.sample(rng);
   // Disturbance values are drawn after the goals, in the order listed (a constant draws nothing).
@@ -370,6 +380,7 @@ StepResult Env::step_input(const double* u, Rng& rng, double* obs) {
                              " became non-finite at t=" + std::to_string(t_ + dt_));
   t_ += dt_;
   ++step_;
+  compute_outputs();
   write_state_slots();
   evaluate_defines();
 

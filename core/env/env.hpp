@@ -2,7 +2,8 @@
 // The env loop's state machine: a plant, its integrator, the scenario's formulas and the
 // reward, stepped by the runner (docs/architecture.md, principle 6: the runner owns the loop).
 //
-// Every formula reads one VarTable holding, in this order: the states, the inputs (the
+// Every formula reads one VarTable holding, in this order: the states, the plant's outputs
+// (PlantInfo::outputs, computed from the state after every update), the inputs (the
 // applied, clipped input), the goals, the plant parameters, the defined variables,
 // `prev_<name>` for each state and defined variable (values before the step), `t` [s] and
 // `step`. Observations see measured states when sensors are configured. Disturbances
@@ -82,6 +83,7 @@ class Env {
 
  private:
   void write_state_slots();
+  void compute_outputs();
   void evaluate_defines();
   void observe(Rng& rng, double* obs, bool first);
 
@@ -93,8 +95,8 @@ class Env {
 
   VarTable vars_;
   // Slot addresses, cached: deque slots never move.
-  std::vector<double*> state_slot_, input_slot_, goal_slot_, define_slot_, prev_state_slot_,
-      prev_define_slot_;
+  std::vector<double*> state_slot_, output_slot_, input_slot_, goal_slot_, define_slot_,
+      prev_state_slot_, prev_define_slot_;
   double* t_slot_ = nullptr;
   double* step_slot_ = nullptr;
   std::vector<int> init_index_;  // state index per cfg_.init entry
@@ -137,6 +139,8 @@ class Env {
   double input_disturbance(const DisturbanceRuntime& d) const;
 
   std::vector<double> x_, u_, u_command_, x_measured_;
+  std::vector<double> y_;                      // the plant's outputs at x_
+  std::unique_ptr<PlantWorkspace> workspace_;  // the plant's scratch for outputs (or null)
   std::vector<double> u_plant_;  // u_ plus the input disturbances, what the plant receives
   double t_ = 0.0;
   int step_ = 0;

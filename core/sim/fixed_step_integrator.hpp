@@ -76,7 +76,12 @@ class DiscreteIntegrator final : public Integrator {
   explicit DiscreteIntegrator(int n) : n_(n), next_(static_cast<std::size_t>(n)) {}
   void advance(const Plant& plant, double t, double dt, const double* u, double* x) override {
     detail::require_call("discrete", plant, n_, dt);
-    plant.discrete_step(x, u, dt, next_.data());
+    // A simulator plant's scratch memory, made on first use (and again for another plant).
+    if (ws_plant_ != &plant) {
+      ws_ = plant.make_workspace();
+      ws_plant_ = &plant;
+    }
+    plant.discrete_step_with(ws_.get(), x, u, dt, next_.data());
     for (int i = 0; i < n_; ++i) x[i] = next_[i];
     ++stats_.steps;
     detail::require_finite("discrete", plant, t + dt, x, n_);
@@ -88,6 +93,8 @@ class DiscreteIntegrator final : public Integrator {
   int n_;
   std::vector<double> next_;  // discrete_step may not write x in place
   IntegratorStats stats_;
+  std::unique_ptr<PlantWorkspace> ws_;  // scratch only: rewritten from x on every step
+  const Plant* ws_plant_ = nullptr;
 };
 
 }  // namespace rlx

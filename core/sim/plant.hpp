@@ -29,6 +29,10 @@ struct PlantInfo {
   std::string assumptions;
   std::vector<Quantity> states;
   std::vector<Quantity> inputs;
+  // Named values computed from the state (a simulator's contact flags, a body's pose): in the
+  // env's variable table after the states, for observations, rewards, termination and metrics.
+  // Empty for ODE plants.
+  std::vector<Quantity> outputs;
   // The physical parameters (plant.params.<name>): the plant's Schema<XxxParams>::describe(),
   // defaults from the seed's table, each with unit, doc and admissible range.
   std::vector<OptionInfo> params;
@@ -36,6 +40,15 @@ struct PlantInfo {
   int default_substeps = 1;
   double default_dt = 0.02;  // control period [s]
   bool discrete = false;     // true: defined by a discrete-time map, not an ODE
+};
+
+// Scratch memory of a plant that steps a simulator (MuJoCo's mjData): made by the plant,
+// owned by its caller (one per env or integrator, never shared between threads) and rewritten
+// from the state vector on every call, so it carries nothing from one call to the next. The
+// full simulator state lives in the state vector; checkpoints and --resume need nothing else.
+class PlantWorkspace {
+ public:
+  virtual ~PlantWorkspace() = default;
 };
 
 class Plant {
@@ -49,6 +62,17 @@ class Plant {
   // For plants defined by a discrete map (Gymnasium twins): x_next = F(x, u, dt).
   virtual void discrete_step(const double* x, const double* u, double dt, double* x_next) const;
 
+  // A simulator plant's scratch memory; nullptr (the default) for plants that need none.
+  virtual std::unique_ptr<PlantWorkspace> make_workspace() const { return nullptr; }
+  // discrete_step with the caller's workspace (from make_workspace(); nullptr when it made
+  // none). The default ignores it.
+  virtual void discrete_step_with(PlantWorkspace* /*ws*/, const double* x, const double* u,
+                                  double dt, double* x_next) const {
+    discrete_step(x, u, dt, x_next);
+  }
+  // The outputs of info().outputs at state x, into y. A function of x alone.
+  virtual void outputs(PlantWorkspace* /*ws*/, const double* /*x*/, double* /*y*/) const {}
+
   // Makes a sampled initial state consistent, e.g. a tip position from the curvatures.
   virtual void complete_state(double* /*x*/) const {}
 
@@ -58,6 +82,7 @@ class Plant {
 
   int n_states() const { return static_cast<int>(info().states.size()); }
   int n_inputs() const { return static_cast<int>(info().inputs.size()); }
+  int n_outputs() const { return static_cast<int>(info().outputs.size()); }
 };
 
 // Builds a plant from written overrides of its parameters (name -> text), read through the

@@ -1,0 +1,72 @@
+// Microseconds per control step of the MuJoCo crane (scenarios/crane/policy_a.yaml, default
+// settings: 0.05 s control period = 25 physics steps of 2 ms) through the full env loop:
+// random set points (the crane moving, the log on its supports), and the scripted grasp
+// holding a lifted log (jaw, plate and log contacts every step).
+// Run: build/bench_crane
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "core/control/scripted_policy.hpp"
+#include "scenarios/build_env.hpp"
+#include "scenarios/scenario.hpp"
+
+#ifndef RLX_SOURCE_DIR
+#define RLX_SOURCE_DIR "."
+#endif
+
+namespace {
+
+rlx::Scenario policy_a(const std::vector<std::string>& sets = {}) {
+  return rlx::load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/crane/policy_a.yaml", sets);
+}
+
+void random_set_points(benchmark::State& state) {
+  const rlx::Scenario s = policy_a();
+  auto env = rlx::make_env(s);
+  rlx::Rng rng(0);
+  std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
+  std::vector<double> a(static_cast<std::size_t>(env->act_dim()), 0.0);
+  env->reset(rng, obs.data());
+  for (auto _ : state) {
+    for (double& v : a) v = rng.uniform(-1.0, 1.0);
+    const rlx::StepResult r = env->step(a.data(), rng, obs.data());
+    benchmark::DoNotOptimize(r.reward);
+    if (r.done()) env->reset(rng, obs.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(random_set_points)->Unit(benchmark::kMicrosecond);
+
+// The grasp policy's rollout on a 0.5 m log: the step cost while the log is held (steps
+// 400.. of the episode are the lift).
+void holding_log(benchmark::State& state) {
+  const rlx::Scenario s = policy_a({"env.init.d=0.5"});
+  auto env = rlx::make_env(s);
+  auto policy = rlx::make_scripted_policy("grasp", *env, s.control);
+  rlx::Rng rng(0);
+  std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
+  std::vector<double> u(static_cast<std::size_t>(env->act_dim()), 0.0);
+  env->reset(rng, obs.data());
+  for (int k = 0; k < 400; ++k) {
+    policy->act(*env, rng, u.data());
+    env->step_input(u.data(), rng, obs.data());
+  }
+  const std::vector<double> held = env->save_state();
+  int k = 0;
+  for (auto _ : state) {
+    policy->act(*env, rng, u.data());
+    benchmark::DoNotOptimize(env->step_input(u.data(), rng, obs.data()).reward);
+    if (++k == 500) {
+      env->load_state(held);
+      k = 0;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(holding_log)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
