@@ -64,9 +64,9 @@ const Schema<CraneParams>& Crane::schema() {
                   "MuJoCo time step (not in the thesis); the control period is split into "
                   "round(dt / physics_dt) steps",
                   1e-5, 0.05)
-          .choice("integrator", &P::integrator, {"euler", "implicit"},
-                  "MuJoCo integrator; implicit treats the velocity servos' damping implicitly, "
-                  "so stiff servos stay stable at the default step")
+          .boolean("implicit", &P::implicit,
+                   "true: MuJoCo's implicit integrator (the servos' damping implicit, stable "
+                   "with stiff servos at the default step); false: semi-implicit Euler")
           .number("u1_max", &P::u1_max, "rad/s",
                   "slewing speed set-point range +-u1_max (not in the thesis)", 1e-6, 10)
           .number("u2_max", &P::u2_max, "rad/s", "boom speed set-point range", 1e-6, 10)

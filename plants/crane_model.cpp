@@ -77,7 +77,7 @@ std::string joint(const std::string& name, const char* type, const Link& l, doub
                           ? fmt::format(R"( range="{:.17g} {:.17g}")", lo, hi)
                           : std::string();
   return fmt::format(
-      R"(<joint name="{}" type="{}" pos="{}" axis="{}"{} damping="{:.17g}" armature="{:.17g}"/>)",
+      R"(<joint name="{}" type="{}" pos="{}" axis="{}"{} damping="{:.17g}" armature="{:.17g}" solreflimit="0.005 1"/>)",
       name, type, v3(l.parent_origin), v3(l.joint_axis), range, damping, armature);
 }
 
@@ -120,7 +120,7 @@ std::string mjcf(const CraneParams& p) {
   add(R"(<mujoco model="crane">)");
   add(R"(<compiler angle="radian" autolimits="true" inertiafromgeom="false"/>)");
   add(fmt::format(R"(<option timestep="{:.17g}" integrator="{}" cone="pyramidal"/>)", p.physics_dt,
-                  p.integrator == "euler" ? "Euler" : "implicit"));
+                  p.implicit ? "implicit" : "Euler"));
   add(R"(<size nconmax="200" njmax="1200"/>)");
   add(fmt::format(
       R"(<default><geom friction="{:.17g} 0.005 0.0001" solref="{:.17g} 1"/></default>)",
@@ -186,12 +186,17 @@ std::string mjcf(const CraneParams& p) {
     add(body_open(body_name, hinge));
     add(joint(joint_name, "hinge", hinge, jlo, jhi, 0, 0.1 * a));
     add(rod_inertial(p.m_jaw, hinge.parent_origin, Vec::Zero(), 0.1));
-    const Vec hook(-0.06, 0.16, 0.0);  // inward (+y of the jaw frame) and a little up
+    // A curved tong: out to a knee bulging 0.2 m outward (-y of the jaw frame) at half
+    // length, back in to the tip (frame 10 / 12) and a short hook inward (+y), so a closed
+    // jaw meets a log below its equator and presses it up against the upper plate.
+    const Vec knee = 0.5 * hinge.parent_origin + Vec(0, -0.2, 0);
+    const Vec hook(-0.06, 0.16, 0.0);
     int n = 0;
     for (double w : {w1, w2}) {
       const Vec off(0, 0, w);
-      add(capsule(fmt::format("jaw{}_{}", k, n), hinge.parent_origin + off, off, p.jaw_radius,
-                  kCrane));
+      add(capsule(fmt::format("jaw{}_upper{}", k, n), hinge.parent_origin + off, knee + off,
+                  p.jaw_radius, kCrane));
+      add(capsule(fmt::format("jaw{}_lower{}", k, n), knee + off, off, p.jaw_radius, kCrane));
       add(capsule(fmt::format("jaw{}_hook{}", k, n), off, off + hook, p.jaw_radius, kCrane));
       ++n;
     }

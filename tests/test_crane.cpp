@@ -137,13 +137,18 @@ TEST_CASE("crane: the telescope extends 2 q4 and the jaws open and close with q8
   // Rows 4 and 5 both carry q4 along the same axis: the wrist moves 2 x 1.0 m.
   CHECK((f1[4].translation() - f0[4].translation()).norm() == Approx(2.0).margin(1e-9));
   x[3] = 0.25;
-  for (double q8 : {0.0, 3.0}) {
+  // At this pose the jaw plane is F0's x-z plane: jaw 1's tip (frame 10) at x = -0.340, jaw
+  // 2's (frame 12) at +0.325 for q8 = 1 (Table 4.2).
+  for (double q8 : {0.0, 1.0, 3.0}) {
     x[7] = q8;
     crane.complete_state(x.data());
     const auto f = crane.frames(x.data());
-    const double gap = (f[9].translation() - f[11].translation()).norm();
-    if (q8 == 0.0) CHECK(gap > 1.4);  // open: wide enough for a 0.8 m log
-    if (q8 == 3.0) CHECK(gap < 0.7);  // closed: tips crossed
+    const double x1 = f[9].translation().x(), x2 = f[11].translation().x();
+    INFO("q8 = " << q8);
+    if (q8 == 0.0) CHECK(x2 - x1 > 1.4);  // open: wide enough for a 0.8 m log
+    if (q8 == 1.0) CHECK(x1 == Approx(-0.340).margin(1e-3));
+    if (q8 == 1.0) CHECK(x2 == Approx(0.325).margin(1e-3));
+    if (q8 == 3.0) CHECK(x1 > x2);  // closed: the tips have crossed
   }
 }
 

@@ -44,6 +44,7 @@ GraspPolicy::GraspPolicy(Env& env, bool close_early) : close_early_(close_early)
   t2_ = slot("t2");
   t3_ = slot("t3");
   plate_ = slot("plate_depth");
+  jaw_ratio_ = slot("jaw_ratio");
   const auto& in = env.plant().info().inputs;
   for (std::size_t k = 0; k < 6 && k < in.size(); ++k) umax_[k] = in[k].hi;
 }
@@ -63,7 +64,12 @@ void GraspPolicy::act(const Env& env, Rng&, double* u) {
   // Wrist height targets: hovering with the open jaw tips 0.15 m above the log's top (open
   // tips hang about 0.75 m below the wrist), and grasping with the upper plate on the log.
   const double hover = lz + 0.5 * d + 0.9;
-  const double grasp = lz + 0.5 * d + *plate_ - 0.01;
+  // The jaw tips hang 0.857 cos(psi) below the wrist (psi = jaw_ratio (1 - q8), Table 4.2's
+  // jaw length): the wrist stays high enough to keep them 5 cm off the ground, and comes down
+  // onto the log as closing jaws swing their tips up.
+  const double psi = *jaw_ratio_ * (1.0 - *q8_);
+  const double tips_clear = 0.8566 * std::cos(psi) + 0.05;
+  const double grasp = std::max(lz + 0.5 * d + *plate_ - 0.01, tips_clear);
   double z_target = hover, jaw = -1.0;
   ++timer_;
   switch (phase_) {

@@ -23,7 +23,7 @@ class GraspPolicy final : public ScriptedPolicy {
   int dwell_ = 0, timer_ = 0;  // steps the phase's exit condition has held / in the phase
   double z_lift_ = 0.0;
   const double *gx_, *gy_, *gz_, *gphi_, *lx_, *ly_, *lz_, *lphi_, *d_, *q8_, *t1_, *t2_, *t3_,
-      *plate_;
+      *plate_, *jaw_ratio_;
   double umax_[6] = {1, 1, 1, 1, 1, 1};
 };
 
