@@ -56,6 +56,12 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   const PlantInfo& info = env->plant().info();
   std::vector<std::string> header{"t"};
   for (const auto& q : info.states) header.push_back(q.name);
+  // A simulator plant's outputs (contact flags, poses) after its states; none for ODE plants.
+  std::vector<const double*> outputs;
+  for (const auto& q : info.outputs) {
+    header.push_back(q.name);
+    outputs.push_back(env->vars().address(env->vars().find(q.name)));
+  }
   for (const auto& q : info.inputs) header.push_back(q.name);
   header.push_back("reward");
   for (const auto& o : env->obs_names()) header.push_back("obs:" + o);
@@ -72,6 +78,7 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   auto write_row = [&](bool with_input) {
     csv.add(env->time());
     for (double v : env->state()) csv.add(v);
+    for (const double* y : outputs) csv.add(*y);
     for (std::size_t i = 0; i < u.size(); ++i) with_input ? csv.add(u[i]) : csv.add(std::string());
     csv.add(last_reward);
     for (double v : obs) csv.add(v);
@@ -118,6 +125,7 @@ std::string trajectory_units_csv(const Scenario& s) {
   CsvWriter csv({"column", "unit"});
   csv.add(std::string("t")).add(std::string("s")).end_row();
   for (const auto& q : info.states) csv.add(q.name).add(q.unit).end_row();
+  for (const auto& q : info.outputs) csv.add(q.name).add(q.unit).end_row();
   for (const auto& q : info.inputs) csv.add(q.name).add(q.unit).end_row();
   csv.add(std::string("reward")).add(std::string()).end_row();
   return csv.text();
