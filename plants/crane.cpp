@@ -208,7 +208,9 @@ const PlantInfo& Crane::static_info() {
                           "continues bit for bit"});
     for (const char* r : {"ref1", "ref2", "ref3", "ref4", "ref7", "ref8"})
       i.states.push_back({r, "rad or m", "servo reference q_ref of the joint (MuJoCo act)"});
-    i.states.push_back({"d", "m", "log diameter, constant in an episode (0: log_diameter)", 0, 1});
+    i.states.push_back({"d", "m",
+                        "log diameter, constant in an episode (0: log_diameter); Table 4.3's range",
+                        0.2, 0.8});
     i.states.push_back({"l_r0", "m", "initial log distance from F0 (Table 4.3)"});
     i.states.push_back({"l_theta0", "rad", "initial log polar angle, from +y (Table 4.3)"});
     i.states.push_back({"l_phi0", "rad", "initial log yaw (Table 4.3)"});
@@ -429,7 +431,8 @@ void Crane::discrete_step_with(PlantWorkspace* ws, const double* x, const double
 
 void Crane::complete_state(double* x) const {
   if (x[kD] == 0.0) x[kD] = p_.log_diameter;
-  if (p_.q1_from_log) x[0] = kPi / 2 - x[kLtheta0] + x[0];
+  // The same pose, within Table 4.1's range (+-3.71 rad covers the full turn).
+  if (p_.q1_from_log) x[0] = std::remainder(kPi / 2 - x[kLtheta0] + x[0], 2.0 * kPi);
   x[kQ4b] = x[3];
   x[kQ8b] = x[7];
   x[kDq1 + 8] = x[kDq1 + 3];

@@ -485,9 +485,9 @@ TEST_CASE("plant registry: sorted, unique, self-consistent", "[unit][plants]") {
   for (const auto& e : reg) names.push_back(e.info().name);
   CHECK(std::is_sorted(names.begin(), names.end()));
   CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
-  const std::vector<std::string> expected = {"cartpole",     "cartpole_gym",      "continuum3",
-                                             "meur_lateral", "meur_longitudinal", "pendulum",
-                                             "pendulum_gym"};
+  const std::vector<std::string> expected = {"cartpole", "cartpole_gym", "continuum3",
+                                             "crane",    "meur_lateral", "meur_longitudinal",
+                                             "pendulum", "pendulum_gym"};
   CHECK(names == expected);
 
   const std::set<std::string> methods = {"euler", "rk4",         "dp45",
@@ -538,7 +538,7 @@ TEST_CASE("plant registry: unknown names suggest the nearest and list all", "[un
   CHECK_THROWS_WITH(rlx::find_plant("cartpol"),
                     Catch::Contains("unknown plant 'cartpol'") &&
                         Catch::Contains("did you mean 'cartpole'") &&
-                        Catch::Contains("cartpole, cartpole_gym, continuum3, meur_lateral, "
+                        Catch::Contains("cartpole, cartpole_gym, continuum3, crane, meur_lateral, "
                                         "meur_longitudinal, pendulum, pendulum_gym"));
   CHECK_THROWS_WITH(rlx::find_plant("meur_lateal"), Catch::Contains("did you mean 'meur_lateral'"));
   CHECK_THROWS_WITH(rlx::find_plant("pendulum-gym"),

@@ -66,7 +66,7 @@ void set(VarTable& v, const std::string& name, double value) { v[v.find(name)] =
 
 TEST_CASE("reward registry is sorted, unique and documented", "[unit][rewards]") {
   const auto& reg = rlx::reward_registry();
-  REQUIRE(reg.size() == 16);
+  REQUIRE(reg.size() == 21);
   for (std::size_t i = 1; i < reg.size(); ++i) CHECK(reg[i - 1].name < reg[i].name);
   for (const auto& spec : reg) {
     INFO(spec.name);
@@ -88,8 +88,11 @@ TEST_CASE("reward registry is sorted, unique and documented", "[unit][rewards]")
 TEST_CASE("every leaf term builds from its defaults", "[unit][rewards]") {
   // A table holding every default variable name, so only required params need a value.
   VarTable v;
-  for (const char* n : {"x", "xd", "od", "theta", "omega", "u", "theta_p", "dtheta_p", "phi_dw",
-                        "dphi_dw", "theta_r", "dtheta_r", "dphi_rw", "y", "x_goal", "y_goal"})
+  for (const char* n :
+       {"x", "xd", "od", "theta", "omega", "u", "theta_p", "dtheta_p", "phi_dw", "dphi_dw",
+        "theta_r", "dtheta_r", "dphi_rw", "y", "x_goal", "y_goal",
+        // the crane terms' defaults (plant crane's outputs, inputs, a define)
+        "delta", "q8", "t1", "t2", "t3", "l_z", "l_z0", "u1", "u2", "u3", "u4", "u7", "u8"})
     v.add(n, 0.1);
   for (const char* n : {"prev_x", "prev_y", "prev_theta", "prev_omega"}) v.add(n, 0.2);
   for (const auto& spec : rlx::reward_registry()) {
