@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "core/config_error.hpp"
+#include "core/nn/gemm.hpp"
 
 namespace rlx::nn {
 namespace {
@@ -21,11 +23,30 @@ std::string join_sizes(const std::vector<int>& sizes) {
 
 // out = W in + b (bias broadcast over the batch), then the activation in place.
 // noalias(): the product writes straight into out without a temporary.
+// float layers use core/nn/gemm (allocation-free, bias and ReLU in the same pass); double
+// ones, which no learner trains, keep Eigen's product.
 template <typename Scalar>
 void dense_forward(const Eigen::Map<const Matrix<Scalar>>& w,
                    const Eigen::Map<const Vector<Scalar>>& b, const ConstMatrixRef<Scalar>& in,
                    Activation act, Matrix<Scalar>& out) {
   out.resize(w.rows(), in.cols());  // no-op (no allocation) when the shape is unchanged
+  if constexpr (std::is_same_v<Scalar, float>) {
+    const bool relu = act == Activation::kRelu;
+    gemm({.m = w.rows(),
+          .n = in.cols(),
+          .k = w.cols(),
+          .a = w.data(),
+          .lda = w.rows(),
+          .b = in.data(),
+          .bsp = 1,
+          .bsj = in.outerStride(),
+          .c = out.data(),
+          .ldc = out.rows(),
+          .bias = b.data()},
+         relu ? GemmOut::kBiasRelu : GemmOut::kBias);
+    if (!relu) apply_activation<Scalar>(act, out);
+    return;
+  }
   if (in.cols() == 1) {
     out.col(0).noalias() = w * in.col(0);
   } else {
@@ -134,6 +155,7 @@ auto Mlp<Scalar>::forward_train(const ConstMatrixRef<Scalar>& x, Tape& tape) con
   const auto L = static_cast<std::size_t>(num_layers());
   if (tape.out.size() != L) tape.out.resize(L);
   if (tape.delta.size() != L) tape.delta.resize(L);
+  if (tape.wt.size() != L) tape.wt.resize(L);
   tape.input = x;  // kept for dL/dW1; same shape on the next call, so no allocation
   for (int l = 0; l < num_layers(); ++l) {
     const auto i = static_cast<std::size_t>(l);
@@ -189,6 +211,41 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
     const auto i = static_cast<std::size_t>(l);
     const Mat& delta = tape.delta[i];
     const Mat& in = l == 0 ? tape.input : tape.out[i - 1];
+    Mat& dprev = l == 0 ? tape.dinput : tape.delta[i - 1];
+    dprev.resize(cols(l), tape.batch);
+    if constexpr (std::is_same_v<Scalar, float>) {
+      if (grad != nullptr) {
+        // dL/dW += delta in^T: sum over the batch, B(p = sample, j = input) = in(j, p)
+        gemm({.m = rows(l),
+              .n = cols(l),
+              .k = tape.batch,
+              .a = delta.data(),
+              .lda = rows(l),
+              .b = in.data(),
+              .bsp = cols(l),
+              .bsj = 1,
+              .c = grad + w_off(l),
+              .ldc = rows(l)},
+             GemmOut::kAdd);
+        Eigen::Map<Vec>(grad + b_off(l), rows(l)) += delta.rowwise().sum();
+      }
+      // dL/dy_{l-1} = W^T delta, with W^T copied so that the kernel reads it by columns
+      Mat& wt = tape.wt[i];
+      wt = weight(l).transpose();  // same shape every call: no allocation
+      gemm({.m = cols(l),
+            .n = tape.batch,
+            .k = rows(l),
+            .a = wt.data(),
+            .lda = cols(l),
+            .b = delta.data(),
+            .bsp = 1,
+            .bsj = rows(l),
+            .c = dprev.data(),
+            .ldc = cols(l)},
+           GemmOut::kStore);
+      if (l > 0) multiply_by_derivative<Scalar>(hidden_, tape.out[i - 1], dprev);
+      continue;
+    }
     if (grad != nullptr) {
       Eigen::Map<Mat> dw(grad + w_off(l), rows(l), cols(l));
       Eigen::Map<Vec> db(grad + b_off(l), rows(l));
@@ -201,8 +258,6 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
         db += delta.rowwise().sum();
       }
     }
-    Mat& dprev = l == 0 ? tape.dinput : tape.delta[i - 1];
-    dprev.resize(cols(l), tape.batch);
     if (batch1) {
       dprev.col(0).noalias() = weight(l).transpose() * delta.col(0);
     } else {

@@ -44,6 +44,7 @@ class Mlp {
     Mat input;
     std::vector<Mat> out;
     std::vector<Mat> delta;
+    std::vector<Mat> wt;  // W_l^T, backward's copy (float networks)
     Mat dinput;
     Eigen::Index batch = 0;  // 0 until forward_train() has run
   };

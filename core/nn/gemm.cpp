@@ -1,0 +1,189 @@
+// GCC 12 false positive inside its own AVX-512 intrinsics (GCC bug 105593).
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#include "core/nn/gemm.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace rlx::nn {
+namespace {
+
+#if defined(__AVX512F__)
+
+constexpr int kLanes = 16;
+constexpr int kTileRows = 2 * kLanes;  // two registers of rows
+constexpr int kTileCols = 8;           // 2 x 8 accumulators + 2 loads + 1 broadcast of 32
+
+__mmask16 lanes(std::int64_t count) {
+  return count >= kLanes ? static_cast<__mmask16>(0xFFFF)
+                         : static_cast<__mmask16>((1u << count) - 1u);
+}
+
+template <GemmOut O>
+__m512 finish(__m512 s, __mmask16 mask, const float* c, const float* bias) {
+  if constexpr (O == GemmOut::kStore) {
+    return _mm512_add_ps(_mm512_setzero_ps(), s);  // 0 + s, as Eigen's C = 0; C += s (+0 for -0)
+  } else if constexpr (O == GemmOut::kAdd) {
+    return _mm512_add_ps(_mm512_maskz_loadu_ps(mask, c), s);
+  } else {
+    const __m512 v = _mm512_add_ps(s, _mm512_maskz_loadu_ps(mask, bias));
+    if constexpr (O == GemmOut::kBiasRelu) return _mm512_max_ps(_mm512_setzero_ps(), v);
+    return v;
+  }
+}
+
+// One tile: R registers of rows from i0 (the last one masked by `last`), NR columns from j0.
+// The loops over r and c are unrolled at compile time so that the R x NR accumulators stay
+// in registers (GCC keeps an array that a loop indexes in memory otherwise).
+template <int R, int NR, GemmOut O>
+void tile(const GemmArgs& g, std::int64_t i0, std::int64_t j0, __mmask16 last) {
+  const std::int64_t k = g.k, lda = g.lda, bsp = g.bsp, bsj = g.bsj;
+  const __mmask16 m0 = R == 1 ? last : static_cast<__mmask16>(0xFFFF);
+  __m512 acc0[NR], acc1[NR];
+#pragma GCC unroll 8
+  for (int c = 0; c < NR; ++c) acc0[c] = acc1[c] = _mm512_setzero_ps();
+  const float* a = g.a + i0;
+  const float* b = g.b + j0 * bsj;
+  for (std::int64_t p = 0; p < k; ++p, a += lda, b += bsp) {
+    const __m512 a0 = _mm512_maskz_loadu_ps(m0, a);
+    const __m512 a1 = R == 2 ? _mm512_maskz_loadu_ps(last, a + kLanes) : a0;
+#pragma GCC unroll 8
+    for (int c = 0; c < NR; ++c) {
+      const __m512 bv = _mm512_set1_ps(b[c * bsj]);
+      acc0[c] = _mm512_fmadd_ps(a0, bv, acc0[c]);
+      if constexpr (R == 2) acc1[c] = _mm512_fmadd_ps(a1, bv, acc1[c]);
+    }
+  }
+  const float* bias0 = g.bias == nullptr ? nullptr : g.bias + i0;
+#pragma GCC unroll 8
+  for (int c = 0; c < NR; ++c) {
+    float* cp = g.c + i0 + (j0 + c) * g.ldc;
+    _mm512_mask_storeu_ps(cp, m0, finish<O>(acc0[c], m0, cp, bias0));
+    if constexpr (R == 2)
+      _mm512_mask_storeu_ps(cp + kLanes, last,
+                            finish<O>(acc1[c], last, cp + kLanes, bias0 + (bias0 ? kLanes : 0)));
+  }
+}
+
+template <int R, GemmOut O>
+void tile_cols(const GemmArgs& g, std::int64_t i0, std::int64_t j0, std::int64_t cols,
+               __mmask16 last) {
+  switch (cols) {
+    case 8:
+      return tile<R, 8, O>(g, i0, j0, last);
+    case 7:
+      return tile<R, 7, O>(g, i0, j0, last);
+    case 6:
+      return tile<R, 6, O>(g, i0, j0, last);
+    case 5:
+      return tile<R, 5, O>(g, i0, j0, last);
+    case 4:
+      return tile<R, 4, O>(g, i0, j0, last);
+    case 3:
+      return tile<R, 3, O>(g, i0, j0, last);
+    case 2:
+      return tile<R, 2, O>(g, i0, j0, last);
+    default:
+      return tile<R, 1, O>(g, i0, j0, last);
+  }
+}
+
+template <GemmOut O>
+void general(const GemmArgs& g) {
+  for (std::int64_t j0 = 0; j0 < g.n; j0 += kTileCols) {
+    const std::int64_t cols = std::min<std::int64_t>(kTileCols, g.n - j0);
+    for (std::int64_t i0 = 0; i0 < g.m; i0 += kTileRows) {
+      const std::int64_t rows = std::min<std::int64_t>(kTileRows, g.m - i0);
+      if (rows > kLanes)
+        tile_cols<2, O>(g, i0, j0, cols, lanes(rows - kLanes));
+      else
+        tile_cols<1, O>(g, i0, j0, cols, lanes(rows));
+    }
+  }
+}
+
+// m == 1, contiguous A and B columns: C(0, j) = a . B(:, j) with 16 partial sums over p
+// (p = l, l + 16, ...) and _mm512_reduce_add_ps's fixed tree; four columns share each load
+// of a. The general tile would use one lane in 16 here (a critic's output layer).
+template <GemmOut O>
+void row_times_matrix(const GemmArgs& g) {
+  constexpr int kCols = 4;
+  const std::int64_t k = g.k;
+  for (std::int64_t j0 = 0; j0 < g.n; j0 += kCols) {
+    const int cols = static_cast<int>(std::min<std::int64_t>(kCols, g.n - j0));
+    __m512 acc[kCols] = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(),
+                         _mm512_setzero_ps()};
+    for (std::int64_t p = 0; p < k; p += kLanes) {
+      const __mmask16 mask = lanes(k - p);
+      const __m512 av = _mm512_maskz_loadu_ps(mask, g.a + p);
+      for (int c = 0; c < cols; ++c)
+        acc[c] =
+            _mm512_fmadd_ps(av, _mm512_maskz_loadu_ps(mask, g.b + (j0 + c) * g.bsj + p), acc[c]);
+    }
+    for (int c = 0; c < cols; ++c) {
+      const float s = _mm512_reduce_add_ps(acc[c]);
+      float& out = g.c[(j0 + c) * g.ldc];
+      if constexpr (O == GemmOut::kStore) {
+        out = 0.0f + s;
+      } else if constexpr (O == GemmOut::kAdd) {
+        out = out + s;
+      } else {
+        const float v = s + g.bias[0];
+        out = O == GemmOut::kBiasRelu ? std::max(v, 0.0f) : v;
+      }
+    }
+  }
+}
+
+template <GemmOut O>
+void run(const GemmArgs& g) {
+  if (g.m == 1 && g.bsp == 1 && g.k >= kLanes)
+    row_times_matrix<O>(g);
+  else
+    general<O>(g);
+}
+
+#else  // portable: the same fused chains, one element at a time
+
+template <GemmOut O>
+void run(const GemmArgs& g) {
+  for (std::int64_t j = 0; j < g.n; ++j)
+    for (std::int64_t i = 0; i < g.m; ++i) {
+      float s = 0.0f;
+      for (std::int64_t p = 0; p < g.k; ++p)
+        s = std::fma(g.a[i + p * g.lda], g.b[p * g.bsp + j * g.bsj], s);
+      float& out = g.c[i + j * g.ldc];
+      if constexpr (O == GemmOut::kStore) {
+        out = 0.0f + s;
+      } else if constexpr (O == GemmOut::kAdd) {
+        out = out + s;
+      } else {
+        const float v = s + g.bias[i];
+        out = O == GemmOut::kBiasRelu ? std::max(v, 0.0f) : v;
+      }
+    }
+}
+
+#endif
+
+}  // namespace
+
+void gemm(const GemmArgs& g, GemmOut out) {
+  if (g.m <= 0 || g.n <= 0) return;
+  switch (out) {
+    case GemmOut::kStore:
+      return run<GemmOut::kStore>(g);
+    case GemmOut::kAdd:
+      return run<GemmOut::kAdd>(g);
+    case GemmOut::kBias:
+      return run<GemmOut::kBias>(g);
+    case GemmOut::kBiasRelu:
+      return run<GemmOut::kBiasRelu>(g);
+  }
+}
+
+}  // namespace rlx::nn
