@@ -1,8 +1,16 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
 
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
@@ -36,6 +44,44 @@ std::vector<std::string> default_labels(const std::vector<std::string>& policies
       }
   return labels;
 }
+
+// A file written in pieces to a temporary beside it and renamed over it by commit(), as
+// write_file_atomic does for a whole string: a reader never sees half a trajectory, and a
+// rollout that fails on bad input leaves nothing behind (the destructor removes the
+// temporary).
+class StreamedFile {
+ public:
+  explicit StreamedFile(std::string path)
+      : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+    file_ = std::fopen(tmp_.c_str(), "wb");
+    if (file_ == nullptr) fail("open");
+  }
+  StreamedFile(const StreamedFile&) = delete;
+  StreamedFile& operator=(const StreamedFile&) = delete;
+  ~StreamedFile() {
+    if (file_ != nullptr) std::fclose(file_);
+    if (!committed_) std::remove(tmp_.c_str());
+  }
+  void write(std::string_view text) {
+    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail("write");
+  }
+  void commit() {
+    if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0) fail("fsync");
+    const int rc = std::fclose(file_);
+    file_ = nullptr;
+    if (rc != 0) fail("close");
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail("rename");
+    committed_ = true;
+  }
+
+ private:
+  [[noreturn]] void fail(const char* what) const {
+    throw std::runtime_error("cannot write '" + path_ + "': " + what + ": " + std::strerror(errno));
+  }
+  std::string path_, tmp_;
+  std::FILE* file_ = nullptr;
+  bool committed_ = false;
+};
 
 std::string cell(double v, const char* spec = "{:.4g}") {
   return std::isnan(v) ? std::string("-") : fmt::format(fmt::runtime(spec), v);
@@ -83,35 +129,58 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
     return 2;
   }
 
+  // Trajectories stream into their files while each rollout runs (a long rollout is not held
+  // in memory); the files are renamed into place once every rollout has run, so bad input
+  // (exit 2) writes nothing. A directory this command created is removed again then.
+  namespace fs = std::filesystem;
   std::vector<SimulateResult> runs;
+  std::vector<std::unique_ptr<StreamedFile>> files;
   std::string units;
+  fs::path created;  // the top directory this command created, if any
+  auto make_dir = [&](const fs::path& dir) {
+    if (dir.empty() || fs::exists(dir)) return;
+    fs::path top = dir;
+    while (top.has_parent_path() && !top.parent_path().empty() && !fs::exists(top.parent_path()))
+      top = top.parent_path();
+    fs::create_directories(dir);
+    created = top;
+  };
   const int input_code = run_guarded(
       "simulate",
       [&] {
         const Scenario s = load_scenario(file, overrides);
-        for (const auto& p : args.policies) {
+        if (!args.out.empty())
+          make_dir(one_file ? fs::path(args.out).parent_path() : fs::path(args.out));
+        for (std::size_t i = 0; i < args.policies.size(); ++i) {
           SimulateOptions opt;
-          opt.policy = p;
+          opt.policy = args.policies[i];
           opt.stochastic = args.stochastic;
           opt.steps = args.steps;
           opt.seed = args.seed;
+          if (!args.out.empty()) {
+            files.push_back(std::make_unique<StreamedFile>(
+                one_file ? args.out : args.out + "/" + labels[i] + ".csv"));
+            StreamedFile* f = files.back().get();
+            opt.trajectory_sink = [f](std::string_view text) { f->write(text); };
+          }
           runs.push_back(simulate(s, opt));  // every rollout from the same initial state
         }
         units = trajectory_units_csv(s);
         return 0;
       },
       2);
-  if (input_code != 0) return input_code;
+  if (input_code != 0) {
+    files.clear();  // removes the temporaries
+    std::error_code ec;
+    if (!created.empty()) fs::remove_all(created, ec);
+    return input_code;
+  }
   if (!args.out.empty()) {
     const int write_code = run_guarded(
         "simulate",
         [&] {
-          if (one_file) {
-            write_file_atomic(args.out, runs[0].csv);
-          } else {
-            std::filesystem::create_directories(args.out);
-            for (std::size_t i = 0; i < runs.size(); ++i)
-              write_file_atomic(args.out + "/" + labels[i] + ".csv", runs[i].csv);
+          for (auto& f : files) f->commit();
+          if (!one_file) {
             write_file_atomic(args.out + "/metrics.csv", simulate_metrics_csv(labels, runs));
             write_file_atomic(args.out + "/units.csv", units);
           }

@@ -143,7 +143,7 @@ void A2cMeur::train_minibatch(Losses& sum) {
   }
   // Line 14: the critic step.
   critic_.zero_grad();
-  critic_.backward(tape_critic_, dv_);
+  critic_.backward_params(tape_critic_, dv_);
   opt_critic_.step(critic_.params(), critic_.grad());
   // Line 15: L = -log pi(u | mu, sigma) delta, delta a constant.
   const auto& out = actor_.forward_train(batch_.obs, tape_actor_);
@@ -164,7 +164,7 @@ void A2cMeur::train_minibatch(Losses& sum) {
     }
   }
   actor_.zero_grad();
-  actor_.backward(tape_actor_, dout_actor_);
+  actor_.backward_params(tape_actor_, dout_actor_);
   opt_actor_.step(actor_.params(), actor_.grad());
   sum.critic += c / nb;
   sum.actor += a;

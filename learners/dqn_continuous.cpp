@@ -166,10 +166,13 @@ double DqnContinuous::fit(Rng& rng, int& n_train) {
         mb_y_(0, k) = fit_y_(i);
       }
       // Line 15: minimise loss(Q(s, a), y), y held fixed.
-      const auto& pred = q_.forward_train(mb_x_.leftCols(nb), tape_);
-      const float l = nn::compute_loss<float>(cfg_.loss, pred, mb_y_.leftCols(nb), grad_);
+      const bool full = nb == cfg_.batch_size;
+      auto& tape = full ? tape_ : tape_tail_;
+      auto& grad = full ? grad_ : grad_tail_;
+      const auto& pred = q_.forward_train(mb_x_.leftCols(nb), tape);
+      const float l = nn::compute_loss<float>(cfg_.loss, pred, mb_y_.leftCols(nb), grad);
       q_.zero_grad();
-      q_.backward(tape_, grad_);
+      q_.backward_params(tape, grad);
       opt_.step(q_.params(), q_.grad());
       epoch_loss += static_cast<double>(l) * nb;  // Keras: sample-weighted mean over the epoch
     }
@@ -186,9 +189,9 @@ void DqnContinuous::train_step(Rng& rng, double& loss, double& val_loss, double&
   const auto n = static_cast<int>(fit_x_.cols());
   val_loss = std::numeric_limits<double>::quiet_NaN();
   if (n_train < n) {
-    const auto& pred = q_.forward(fit_x_.rightCols(n - n_train), ws_);
+    const auto& pred = q_.forward(fit_x_.rightCols(n - n_train), ws_val_);
     val_loss =
-        nn::compute_loss<float>(cfg_.loss, pred, fit_y_.tail(n - n_train).transpose(), grad_);
+        nn::compute_loss<float>(cfg_.loss, pred, fit_y_.tail(n - n_train).transpose(), grad_val_);
   }
   ++train_steps_;
   // Lines 17-18: theta' <- theta every target_update_interval training steps.

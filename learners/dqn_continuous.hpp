@@ -185,9 +185,12 @@ class DqnContinuous final : public Learner {
   // Scratch.
   Search act_search_, fit_search_;
   std::vector<std::uint8_t> explore_;
-  nn::Mlp<float>::Workspace ws_;
-  nn::Mlp<float>::Tape tape_;
-  Eigen::MatrixXf fit_x_, mb_x_, mb_y_, grad_;
+  // One tape and loss gradient per minibatch shape (full, the epoch's last partial one) and
+  // one workspace per forward shape (window, validation part): an Eigen matrix reallocates
+  // whenever its shape changes, so sharing them would allocate twice per epoch.
+  nn::Mlp<float>::Workspace ws_, ws_val_;
+  nn::Mlp<float>::Tape tape_, tape_tail_;
+  Eigen::MatrixXf fit_x_, mb_x_, mb_y_, grad_, grad_tail_, grad_val_;
   Eigen::VectorXf fit_y_;
   std::vector<long> window_;
   std::vector<int> order_;

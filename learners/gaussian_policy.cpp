@@ -322,10 +322,10 @@ void GaussianActorCritic::backward_minibatch(const Eigen::Ref<const Eigen::Vecto
     }
     log_std_grad(j) += g;
   }
-  actor.backward(tape_actor_, dmu_);
+  actor.backward_params(tape_actor_, dmu_);
   dv_.resize(1, n);
   dv_.row(0) = dvalue.head(n).transpose();
-  critic.backward(tape_critic_, dv_);
+  critic.backward_params(tape_critic_, dv_);
 }
 
 void GaussianActorCritic::zero_grad() {

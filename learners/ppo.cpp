@@ -103,8 +103,9 @@ bool Ppo::update(Rng& rng, LearnerMetrics& metrics) {
   // Explained variance of the rollout's value predictions (SB3 logs it).
   const auto& R = ac.buffer.returns;
   const float var_r = (R.array() - R.mean()).square().mean();
-  const auto diff = (R - ac.buffer.values).eval();
-  const float var_d = (diff.array() - diff.mean()).square().mean();
+  const auto diff = R - ac.buffer.values;  // an expression: no temporary vector
+  const float mean_d = diff.mean();
+  const float var_d = (diff.array() - mean_d).square().mean();
   ac.buffer.reset();
   const double nm = std::max<long>(sums.minibatches, 1);
   metrics.set("policy_loss", sums.pg / nm);

@@ -149,7 +149,7 @@ bool Reinforce::update(Rng&, LearnerMetrics& metrics) {
       log_std_grad_(j) += w * (z * z - 1.0f);
     }
   actor_.zero_grad();
-  actor_.backward(tape_actor_, dmu_);
+  actor_.backward_params(tape_actor_, dmu_);
   opt_actor_.step(actor_.params(), actor_.grad());
   if (cfg_.learn_log_std) opt_log_std_.step(log_std_, log_std_grad_);
 
@@ -167,7 +167,7 @@ bool Reinforce::update(Rng&, LearnerMetrics& metrics) {
       }
       if (step == 0) vf = sq / static_cast<double>(n);
       critic_.zero_grad();
-      critic_.backward(tape_critic_, dv_);
+      critic_.backward_params(tape_critic_, dv_);
       opt_critic_.step(critic_.params(), critic_.grad());
     }
   }

@@ -1,10 +1,14 @@
 #include "results/simulate.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <memory>
+#include <utility>
 
 #include "core/config_error.hpp"
 #include "core/control/scripted_policy.hpp"
@@ -59,7 +63,17 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   for (const auto& q : info.inputs) header.push_back(q.name);
   header.push_back("reward");
   for (const auto& o : env->obs_names()) header.push_back("obs:" + o);
-  CsvWriter csv(header);
+  // Rows are formatted as CsvWriter formats them (fmt's shortest round-trip "{}" for a
+  // number) into `rows`, which goes to the sink whenever it passes 64 KiB.
+  constexpr std::size_t kChunk = 1 << 16;
+  const bool streaming = static_cast<bool>(opt.trajectory_sink);
+  std::string rows = CsvWriter(header).text();
+  auto flush = [&] {
+    if (streaming && !rows.empty()) {
+      opt.trajectory_sink(rows);
+      rows.clear();
+    }
+  };
 
   Rng rng(opt.seed);
   std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
@@ -69,13 +83,16 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   const long steps = opt.steps > 0 ? opt.steps : env->config().max_steps;
   SimulateResult res;
   double last_reward = 0.0;
+  auto out = std::back_inserter(rows);
   auto write_row = [&](bool with_input) {
-    csv.add(env->time());
-    for (double v : env->state()) csv.add(v);
-    for (std::size_t i = 0; i < u.size(); ++i) with_input ? csv.add(u[i]) : csv.add(std::string());
-    csv.add(last_reward);
-    for (double v : obs) csv.add(v);
-    csv.end_row();
+    fmt::format_to(out, "{}", env->time());
+    for (double v : env->state()) fmt::format_to(out, ",{}", v);
+    for (std::size_t i = 0; i < u.size(); ++i)
+      with_input ? fmt::format_to(out, ",{}", u[i]) : fmt::format_to(out, ",");
+    fmt::format_to(out, ",{}", last_reward);
+    for (double v : obs) fmt::format_to(out, ",{}", v);
+    rows += '\n';
+    if (rows.size() >= kChunk) flush();
   };
   for (long k = 0; k < steps; ++k) {
     policy(*env, obs, rng, u.data());
@@ -106,7 +123,8 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
     }
   }
   if (res.failure.empty()) write_row(false);
-  res.csv = csv.text();
+  flush();
+  if (!streaming) res.csv = std::move(rows);
   res.final_state = env->state();
   res.metrics = recorder->metrics();
   return res;

@@ -4,7 +4,9 @@
 // check a plant or a reward before training, or to compare a trained policy with LQR from
 // the same start.
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/control/control_metrics.hpp"
@@ -20,6 +22,10 @@ struct SimulateOptions {
   bool stochastic = false;      // checkpoint: sample the exploration policy instead of greedy
   long steps = 0;               // 0 = env.max_steps; rollouts stop early only on termination
   std::uint64_t seed = 0;       // initial state, goals, sensor noise (and random actions)
+  // When set, the trajectory CSV is handed over in pieces of about 64 KiB as the rollout
+  // runs (header first) and SimulateResult::csv stays empty, so a long rollout is never held
+  // in memory; when empty, the whole text is returned in SimulateResult::csv.
+  std::function<void(std::string_view)> trajectory_sink;
 };
 
 struct SimulateResult {
@@ -29,6 +35,7 @@ struct SimulateResult {
   std::string failure;  // solver failure / non-finite state, empty when none
   // Row k: t_k, the state at t_k, the input applied on [t_k, t_k+1) (blank in the last row),
   // the reward of the step that ended at t_k (0 in the first row) and the observation at t_k.
+  // Empty when SimulateOptions::trajectory_sink took it.
   std::string csv;
   std::vector<double> final_state;
   ControlMetrics metrics;  // of the rollout (the scenario's metrics: section)

@@ -24,9 +24,14 @@ __mmask16 lanes(std::int64_t count) {
 }
 
 template <GemmOut O>
-__m512 finish(__m512 s, __mmask16 mask, const float* c, const float* bias) {
+__m512 finish(__m512 s, __mmask16 mask, const float* c, const float* bias, const float* gate) {
   if constexpr (O == GemmOut::kStore) {
     return _mm512_add_ps(_mm512_setzero_ps(), s);  // 0 + s, as Eigen's C = 0; C += s (+0 for -0)
+  } else if constexpr (O == GemmOut::kStoreReluGate) {
+    const __m512 v = _mm512_add_ps(_mm512_setzero_ps(), s);
+    const __mmask16 on =
+        _mm512_cmp_ps_mask(_mm512_maskz_loadu_ps(mask, gate), _mm512_setzero_ps(), _CMP_GT_OQ);
+    return _mm512_maskz_mov_ps(on, v);
   } else if constexpr (O == GemmOut::kAdd) {
     return _mm512_add_ps(_mm512_maskz_loadu_ps(mask, c), s);
   } else {
@@ -42,31 +47,37 @@ __m512 finish(__m512 s, __mmask16 mask, const float* c, const float* bias) {
 template <int R, int NR, GemmOut O>
 void tile(const GemmArgs& g, std::int64_t i0, std::int64_t j0, __mmask16 last) {
   const std::int64_t k = g.k, lda = g.lda, bsp = g.bsp, bsj = g.bsj;
-  const __mmask16 m0 = R == 1 ? last : static_cast<__mmask16>(0xFFFF);
-  __m512 acc0[NR], acc1[NR];
+  constexpr auto kAll = static_cast<__mmask16>(0xFFFF);
+  __m512 acc[R][NR];
+#pragma GCC unroll 3
+  for (int r = 0; r < R; ++r)
 #pragma GCC unroll 8
-  for (int c = 0; c < NR; ++c) acc0[c] = acc1[c] = _mm512_setzero_ps();
+    for (int c = 0; c < NR; ++c) acc[r][c] = _mm512_setzero_ps();
   const float* a = g.a + i0;
   const float* b = g.b + j0 * bsj;
   for (std::int64_t p = 0; p < k; ++p, a += lda, b += bsp) {
-    const __m512 a0 = _mm512_maskz_loadu_ps(m0, a);
-    const __m512 a1 = R == 2 ? _mm512_maskz_loadu_ps(last, a + kLanes) : a0;
+    __m512 av[R];
+#pragma GCC unroll 3
+    for (int r = 0; r < R; ++r)
+      av[r] = _mm512_maskz_loadu_ps(r + 1 == R ? last : kAll, a + r * kLanes);
 #pragma GCC unroll 8
     for (int c = 0; c < NR; ++c) {
       const __m512 bv = _mm512_set1_ps(b[c * bsj]);
-      acc0[c] = _mm512_fmadd_ps(a0, bv, acc0[c]);
-      if constexpr (R == 2) acc1[c] = _mm512_fmadd_ps(a1, bv, acc1[c]);
+#pragma GCC unroll 3
+      for (int r = 0; r < R; ++r) acc[r][c] = _mm512_fmadd_ps(av[r], bv, acc[r][c]);
     }
   }
-  const float* bias0 = g.bias == nullptr ? nullptr : g.bias + i0;
 #pragma GCC unroll 8
-  for (int c = 0; c < NR; ++c) {
-    float* cp = g.c + i0 + (j0 + c) * g.ldc;
-    _mm512_mask_storeu_ps(cp, m0, finish<O>(acc0[c], m0, cp, bias0));
-    if constexpr (R == 2)
-      _mm512_mask_storeu_ps(cp + kLanes, last,
-                            finish<O>(acc1[c], last, cp + kLanes, bias0 + (bias0 ? kLanes : 0)));
-  }
+  for (int c = 0; c < NR; ++c)
+#pragma GCC unroll 3
+    for (int r = 0; r < R; ++r) {
+      const __mmask16 mask = r + 1 == R ? last : kAll;
+      const std::int64_t off = i0 + r * kLanes + (j0 + c) * g.ldc;
+      float* cp = g.c + off;
+      const float* bias = g.bias == nullptr ? nullptr : g.bias + i0 + r * kLanes;
+      const float* gate = g.gate == nullptr ? nullptr : g.gate + off;
+      _mm512_mask_storeu_ps(cp, mask, finish<O>(acc[r][c], mask, cp, bias, gate));
+    }
 }
 
 template <int R, GemmOut O>
@@ -92,16 +103,49 @@ void tile_cols(const GemmArgs& g, std::int64_t i0, std::int64_t j0, std::int64_t
   }
 }
 
+// Row blocks of 32 (two registers); a remainder of at most 16 rows after a full block joins
+// it as one block of three registers (a 100-row layer is 32 + 32 + 36, not 32 x 3 + 4: a
+// one-register tile costs nearly as much per column as a two-register one).
 template <GemmOut O>
 void general(const GemmArgs& g) {
   for (std::int64_t j0 = 0; j0 < g.n; j0 += kTileCols) {
     const std::int64_t cols = std::min<std::int64_t>(kTileCols, g.n - j0);
-    for (std::int64_t i0 = 0; i0 < g.m; i0 += kTileRows) {
-      const std::int64_t rows = std::min<std::int64_t>(kTileRows, g.m - i0);
-      if (rows > kLanes)
+    for (std::int64_t i0 = 0; i0 < g.m;) {
+      const std::int64_t left = g.m - i0;
+      if (left > kTileRows && left <= kTileRows + kLanes) {
+        tile_cols<3, O>(g, i0, j0, cols, lanes(left - kTileRows));
+        i0 = g.m;
+      } else if (left > kLanes) {
+        const std::int64_t rows = std::min<std::int64_t>(kTileRows, left);
         tile_cols<2, O>(g, i0, j0, cols, lanes(rows - kLanes));
-      else
-        tile_cols<1, O>(g, i0, j0, cols, lanes(rows));
+        i0 += rows;
+      } else {
+        tile_cols<1, O>(g, i0, j0, cols, lanes(left));
+        i0 = g.m;
+      }
+    }
+  }
+}
+
+// m == 1 with B's columns adjacent (bsj == 1, the weight gradient of a one-output layer):
+// 16 columns per register, the same FMA chain over p as the general tile, which would use
+// one lane in 16 here.
+template <GemmOut O>
+void row_vector_out(const GemmArgs& g) {
+  for (std::int64_t j0 = 0; j0 < g.n; j0 += kLanes) {
+    const __mmask16 mask = lanes(g.n - j0);
+    __m512 acc = _mm512_setzero_ps();
+    const float* b = g.b + j0;
+    for (std::int64_t p = 0; p < g.k; ++p, b += g.bsp)
+      acc = _mm512_fmadd_ps(_mm512_set1_ps(g.a[p * g.lda]), _mm512_maskz_loadu_ps(mask, b), acc);
+    float* cp = g.c + j0 * g.ldc;
+    if (g.ldc == 1) {
+      _mm512_mask_storeu_ps(cp, mask, finish<O>(acc, mask, cp, nullptr, nullptr));
+    } else {  // a strided row of C: the same sums, stored one by one
+      alignas(64) float v[kLanes];
+      _mm512_store_ps(v, acc);
+      for (std::int64_t j = 0; j < std::min<std::int64_t>(kLanes, g.n - j0); ++j)
+        cp[j * g.ldc] = O == GemmOut::kAdd ? cp[j * g.ldc] + v[j] : 0.0f + v[j];
     }
   }
 }
@@ -141,10 +185,13 @@ void row_times_matrix(const GemmArgs& g) {
 
 template <GemmOut O>
 void run(const GemmArgs& g) {
-  if (g.m == 1 && g.bsp == 1 && g.k >= kLanes)
-    row_times_matrix<O>(g);
-  else
-    general<O>(g);
+  if constexpr (O == GemmOut::kStore || O == GemmOut::kAdd) {
+    if (g.m == 1 && g.bsj == 1) return row_vector_out<O>(g);
+  }
+  if constexpr (O != GemmOut::kStoreReluGate) {
+    if (g.m == 1 && g.bsp == 1 && g.lda == 1 && g.k >= kLanes) return row_times_matrix<O>(g);
+  }
+  general<O>(g);
 }
 
 #else  // portable: the same fused chains, one element at a time
@@ -159,6 +206,8 @@ void run(const GemmArgs& g) {
       float& out = g.c[i + j * g.ldc];
       if constexpr (O == GemmOut::kStore) {
         out = 0.0f + s;
+      } else if constexpr (O == GemmOut::kStoreReluGate) {
+        out = g.gate[i + j * g.ldc] > 0.0f ? 0.0f + s : 0.0f;
       } else if constexpr (O == GemmOut::kAdd) {
         out = out + s;
       } else {
@@ -177,6 +226,8 @@ void gemm(const GemmArgs& g, GemmOut out) {
   switch (out) {
     case GemmOut::kStore:
       return run<GemmOut::kStore>(g);
+    case GemmOut::kStoreReluGate:
+      return run<GemmOut::kStoreReluGate>(g);
     case GemmOut::kAdd:
       return run<GemmOut::kAdd>(g);
     case GemmOut::kBias:

@@ -16,8 +16,9 @@
 //
 // Determinism: every C(i, j) is a fused multiply-add chain over p = 0, 1, ..., k - 1 in that
 // order starting from 0 (one rounding per step), whatever the shape, the batch or the
-// position of (i, j) in a tile, except for m == 1 with bsp == 1 (a row vector times a
-// matrix), which sums 16 partial chains then adds them in a fixed tree. The instruction set is
+// position of (i, j) in a tile, except for m == 1 with bsp == 1 and lda == 1 (a row vector
+// times a matrix, a one-output layer's forward), which sums 16 partial chains then adds
+// them in a fixed tree. The instruction set is
 // fixed at compile time (-march), nothing is read from the environment and nothing is
 // threaded, so one binary on one machine always gives the same bits. A column of C never
 // depends on the other columns, so a batch gives each sample the result it would get alone.
@@ -27,10 +28,11 @@ namespace rlx::nn {
 
 // What is done with the sum s = sum_p A(i, p) B(p, j) (a fresh chain from 0 in every case).
 enum class GemmOut {
-  kStore,     // C = s
-  kAdd,       // C = C + s               (gradient accumulation)
-  kBias,      // C = s + bias(i)         (a dense layer)
-  kBiasRelu,  // C = max(s + bias(i), 0)  (NaN propagates, as Eigen's max(0) does)
+  kStore,          // C = s
+  kStoreReluGate,  // C = gate(i, j) > 0 ? s : 0   (backward through ReLU; gate = its output)
+  kAdd,            // C = C + s               (gradient accumulation)
+  kBias,           // C = s + bias(i)         (a dense layer)
+  kBiasRelu,       // C = max(s + bias(i), 0)  (NaN propagates, as Eigen's max(0) does)
 };
 
 struct GemmArgs {
@@ -42,6 +44,7 @@ struct GemmArgs {
   float* c = nullptr;
   std::int64_t ldc = 0;
   const float* bias = nullptr;  // m entries, for kBias and kBiasRelu
+  const float* gate = nullptr;  // m x n with leading dimension ldc, for kStoreReluGate
 };
 
 void gemm(const GemmArgs& g, GemmOut out);

@@ -175,13 +175,13 @@ auto Mlp<Scalar>::backward(Tape& tape, const ConstMatrixRef<Scalar>& dout,
     throw std::invalid_argument("Mlp::backward: gradient vector has " +
                                 std::to_string(grad.size()) + " entries, " + describe() + " has " +
                                 std::to_string(params_.size()) + " parameters");
-  return backward_impl(tape, dout, grad.data());
+  return backward_impl(tape, dout, grad.data(), true);
 }
 
 template <typename Scalar>
 auto Mlp<Scalar>::backward_input(Tape& tape, const ConstMatrixRef<Scalar>& dout) const
     -> const Mat& {
-  return backward_impl(tape, dout, nullptr);
+  return backward_impl(tape, dout, nullptr, true);
 }
 
 // Reverse-mode through y_l = f_l(W_l y_{l-1} + b_l), with y_0 = x:
@@ -189,8 +189,8 @@ auto Mlp<Scalar>::backward_input(Tape& tape, const ConstMatrixRef<Scalar>& dout)
 //   dL/dW_l += delta_l y_{l-1}^T,  dL/db_l += sum over the batch of delta_l
 //   dL/dy_{l-1} = W_l^T delta_l
 template <typename Scalar>
-auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad) const
-    -> const Mat& {
+auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad,
+                                bool want_dinput) const -> const Mat& {
   const auto L = static_cast<std::size_t>(num_layers());
   if (tape.batch == 0 || tape.out.size() != L || tape.input.rows() != in_dim())
     throw std::invalid_argument("Mlp::backward: the tape holds no forward_train() of " +
@@ -212,7 +212,6 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
     const Mat& delta = tape.delta[i];
     const Mat& in = l == 0 ? tape.input : tape.out[i - 1];
     Mat& dprev = l == 0 ? tape.dinput : tape.delta[i - 1];
-    dprev.resize(cols(l), tape.batch);
     if constexpr (std::is_same_v<Scalar, float>) {
       if (grad != nullptr) {
         // dL/dW += delta in^T: sum over the batch, B(p = sample, j = input) = in(j, p)
@@ -229,9 +228,13 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
              GemmOut::kAdd);
         Eigen::Map<Vec>(grad + b_off(l), rows(l)) += delta.rowwise().sum();
       }
-      // dL/dy_{l-1} = W^T delta, with W^T copied so that the kernel reads it by columns
+      if (l == 0 && !want_dinput) break;
+      dprev.resize(cols(l), tape.batch);
+      // dL/dy_{l-1} = W^T delta, with W^T copied so that the kernel reads it by columns; a
+      // ReLU below is applied in the same pass (zero where its output was not positive).
       Mat& wt = tape.wt[i];
       wt = weight(l).transpose();  // same shape every call: no allocation
+      const bool gate = l > 0 && hidden_ == Activation::kRelu;
       gemm({.m = cols(l),
             .n = tape.batch,
             .k = rows(l),
@@ -241,9 +244,10 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
             .bsp = 1,
             .bsj = rows(l),
             .c = dprev.data(),
-            .ldc = cols(l)},
-           GemmOut::kStore);
-      if (l > 0) multiply_by_derivative<Scalar>(hidden_, tape.out[i - 1], dprev);
+            .ldc = cols(l),
+            .gate = gate ? tape.out[i - 1].data() : nullptr},
+           gate ? GemmOut::kStoreReluGate : GemmOut::kStore);
+      if (l > 0 && !gate) multiply_by_derivative<Scalar>(hidden_, tape.out[i - 1], dprev);
       continue;
     }
     if (grad != nullptr) {
@@ -258,6 +262,8 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
         db += delta.rowwise().sum();
       }
     }
+    if (l == 0 && !want_dinput) break;
+    dprev.resize(cols(l), tape.batch);
     if (batch1) {
       dprev.col(0).noalias() = weight(l).transpose() * delta.col(0);
     } else {
@@ -266,6 +272,11 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
     if (l > 0) multiply_by_derivative<Scalar>(hidden_, tape.out[i - 1], dprev);
   }
   return tape.dinput;
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::backward_params(Tape& tape, const ConstMatrixRef<Scalar>& dout) {
+  backward_impl(tape, dout, grad_.data(), false);
 }
 
 template class Mlp<float>;

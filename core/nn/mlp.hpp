@@ -103,6 +103,8 @@ class Mlp {
   const Mat& backward(Tape& tape, const ConstMatrixRef<Scalar>& dout) {
     return backward(tape, dout, grad_);
   }
+  // Same without dL/dx (one product less), for a loss whose input gradient is not used.
+  void backward_params(Tape& tape, const ConstMatrixRef<Scalar>& dout);
   // dL/dx only; no parameter gradient is formed (an actor's loss through a frozen critic).
   const Mat& backward_input(Tape& tape, const ConstMatrixRef<Scalar>& dout) const;
 
@@ -114,7 +116,8 @@ class Mlp {
   Activation activation(int l) const { return l + 1 == num_layers() ? output_ : hidden_; }
   void check_input(const char* where, const ConstMatrixRef<Scalar>& x) const;
   void check_layer(const char* where, int l) const;
-  const Mat& backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad) const;
+  const Mat& backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad,
+                           bool want_dinput) const;
 
   std::vector<int> sizes_;
   std::vector<Eigen::Index> offsets_;  // start of W_l in params_
