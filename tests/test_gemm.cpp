@@ -1,0 +1,122 @@
+// core/nn/gemm against an independent double-precision product, for every output mode, the
+// tile edges (rows 1 to 50, 100 and 200; columns not multiples of 8) and both B layouts; and
+// the determinism promises: the result of a column does not depend on the batch it is in,
+// and one call gives the same bits as the next.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/nn/gemm.hpp"
+
+namespace {
+
+using rlx::nn::gemm;
+using rlx::nn::GemmArgs;
+using rlx::nn::GemmOut;
+
+struct Problem {
+  int m, n, k;
+  bool nt;  // B given transposed (bsp = n, bsj = 1), as for a weight gradient
+  std::vector<float> a, b, bias, gate, c0;
+};
+
+Problem make(int m, int n, int k, bool nt, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  Problem p{m, n, k, nt, {}, {}, {}, {}, {}};
+  auto fill = [&](std::vector<float>& v, std::size_t size) {
+    v.resize(size);
+    for (auto& x : v) x = u(gen);
+  };
+  fill(p.a, static_cast<std::size_t>(m) * k);
+  fill(p.b, static_cast<std::size_t>(k) * n);
+  fill(p.bias, static_cast<std::size_t>(m));
+  fill(p.gate, static_cast<std::size_t>(m) * n);
+  fill(p.c0, static_cast<std::size_t>(m) * n);
+  return p;
+}
+
+float b_at(const Problem& p, int q, int j) {
+  return p.nt ? p.b[static_cast<std::size_t>(q) * p.n + j]
+              : p.b[static_cast<std::size_t>(j) * p.k + q];
+}
+
+std::vector<float> run(const Problem& p, GemmOut out, int n_cols) {
+  std::vector<float> c(p.c0.begin(), p.c0.begin() + static_cast<long>(p.m) * n_cols);
+  GemmArgs g{.m = p.m,
+             .n = n_cols,
+             .k = p.k,
+             .a = p.a.data(),
+             .lda = p.m,
+             .b = p.b.data(),
+             .bsp = p.nt ? p.n : 1,
+             .bsj = p.nt ? 1 : p.k,
+             .c = c.data(),
+             .ldc = p.m,
+             .bias = p.bias.data(),
+             .gate = p.gate.data()};
+  gemm(g, out);
+  return c;
+}
+
+double expected(const Problem& p, GemmOut out, int i, int j) {
+  double s = 0;
+  for (int q = 0; q < p.k; ++q)
+    s += double(p.a[static_cast<std::size_t>(q) * p.m + i]) * b_at(p, q, j);
+  const std::size_t ij = static_cast<std::size_t>(j) * p.m + i;
+  switch (out) {
+    case GemmOut::kStore:
+      return s;
+    case GemmOut::kStoreReluGate:
+      return p.gate[ij] > 0 ? s : 0.0;
+    case GemmOut::kAdd:
+      return p.c0[ij] + s;
+    case GemmOut::kBias:
+      return s + p.bias[static_cast<std::size_t>(i)];
+    case GemmOut::kBiasRelu:
+      return std::max(0.0, s + p.bias[static_cast<std::size_t>(i)]);
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("gemm matches a double-precision product for every mode, shape edge and layout",
+          "[nn][gemm]") {
+  const GemmOut modes[] = {GemmOut::kStore, GemmOut::kStoreReluGate, GemmOut::kAdd, GemmOut::kBias,
+                           GemmOut::kBiasRelu};
+  unsigned seed = 1;
+  for (const int m : {1, 2, 15, 16, 17, 33, 48, 50, 64, 100, 200})
+    for (const int n : {1, 5, 8, 13})
+      for (const int k : {1, 3, 16, 37, 64})
+        for (const bool nt : {false, true}) {
+          const Problem p = make(m, n, k, nt, seed++);
+          for (const GemmOut out : modes) {
+            const std::vector<float> c = run(p, out, n);
+            double worst = 0;
+            for (int j = 0; j < n; ++j)
+              for (int i = 0; i < m; ++i) {
+                const double e = expected(p, out, i, j);
+                // float products of k terms of size <= 1: error well under k * 2^-23 * k
+                worst = std::max(worst, std::abs(c[static_cast<std::size_t>(j) * m + i] - e));
+              }
+            INFO("m " << m << " n " << n << " k " << k << " nt " << nt << " mode "
+                      << static_cast<int>(out));
+            CHECK(worst < 1e-5 * (k + 1));
+          }
+        }
+}
+
+TEST_CASE("gemm: a column's bits do not depend on the batch, and calls repeat exactly",
+          "[nn][gemm]") {
+  for (const int m : {1, 4, 64, 100})
+    for (const GemmOut out : {GemmOut::kBiasRelu, GemmOut::kStoreReluGate, GemmOut::kAdd}) {
+      const Problem p = make(m, 100, 64, false, 7);
+      const std::vector<float> all = run(p, out, 100);
+      const std::vector<float> first3 = run(p, out, 3);
+      for (int i = 0; i < 3 * m; ++i)
+        CHECK(first3[static_cast<std::size_t>(i)] == all[static_cast<std::size_t>(i)]);
+      CHECK(run(p, out, 100) == all);
+    }
+}
