@@ -33,7 +33,9 @@ int run_eval(const std::string& checkpoint, const std::vector<std::string>& over
                            r.scenario_name, r.learner, r.trained_steps, r.episodes, r.mean_return,
                            r.std_return);
   if (r.success_rate >= 0) std::cout << fmt::format(", success {:.0f}%", 100 * r.success_rate);
-  if (r.has_error) std::cout << fmt::format(", mean final error {:.4g}", r.mean_final_error);
+  if (r.has_error)
+    std::cout << fmt::format(", mean final error {:.4g} (mean square {:.4g}, rms {:.4g})",
+                             r.mean_final_error, r.mean_sq_final_error, r.rms_final_error);
   std::cout << (out.empty() ? "" : ", episodes in " + out + "/eval.csv") << "\n";
   // The control metrics' means (docs/evaluation.md); never settling counts as the episode.
   const auto& names = ControlMetrics::names();

@@ -107,7 +107,10 @@ Command add_sweep(CLI::App& app, Overrides& overrides) {
     bool resume = false;
   };
   auto o = std::make_shared<Opts>();
-  cmd->add_option("grid", o->file, "Grid YAML file (base:, grid:, seeds:, metrics:)")->required();
+  cmd->add_option("grid", o->file,
+                  "Grid YAML file (base:, grid:, seeds:, metrics:, table: {rows, baseline, "
+                  "best: {by: METRIC, pick: max|min}}; docs/sweeps.md)")
+      ->required();
   cmd->add_option("--jobs,-j", o->jobs,
                   "Trials run at once, each single-threaded "
                   "(default: the number of cores)")

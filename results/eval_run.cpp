@@ -39,7 +39,7 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   const auto episodes = run_greedy_episodes(*env, *learner, opt.episodes, rng, recorder.get());
   std::vector<ControlMetrics> control;
   std::vector<double> durations;
-  double sum = 0, sum_sq = 0, err_sum = 0, len_sum = 0, goal_sum = 0;
+  double sum = 0, sum_sq = 0, err_sum = 0, err_sq_sum = 0, len_sum = 0, goal_sum = 0;
   int successes = 0;
   long index = 0;
   for (const GreedyEpisode& ep : episodes) {
@@ -54,6 +54,7 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
     sum += ep.ret;
     sum_sq += ep.ret * ep.ret;
     err_sum += ep.final_error;
+    err_sq_sum += ep.final_error * ep.final_error;
     len_sum += static_cast<double>(ep.length);
     goal_sum += static_cast<double>(ep.steps_to_goal);
     successes += ep.success;
@@ -64,6 +65,8 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   out.std_return = std::sqrt(std::max(0.0, sum_sq / n - out.mean_return * out.mean_return));
   out.success_rate = env->has_success() ? successes / n : -1.0;
   out.mean_final_error = err_sum / n;
+  out.mean_sq_final_error = err_sq_sum / n;
+  out.rms_final_error = std::sqrt(out.mean_sq_final_error);
   out.mean_length = len_sum / n;
   out.mean_steps_to_goal = goal_sum / n;
   out.control = summarize_control_metrics(control, durations);

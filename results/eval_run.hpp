@@ -20,6 +20,9 @@ struct EvalOutcome {
   // (ControlMetrics::names(); an empty cell where undefined).
   std::string csv;
   double mean_return = 0, std_return = 0, success_rate = -1, mean_final_error = 0;
+  // Mean of final_error^2 over the episodes (001 Fig. 3.5: with env.error: x - xd, the mean
+  // squared final cart-position error) and its root.
+  double mean_sq_final_error = 0, rms_final_error = 0;
   double mean_length = 0;
   double mean_steps_to_goal = 0;  // first step with success_if, env.max_steps if never
   bool has_error = false;

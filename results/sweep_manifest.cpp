@@ -48,6 +48,8 @@ SweepManifest make_manifest(const Grid& g, int shard_index, int shard_count) {
   for (const auto& k : g.keys)  // grid order, as read_manifest restores it
     for (const auto& [bk, bv] : g.baseline)
       if (bk == k) m.baseline.emplace_back(bk, bv);
+  m.best_by = g.best_by;
+  m.best_lowest = g.best_lowest;
   m.shard_index = shard_index;
   m.shard_count = shard_count;
   return m;
@@ -68,6 +70,8 @@ std::string manifest_json(const SweepManifest& m) {
   nlohmann::json baseline = nlohmann::json::object();
   for (const auto& [k, v] : m.baseline) baseline[k] = v;
   j["table"] = {{"rows", m.table_rows}, {"baseline", baseline}};
+  if (!m.best_by.empty())
+    j["table"]["best"] = {{"by", m.best_by}, {"pick", m.best_lowest ? "min" : "max"}};
   j["shard"] = {{"index", m.shard_index}, {"count", m.shard_count}};
   return j.dump(2) + "\n";
 }
@@ -92,6 +96,10 @@ SweepManifest read_manifest(const std::string& path) {
     const auto& b = j.at("table").at("baseline");
     for (const auto& k : m.keys)
       if (b.contains(k)) m.baseline.emplace_back(k, b.at(k).get<std::string>());
+    if (j.at("table").contains("best")) {
+      m.best_by = j["table"]["best"].at("by").get<std::string>();
+      m.best_lowest = j["table"]["best"].at("pick").get<std::string>() == "min";
+    }
     m.shard_index = j.at("shard").at("index").get<int>();
     m.shard_count = j.at("shard").at("count").get<int>();
     if (m.seeds.empty() || m.settings.empty()) throw std::runtime_error("no trials");

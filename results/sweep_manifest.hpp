@@ -24,6 +24,8 @@ struct SweepManifest {
   std::vector<Metric> metrics;
   std::vector<std::string> table_rows;
   std::vector<std::pair<std::string, std::string>> baseline;
+  std::string best_by;  // table.best (empty = none)
+  bool best_lowest = false;
   int shard_index = 1, shard_count = 1;  // this directory holds shard K of N (1-based)
 
   std::size_t trial_count() const { return settings.size() * seeds.size(); }

@@ -1,6 +1,7 @@
 #include "results/sweep_outputs.hpp"
 
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -37,6 +38,10 @@ SweepFiles sweep_files(const SweepManifest& m, const std::vector<TrialResult>& r
   for (const auto& x : m.metrics) t.metrics.push_back(x.name);
   t.rows = m.table_rows;
   t.baseline = m.baseline;
+  t.best_by = m.best_by;
+  t.best_lowest = m.best_lowest;
+  t.trial_seeds.assign(m.settings.size(), {});
+  t.trial_values.assign(m.settings.size(), {});
   t.values.assign(m.settings.size(), std::vector<std::vector<double>>(m.metrics.size()));
   t.trials.assign(m.settings.size(), 0);
   t.failed.assign(m.settings.size(), 0);
@@ -58,8 +63,13 @@ SweepFiles sweep_files(const SweepManifest& m, const std::vector<TrialResult>& r
       ++t.failed[s];
       continue;
     }
-    for (std::size_t i = 0; i < m.metrics.size(); ++i)
+    std::vector<double> row;
+    for (std::size_t i = 0; i < m.metrics.size(); ++i) {
       if (r.values[i]) t.values[s][i].push_back(*r.values[i]);
+      row.push_back(r.values[i].value_or(std::numeric_limits<double>::quiet_NaN()));
+    }
+    t.trial_seeds[s].push_back(m.seed_of(r.trial));
+    t.trial_values[s].push_back(std::move(row));
   }
   // Settings of which this directory ran nothing (another shard's) stay out of its table.
   SweepTableInput shown = t;
@@ -67,8 +77,12 @@ SweepFiles sweep_files(const SweepManifest& m, const std::vector<TrialResult>& r
   shown.values.clear();
   shown.trials.clear();
   shown.failed.clear();
+  shown.trial_seeds.clear();
+  shown.trial_values.clear();
   for (std::size_t s = 0; s < t.settings.size(); ++s) {
     if (t.trials[s] == 0) continue;
+    shown.trial_seeds.push_back(t.trial_seeds[s]);
+    shown.trial_values.push_back(t.trial_values[s]);
     shown.settings.push_back(t.settings[s]);
     shown.values.push_back(t.values[s]);
     shown.trials.push_back(t.trials[s]);

@@ -124,6 +124,33 @@ std::vector<long> baselines(const SweepTableInput& in) {
   return base;
 }
 
+// The index of the metric table.best picks by; throws when it is not a metric of the table.
+long best_metric(const SweepTableInput& in) {
+  if (in.best_by.empty()) return -1;
+  const auto it = std::find(in.metrics.begin(), in.metrics.end(), in.best_by);
+  if (it == in.metrics.end())
+    throw std::invalid_argument(fmt::format(
+        "table.best.by: '{}' is not a metric; the metrics are: {}", in.best_by, join(in.metrics)));
+  if (in.trial_values.size() != in.settings.size() || in.trial_seeds.size() != in.settings.size())
+    throw std::invalid_argument("sweep table: table.best needs the trials of every setting");
+  return it - in.metrics.begin();
+}
+
+// Setting s's best trial by metric m: the highest value (the lowest with best_lowest), the
+// first in seed order on a tie; trials where the metric is undefined are not candidates.
+// -1 when no trial has it.
+long best_trial(const SweepTableInput& in, std::size_t s, std::size_t m) {
+  long best = -1;
+  const auto& rows = in.trial_values[s];
+  for (std::size_t t = 0; t < rows.size(); ++t) {
+    const double v = rows[t].at(m);
+    if (std::isnan(v)) continue;
+    const double b = best < 0 ? kNaN : rows[static_cast<std::size_t>(best)][m];
+    if (best < 0 || (in.best_lowest ? v < b : v > b)) best = static_cast<long>(t);
+  }
+  return best;
+}
+
 MetricCell metric_cell(const SweepTableInput& in, std::size_t s, std::size_t m, long base) {
   const std::vector<double>& v = in.values[s][m];
   MetricCell c;
@@ -198,19 +225,26 @@ SweepTables build_sweep_tables(const SweepTableInput& in) {
   const std::vector<std::size_t> keys = key_order(in);
   const std::vector<long> base = baselines(in);
   const bool with_baseline = !in.baseline.empty();
+  const long best_m = best_metric(in);
 
   std::vector<std::string> header, md_header;
   for (std::size_t k : keys) header.push_back(in.keys[k]);
   md_header = header;
   md_header.push_back("n");
   header.insert(header.end(), {"trials", "failed"});
+  if (best_m >= 0) {
+    header.push_back("best.seed");
+    md_header.push_back("best seed");
+  }
   for (const auto& m : in.metrics) {
     for (const char* col : {"mean", "std", "ci95", "n", "min", "max"})
       header.push_back(m + "." + col);
+    if (best_m >= 0) header.push_back(m + ".best");
     if (with_baseline)
       for (const char* col : {"diff", "diff_lo", "diff_hi", "vs_baseline"})
         header.push_back(m + "." + col);
     md_header.push_back(m);
+    if (best_m >= 0) md_header.push_back(m + " (best)");
   }
   if (with_baseline)
     for (const auto& m : in.metrics) md_header.push_back(m + " vs baseline");
@@ -230,6 +264,13 @@ SweepTables build_sweep_tables(const SweepTableInput& in) {
     const int ok = in.trials[s] - in.failed[s];
     md_cells.push_back(in.failed[s] > 0 ? fmt::format("{} ({} failed)", ok, in.failed[s])
                                         : fmt::format("{}", ok));
+    const long best = best_m >= 0 ? best_trial(in, s, static_cast<std::size_t>(best_m)) : -1;
+    if (best_m >= 0) {
+      const std::string seed =
+          best >= 0 ? std::to_string(in.trial_seeds[s].at(static_cast<std::size_t>(best))) : "";
+      csv.add(seed);
+      md_cells.push_back(best >= 0 ? seed : "-");
+    }
     std::vector<std::string> md_vs_cells;
     for (std::size_t m = 0; m < in.metrics.size(); ++m) {
       const MetricCell c = metric_cell(in, s, m, base[s]);
@@ -239,6 +280,9 @@ SweepTables build_sweep_tables(const SweepTableInput& in) {
       csv.add(static_cast<long>(c.n));
       add_number(csv, c.min);
       add_number(csv, c.max);
+      const double best_v =
+          best >= 0 ? in.trial_values[s][static_cast<std::size_t>(best)].at(m) : kNaN;
+      if (best_m >= 0) add_number(csv, best_v);
       if (with_baseline) {
         add_number(csv, c.diff);
         add_number(csv, c.lo);
@@ -246,6 +290,7 @@ SweepTables build_sweep_tables(const SweepTableInput& in) {
         csv.add(c.vs);
       }
       md_cells.push_back(md_mean(c));
+      if (best_m >= 0) md_cells.push_back(std::isnan(best_v) ? "-" : fmt::format("{:.4g}", best_v));
       md_vs_cells.push_back(md_vs(c));
     }
     if (with_baseline) md_cells.insert(md_cells.end(), md_vs_cells.begin(), md_vs_cells.end());
@@ -254,6 +299,9 @@ SweepTables build_sweep_tables(const SweepTableInput& in) {
   }
 
   md += "\nmean ± half-width of the 95 % Student-t confidence interval over seeds";
+  if (best_m >= 0)
+    md += fmt::format("; (best): the value of the trial with the {} {} (best seed)",
+                      in.best_lowest ? "lowest" : "highest", md_cell(in.best_by));
   if (with_baseline) {
     std::vector<std::string> names, vals;
     for (const auto& [k, v] : in.baseline) {

@@ -24,6 +24,15 @@ struct SweepTableInput {
   std::vector<std::pair<std::string, std::string>> baseline;
   // values[s][m]: metric m of the successful trials of setting s, in seed order.
   std::vector<std::vector<std::vector<double>>> values;
+  // table.best ("best of k trainings"): the metric that picks each setting's best trial
+  // (empty = none) and whether the lowest value wins. The table then carries best.seed and,
+  // per metric, m.best: that trial's value, beside the mean over all of them.
+  std::string best_by;
+  bool best_lowest = false;
+  // Per setting, its successful trials in seed order: the seed and every metric (NaN where
+  // undefined). Needed only with best_by (values loses which trial a number came from).
+  std::vector<std::vector<std::uint64_t>> trial_seeds;
+  std::vector<std::vector<std::vector<double>>> trial_values;  // [setting][trial][metric]
   std::vector<int> trials;  // per setting: trials recorded (ok + failed)
   std::vector<int> failed;  // per setting: trials recorded as failed
   std::uint64_t bootstrap_seed = 20240611;

@@ -25,8 +25,11 @@ double training_metric(const MetricSpec& m, const nlohmann::json& summary) {
     case MetricSpec::Source::best_eval:
       return summary.contains("best_eval") ? eval_field(summary["best_eval"], m.field)
                                            : std::nan("");
-    case MetricSpec::Source::training:
-      return summary.at(m.field).get<double>();
+    case MetricSpec::Source::training: {
+      // Stop-rule fields are absent without train.stop_when and null until it is met.
+      const auto it = summary.find(m.field);
+      return it == summary.end() || it->is_null() ? std::nan("") : it->get<double>();
+    }
     case MetricSpec::Source::evaluate:
       break;
   }
@@ -39,6 +42,8 @@ double evaluation_metric(const MetricSpec& m, const EvalOutcome& r) {
   if (m.field == "success_rate") return r.success_rate >= 0 ? r.success_rate : std::nan("");
   if (m.field == "mean_length") return r.mean_length;
   if (m.field == "mean_final_error") return r.has_error ? r.mean_final_error : std::nan("");
+  if (m.field == "mean_sq_final_error") return r.has_error ? r.mean_sq_final_error : std::nan("");
+  if (m.field == "rms_final_error") return r.has_error ? r.rms_final_error : std::nan("");
   if (m.field == "mean_steps_to_goal") return r.mean_steps_to_goal;
   const auto& names = ControlMetrics::names();
   for (std::size_t i = 0; i < names.size(); ++i)

@@ -117,6 +117,13 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   nlohmann::json last_update = nlohmann::json::object();
   for (const auto& [k, v] : trainer.last_metrics().values) last_update[k] = v;
   summary["last_update"] = last_update;
+  // train.stop_when (Fig. 3.4 of 001): null while not met; time_to_threshold is wall clock.
+  if (s.train.stop_when.active()) {
+    const bool hit = trainer.threshold_reached();
+    summary["threshold_reached"] = hit ? 1 : 0;
+    summary["steps_to_threshold"] = hit ? nlohmann::json(trainer.steps_to_threshold()) : nullptr;
+    summary["time_to_threshold"] = hit ? nlohmann::json(trainer.time_to_threshold()) : nullptr;
+  }
   if (!trainer.evals().empty()) {
     summary["final_eval"] = eval_json(trainer.evals().back());
     const EvalRecord* best = &trainer.evals().front();
@@ -164,6 +171,9 @@ void log_finish(spdlog::logger& log, const Trainer& t, const std::string& status
   const std::string split =
       fmt::format("act {:.3g} s, env {:.3g} s, update {:.3g} s, eval {:.3g} s", tm.act_s, tm.env_s,
                   tm.update_s, tm.eval_s);
+  if (t.threshold_reached())
+    log.info("train.stop_when met by the evaluation at step {} ({:.3g} s)", t.steps_to_threshold(),
+             t.time_to_threshold());
   if (status.rfind("failed", 0) == 0)
     log.error("{} at step {}; time split: {}", status, t.step(), split);
   else

@@ -21,19 +21,22 @@ struct MetricSpec {
     evaluate,    // a greedy evaluation after training, with its own overrides
   } source = Source::final_eval;
   // final_eval / best_eval: mean_return, std_return, success_rate, mean_length.
-  // training: steps, episodes, successful_episodes, wall_s, steps_per_s.
+  // training: steps, episodes, successful_episodes, wall_s, steps_per_s, and with
+  //           train.stop_when threshold_reached, steps_to_threshold, time_to_threshold.
   // evaluate: mean_return, std_return, success_rate, mean_length, mean_final_error,
-  //           mean_steps_to_goal, mean_<control metric> (settling_time, overshoot, iae, ...).
+  //           mean_sq_final_error, rms_final_error, mean_steps_to_goal, mean_<control metric>
+  //           (settling_time, overshoot, iae, ...).
   std::string field;
   // Source::evaluate only: episodes, the seed of their initial states, and --set style
   // overrides of the trained scenario (e.g. a fixed initial state).
   int episodes = 10;
   std::uint64_t eval_seed = 0;
   std::vector<std::string> overrides;
-  // Measures wall-clock time (train.wall_s, train.steps_per_s): reported in timing.csv,
+  // Measures wall-clock time (train.wall_s, steps_per_s, time_to_threshold): in timing.csv,
   // never in the deterministic results.csv.
   bool is_time() const {
-    return source == Source::training && (field == "wall_s" || field == "steps_per_s");
+    return source == Source::training &&
+           (field == "wall_s" || field == "steps_per_s" || field == "time_to_threshold");
   }
 };
 
@@ -53,6 +56,10 @@ struct Grid {
   std::vector<MetricSpec> metrics;
   std::vector<std::string> table_rows;                        // keys leading each table row
   std::vector<std::pair<std::string, std::string>> baseline;  // key -> value text
+  // table.best: per setting, the trial with the highest (pick: max) or lowest (min) value of
+  // the metric `best_by` ("best of k trainings", 001 Figs. 3.3, 3.5); empty = none.
+  std::string best_by;
+  bool best_lowest = false;
   // FNV-1a 64 of everything that determines the results (each setting's resolved scenario,
   // the seeds, the metrics), as 16 hex digits: an edited grid or base refuses --resume.
   std::string hash;

@@ -24,12 +24,17 @@ const std::vector<std::string> kGridKeys = {"name", "description", "base",    "s
 
 const std::vector<std::string> kEvalFields = {"mean_return", "std_return", "success_rate",
                                               "mean_length"};
-const std::vector<std::string> kTrainFields = {"steps", "episodes", "successful_episodes", "wall_s",
-                                               "steps_per_s"};
+const std::vector<std::string> kTrainFields = {
+    "steps",       "episodes",          "successful_episodes", "wall_s",
+    "steps_per_s", "threshold_reached", "steps_to_threshold",  "time_to_threshold"};
+// The train.stop_when fields: a grid that asks for them needs the rule in every setting.
+const std::vector<std::string> kStopFields = {"threshold_reached", "steps_to_threshold",
+                                              "time_to_threshold"};
 // The evaluation's own fields, then mean_<control metric> (core/control/control_metrics.hpp).
 const std::vector<std::string> kEvaluateFields = [] {
-  std::vector<std::string> f{"mean_return", "std_return",       "success_rate",
-                             "mean_length", "mean_final_error", "mean_steps_to_goal"};
+  std::vector<std::string> f{"mean_return",     "std_return",        "success_rate",
+                             "mean_length",     "mean_final_error",  "mean_sq_final_error",
+                             "rms_final_error", "mean_steps_to_goal"};
   for (const auto& name : ControlMetrics::names()) f.push_back("mean_" + name);
   return f;
 }();
@@ -190,9 +195,29 @@ std::vector<MetricSpec> read_metrics(Reader& r, const Entry& e) {
   return out;
 }
 
+// best: {by: eval.mean_return, pick: max}: `by` names one of the grid's metrics.
+void read_best(Reader& r, const Entry& t, Grid& g) {
+  const auto es = r.entries(t.value, t.path, {"by", "pick"});
+  const Entry* by = find_entry(es, "by");
+  if (!by) r.fail(t.value, t.path, "missing required key 'by'", "best: {by: METRIC, pick: max}");
+  g.best_by = r.text(by->value, by->path);
+  std::vector<std::string> names;
+  for (const auto& m : g.metrics) names.push_back(m.name);
+  if (!contains(names, g.best_by))
+    r.fail_unknown(by->value, by->path, "is not a metric of the grid:", g.best_by, names);
+  if (const Entry* pick = find_entry(es, "pick")) {
+    const std::string p = r.text(pick->value, pick->path);
+    if (p != "max" && p != "min")
+      r.fail_unknown(pick->value, pick->path, "unknown pick", p, {"max", "min"});
+    g.best_lowest = p == "min";
+  }
+}
+
 void read_table(Reader& r, const Entry& e, Grid& g) {
-  for (const auto& t : r.entries(e.value, e.path, {"rows", "baseline"})) {
-    if (t.key == "rows") {
+  for (const auto& t : r.entries(e.value, e.path, {"rows", "baseline", "best"})) {
+    if (t.key == "best") {
+      read_best(r, t, g);
+    } else if (t.key == "rows") {
       const auto els =
           t.value.IsScalar() ? std::vector<YAML::Node>{t.value} : r.elements(t.value, t.path);
       for (const auto& k : els) {
@@ -343,6 +368,18 @@ void check_baselines(Reader& r, const Grid& g, const std::vector<Entry>& es) {
   }
 }
 
+// train.threshold_reached etc. exist only where train.stop_when is set.
+void check_stop_metrics(const Reader& r, const Grid& g, const Entry& metrics) {
+  for (const auto& m : g.metrics) {
+    if (m.source != MetricSpec::Source::training || !contains(kStopFields, m.field)) continue;
+    for (const auto& s : g.settings)
+      if (!s.scenario.train.stop_when.active())
+        r.fail(metrics.value, metrics.path,
+               "metric '" + m.name + "' needs train.stop_when, which a setting lacks",
+               "train.stop_when: {metric: mean_return, at_least: ...} in the base or set:");
+  }
+}
+
 // An evaluation's overrides apply to the trained scenario: check them once, here.
 void check_evaluation_overrides(const Reader& r, const Grid& g, const Entry& metrics) {
   for (const auto& m : g.metrics) {
@@ -417,6 +454,7 @@ Grid load_grid(const std::string& path, const std::vector<std::string>& override
     g.settings.push_back(load_setting(r, path, g, axes, fixed, i));
   check_baselines(r, g, es);
   check_evaluation_overrides(r, g, *metrics);
+  check_stop_metrics(r, g, *metrics);
   g.hash = grid_hash(g);
   return g;
 }

@@ -76,12 +76,33 @@ long read_count(Reader& r, const Entry& e, double lo) {
   return static_cast<long>(v);
 }
 
+// stop_when: {metric: mean_return, at_least: 350}
+void read_stop_rule(Reader& r, const Entry& e, StopRule& rule) {
+  static const std::vector<std::string> kMetrics = {"mean_return", "success_rate",
+                                                    "train_mean_return"};
+  const auto es = r.entries(e.value, e.path, {"metric", "at_least", "window"});
+  if (const Entry* w = find_entry(es, "window")) rule.window = r.integer(w->value, w->path, 1);
+  const Entry* metric = find_entry(es, "metric");
+  const Entry* at_least = find_entry(es, "at_least");
+  if (!at_least)
+    r.fail(e.value, e.path, "missing required key 'at_least'",
+           "stop_when: {metric: mean_return, at_least: 350}");
+  rule.metric = "mean_return";
+  if (metric) {
+    rule.metric = r.text(metric->value, metric->path);
+    if (!contains(kMetrics, rule.metric))
+      r.fail_unknown(metric->value, metric->path, "unknown evaluation metric", rule.metric,
+                     kMetrics);
+  }
+  rule.at_least = r.number(at_least->value, at_least->path);
+}
+
 }  // namespace
 
 void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
-  for (const auto& e :
-       r.entries(section.value, section.path,
-                 {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every"})) {
+  for (const auto& e : r.entries(
+           section.value, section.path,
+           {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every", "stop_when"})) {
     if (e.key == "steps") tc.steps = read_count(r, e, 1);
     if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
     if (e.key == "n_envs") tc.n_envs = r.integer(e.value, e.path, 1);
@@ -106,7 +127,12 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
         if (ee.key == "every") tc.eval.every = read_count(r, ee, 0);
         if (ee.key == "episodes") tc.eval.episodes = r.integer(ee.value, ee.path, 1);
       }
+    if (e.key == "stop_when") read_stop_rule(r, e, tc.stop_when);
   }
+  if (tc.stop_when.active() && tc.eval.every == 0)
+    r.fail(section.value, section.path + ".eval.every",
+           "is 0, so train.stop_when would only be checked at the end of the budget",
+           "eval.every > 0: the rule is tested at every evaluation");
 }
 
 }  // namespace rlx::scenario_detail

@@ -412,6 +412,10 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file,
   if (const Entry* control = find_entry(es, "control")) read_control(r, *control, info, s.control);
   if (const Entry* learner = find_entry(es, "learner")) read_learner(r, *learner, s.learner);
   if (const Entry* train = find_entry(es, "train")) read_train(r, *train, s.train);
+  if (s.train.stop_when.metric == "success_rate" && s.env.success_if.empty())
+    throw ScenarioError(s.where("train.stop_when.metric") +
+                        ": train.stop_when.metric: success_rate needs env.success_if; expected "
+                        "mean_return, or an env.success_if formula");
   if (const Entry* metrics = find_entry(es, "metrics")) read_metrics(r, *metrics, s.metrics);
   return s;
 }

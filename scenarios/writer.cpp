@@ -237,6 +237,15 @@ void train(YAML::Emitter& out, const TrainConfig& t) {
   out << YAML::Key << "episodes" << YAML::Value << t.eval.episodes;
   out << YAML::EndMap;
   out << YAML::Key << "checkpoint_every" << YAML::Value << t.checkpoint_every;
+  // Only when set (as episodes), so resolved configs of runs without a rule keep their text.
+  if (t.stop_when.active()) {
+    out << YAML::Key << "stop_when" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "metric" << YAML::Value << t.stop_when.metric;
+    out << YAML::Key << "at_least" << YAML::Value << num(t.stop_when.at_least);
+    if (t.stop_when.metric == "train_mean_return")
+      out << YAML::Key << "window" << YAML::Value << t.stop_when.window;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
 }
 

@@ -125,6 +125,8 @@ void Trainer::restore_wall(const std::vector<double>& episode_wall_s, double ela
   for (std::size_t i = 0; i < episodes_.size() && i < episode_wall_s.size(); ++i)
     episodes_[i].wall_s = episode_wall_s[i];
   wall_offset_ = elapsed_s;
+  // A trial stops at the evaluation that meets the rule, so its elapsed time is that moment.
+  if (threshold_reached()) threshold_wall_s_ = elapsed_s;
   start_time_ = now_seconds();
 }
 
@@ -149,6 +151,27 @@ void Trainer::evaluate_now() {
   evals_.push_back(rec);
   ++evals_done_;
   timings_.eval_s += now_seconds() - t0;
+  if (!threshold_reached() && meets_stop_rule(rec)) {
+    threshold_step_ = step_;
+    threshold_wall_s_ = wall_seconds();
+  }
+}
+
+bool Trainer::meets_stop_rule(const EvalRecord& e) const {
+  const StopRule& rule = cfg_.stop_when;
+  if (!rule.active()) return false;
+  if (rule.metric == "train_mean_return") {
+    // The training episodes that had ended by the evaluation's step, the last `window`.
+    std::size_t end = 0;
+    while (end < episodes_.size() && episodes_[end].steps <= e.steps) ++end;
+    if (end == 0) return false;
+    const std::size_t n = std::min<std::size_t>(end, static_cast<std::size_t>(rule.window));
+    double sum = 0;
+    for (std::size_t i = end - n; i < end; ++i) sum += episodes_[i].ret;
+    return sum / static_cast<double>(n) >= rule.at_least;
+  }
+  const double v = rule.metric == "success_rate" ? e.success_rate : e.mean_return;
+  return v >= rule.at_least;
 }
 
 void Trainer::run_for(long max_steps) {
@@ -300,6 +323,13 @@ void Trainer::load(const TensorStore& in) {
   evals_.clear();
   for (std::size_t k = 0; k + 4 < ev.size(); k += 5)
     evals_.push_back({static_cast<long>(ev[k]), ev[k + 1], ev[k + 2], ev[k + 3], ev[k + 4]});
+  // train.stop_when is a function of the evaluations: the first that met it, if any.
+  threshold_step_ = -1;
+  for (const auto& e : evals_)
+    if (meets_stop_rule(e)) {
+      threshold_step_ = e.steps;
+      break;
+    }
 }
 
 }  // namespace rlx

@@ -7,6 +7,7 @@
 // Random streams, all derived from the trial seed so that results depend only on it:
 // stream 0 the learner, 100 + i env i, 1'000'000 + k the k-th evaluation.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -77,9 +78,14 @@ class Trainer {
   void run_for(long max_steps);
 
   bool finished() const {
-    return step_ >= cfg_.steps ||
+    return step_ >= cfg_.steps || threshold_reached() ||
            (cfg_.episodes > 0 && static_cast<long>(episodes_.size()) >= cfg_.episodes);
   }
+  // train.stop_when: whether an evaluation met it, at which step, and the wall-clock seconds
+  // of the trial at that moment (NaN until it is met; not deterministic).
+  bool threshold_reached() const { return threshold_step_ >= 0; }
+  long steps_to_threshold() const { return threshold_step_; }
+  double time_to_threshold() const { return threshold_wall_s_; }
   bool at_checkpoint() const;  // the last run_for() stopped at a checkpoint point
   long step() const { return step_; }
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
@@ -99,6 +105,7 @@ class Trainer {
  private:
   void count_clipped(const Env& env, const double* action);
   void evaluate_now();
+  bool meets_stop_rule(const EvalRecord& e) const;
   long next_boundary() const;
 
   std::vector<std::unique_ptr<Env>> envs_;
@@ -123,6 +130,8 @@ class Trainer {
   std::vector<EvalRecord> evals_;
   LearnerMetrics last_metrics_;
   TrainerTimings timings_;
+  long threshold_step_ = -1;  // the step of the evaluation that met train.stop_when
+  double threshold_wall_s_ = std::numeric_limits<double>::quiet_NaN();
   double wall_offset_ = 0.0;  // wall seconds of earlier sessions (resume)
   double start_time_ = 0.0;
 };
