@@ -11,6 +11,7 @@
 #include "results/csv.hpp"
 #include "results/eval_run.hpp"
 #include "results/sweep_table.hpp"
+#include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"
@@ -283,3 +284,38 @@ TEST_CASE("mean_sq_final_error is the mean of the squared final errors", "[unit]
   CHECK(ev.rms_final_error == Approx(std::sqrt(sq / 25)).epsilon(1e-12));
 }
 
+TEST_CASE("cart-pole encoders at the resolutions of fig_3_6_9 quantise and differentiate",
+          "[unit][env][sensors]") {
+  // 001 Fig. 3.7: positions quantised (4096 counts/rev, 0.1 mm), velocities by differencing
+  // the quantised positions. Invariants: every measured position is a whole number of counts,
+  // and the measured velocity differs from the true mean velocity over the step,
+  // (p_k - p_k-1)/dt, by at most one count per dt (each reading is within half a count).
+  const double kTheta = 2 * M_PI / 4096, kX = 1e-4, dt = 0.02;
+  const Scenario s = load_scenario(
+      std::string(RLX_SOURCE_DIR) + "/scenarios/cartpole/swingup.yaml",
+      {"env.init.x=-0.5", "env.init.theta=3", "env.init.omega=0.4",
+       "env.sensors=[{type: encoder, variable: theta, resolution: 2*pi/4096, velocity: omega}, "
+       "{type: encoder, variable: x, resolution: 1.0e-4, velocity: v}]"});
+  auto env = make_env(s);
+  Rng rng(3);
+  std::vector<double> obs(static_cast<std::size_t>(env->obs_dim()));
+  env->reset(rng, obs.data());
+  CHECK(obs[1] == 0.0);  // no earlier reading: velocities start at 0
+  CHECK(obs[4] == 0.0);
+  double prev_x = env->state()[0], prev_theta = env->state()[2];
+  double max_dev = 0;
+  for (int k = 0; k < 50; ++k) {
+    const double u = 0.8 * std::sin(0.3 * k);  // normalised action in [-1, 1]
+    env->step(&u, rng, obs.data());
+    const double x = env->state()[0], theta = env->state()[2];
+    const double qx = obs[0] / kX, qt = std::atan2(obs[3], obs[2]) / kTheta;
+    CHECK(std::abs(qx - std::round(qx)) < 1e-6);
+    CHECK(std::abs(qt - std::round(qt)) < 1e-3);  // atan2 of cos/sin of a multiple
+    CHECK(std::abs(obs[1] - (x - prev_x) / dt) <= kX / dt + 1e-9);
+    CHECK(std::abs(obs[4] - (theta - prev_theta) / dt) <= kTheta / dt + 1e-9);
+    max_dev = std::max(max_dev, std::abs(obs[4] - env->state()[3]));
+    prev_x = x;
+    prev_theta = theta;
+  }
+  CHECK(max_dev > 0.0);  // the measured rate is not the true one: the noise Fig. 3.7 shows
+}
