@@ -295,3 +295,20 @@ TEST_CASE("the golden grid's table matches results/golden", "[unit][sweep][golde
   INFO(out);
   CHECK(rc == 0);
 }
+
+TEST_CASE("the cart-pole golden grid's table matches results/golden", "[unit][sweep][golden]") {
+  // scenarios/ci/golden_cartpole.yaml, derived from 001 Fig. 3.4 (scenarios/cartpole): PPO
+  // and A2C networks on the DP45 cart-pole, train.stop_when, table.best, mean_sq_final_error.
+  const test::TempDir tmp("test_sweep_golden_cartpole");
+  const std::string& dir = tmp.str();
+  std::string out;
+  REQUIRE(run_rlx("sweep " + std::string(RLX_SOURCE_DIR) + "/scenarios/ci/golden_cartpole.yaml" +
+                      " --jobs 2 --out " + dir + "/out",
+                  out) == 0);
+  const std::string golden =
+      std::string(RLX_SOURCE_DIR) + "/results/golden/golden_cartpole_table.csv";
+  const int rc =
+      run_rlx("diff " + golden + " " + dir + "/out/table.csv --rtol 1e-9 --key learner.type", out);
+  INFO(out);
+  CHECK(rc == 0);
+}
