@@ -14,7 +14,13 @@
 # 4096 counts/rev for theta and 0.1 mm for x (SEEDS.md); the push = an impulse on omega at
 # t = 6 s (after the swing-up), weak 2 rad/s, strong 8 rad/s (an unactuated pendulum needs
 # omega >= 7.7 rad/s from upright to go over: 0.5 (m a^2 + J) omega^2 = 2 m g a).
-# env.error and env.success_if below only report (training does not use them).
+# Measured (docs/reproductions.md): for seed 0's policy, 2 rad/s is already a push it falls
+# from (one full turn, upright again 1.7 s later: the thesis's "strong push" behaviour) and
+# 8 rad/s spins it 4 turns without re-stabilising; 1 rad/s is the weak push it recovers from
+# without falling (rlx simulate scan over 0.5-8 rad/s, commands in the docs).
+# env.error and env.success_if below only report (training does not use them). The
+# *_push_success metrics need |x - xd| < 5 cm at t = 10 s, which this policy misses even
+# unpushed (7.4 cm): read the trajectories, not those two columns.
 # Run: rlx sweep scenarios/cartpole/fig_3_6_9.yaml --jobs 2 --out sweeps/fig_3_6_9
 # then the trajectories of one trained policy (docs/reproductions.md lists the commands):
 #   rlx simulate scenarios/cartpole/swingup.yaml --policy sweeps/fig_3_6_9/trials/s000/seed0/checkpoint.safetensors \
