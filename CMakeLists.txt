@@ -107,7 +107,8 @@ if(RLX_BUILD_TESTS)
     set(common "halt_on_error=1:exitcode=86:log_path=${report_dir}/report")
     set(RLX_TEST_ENV
         "ASAN_OPTIONS=${common}:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
-        "UBSAN_OPTIONS=${common}:print_stacktrace=1")
+        "UBSAN_OPTIONS=${common}:print_stacktrace=1"
+        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizer/lsan.supp:print_suppressions=0")
   endif()
   string(REPLACE ";" "|" RLX_TEST_ENV_ARG "${RLX_TEST_ENV}")  # one argument through COMMAND
   add_custom_command(TARGET rlx_tests POST_BUILD

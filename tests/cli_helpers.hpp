@@ -10,6 +10,24 @@
 
 namespace rlx::test {
 
+// AddressSanitizer reserves terabytes of shadow address space at start-up, so the 1 GiB
+// `ulimit -v` of the bad-input tests cannot apply under it (RLX_SANITIZE); ASan then guards
+// memory itself. ulimit_prefix() is "ulimit -v KiB; " or, under ASan, nothing.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kAddressSanitizer = true;
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+inline std::string ulimit_prefix(long kib) {
+  return kAddressSanitizer ? std::string() : "ulimit -v " + std::to_string(kib) + "; ";
+}
+
 // Runs `rlx ARGS` through the shell; returns the exit code, stdout+stderr in `output`.
 int run_rlx(const std::string& args, std::string& output);
 

@@ -27,9 +27,10 @@ struct Result {
   std::string output;
 };
 
-// `rlx ARGS` under a 1 GiB address-space limit and a 20 s timeout.
+// `rlx ARGS` under a 1 GiB address-space limit (not under ASan) and a 20 s timeout.
 Result run_bounded(const std::string& args) {
-  const std::string cmd = "sh -c 'ulimit -v 1048576; exec timeout 20 \"$0\" \"$@\"' " +
+  const std::string limit = rlx::test::ulimit_prefix(1048576);
+  const std::string cmd = "sh -c '" + limit + "exec timeout 20 \"$0\" \"$@\"' " +
                           std::string(RLX_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   REQUIRE(pipe);
