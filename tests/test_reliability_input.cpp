@@ -152,9 +152,8 @@ TEST_CASE("oversized inputs are refused with the limit, before memory grows",
   const std::string& d = tmp.str();
   std::string out;
   // At most 1 GiB of address space: reading /dev/zero into memory fails the test, not the box.
-  const std::string limited =
-      "sh -c '" + rlx::test::ulimit_prefix(1048576) + "exec \"$0\" \"$@\"' " +
-      std::string(RLX_BINARY);
+  const std::string limited = "sh -c '" + rlx::test::ulimit_prefix(1048576) +
+                              "exec \"$0\" \"$@\"' " + std::string(RLX_BINARY);
   auto run_limited = [&](const std::string& args) {
     const std::string cmd = limited + " " + args + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
