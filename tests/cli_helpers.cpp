@@ -13,14 +13,17 @@
 
 namespace rlx::test {
 
-int run_rlx(const std::string& args, std::string& output) {
-  const std::string cmd = std::string(RLX_BINARY) + " " + args + " 2>&1";
+int run_shell(const std::string& cmd, std::string& output) {
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) throw std::runtime_error("popen failed: " + cmd);
   char buf[4096];
   output.clear();
   while (fgets(buf, sizeof buf, pipe)) output += buf;
-  const int status = pclose(pipe);
+  return pclose(pipe);
+}
+
+int run_rlx(const std::string& args, std::string& output) {
+  const int status = run_shell(std::string(RLX_BINARY) + " " + args + " 2>&1", output);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -28,6 +28,8 @@ inline std::string ulimit_prefix(long kib) {
   return kAddressSanitizer ? std::string() : "ulimit -v " + std::to_string(kib) + "; ";
 }
 
+// Runs the shell command `cmd`; returns pclose's raw wait status, its stdout in `output`.
+int run_shell(const std::string& cmd, std::string& output);
 // Runs `rlx ARGS` through the shell; returns the exit code, stdout+stderr in `output`.
 int run_rlx(const std::string& args, std::string& output);
 

@@ -32,12 +32,8 @@ Result run_bounded(const std::string& args) {
   const std::string limit = rlx::test::ulimit_prefix(1048576);
   const std::string cmd = "sh -c '" + limit + "exec timeout 20 \"$0\" \"$@\"' " +
                           std::string(RLX_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
   Result r;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
+  const int status = rlx::test::run_shell(cmd, r.output);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }

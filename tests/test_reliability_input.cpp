@@ -155,13 +155,7 @@ TEST_CASE("oversized inputs are refused with the limit, before memory grows",
   const std::string limited = "sh -c '" + rlx::test::ulimit_prefix(1048576) +
                               "exec \"$0\" \"$@\"' " + std::string(RLX_BINARY);
   auto run_limited = [&](const std::string& args) {
-    const std::string cmd = limited + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    REQUIRE(pipe);
-    char buf[4096];
-    out.clear();
-    while (fgets(buf, sizeof buf, pipe)) out += buf;
-    const int status = pclose(pipe);
+    const int status = rlx::test::run_shell(limited + " " + args + " 2>&1", out);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
   CHECK(run_limited("validate /dev/zero") == 2);

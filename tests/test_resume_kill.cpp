@@ -41,12 +41,8 @@ struct Run {
 // `rlx ARGS` with `env` ("NAME=value ...") in its environment.
 Run run_env(const std::string& env, const std::string& args) {
   const std::string cmd = "env " + env + " " + RLX_BINARY + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
   Run r;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
+  const int status = rlx::test::run_shell(cmd, r.output);
   if (WIFSIGNALED(status)) r.code = 128 + WTERMSIG(status);
   if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
   r.killed = r.code == 128 + 9;
