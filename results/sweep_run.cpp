@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/io/atomic_file.hpp"
+#include "results/grid_change.hpp"
 #include "results/progress_line.hpp"
 #include "results/sweep_manifest.hpp"
 #include "results/sweep_outputs.hpp"
@@ -107,7 +108,7 @@ class Progress {
   double t0_, last_print_ = 0.0;
 };
 
-void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
+void prepare_directory(const Grid& g, const SweepManifest& m, const SweepOptions& opt) {
   const std::string manifest_path = opt.out_dir + "/sweep.json";
   std::error_code ec;
   if (fs::exists(opt.out_dir, ec) && !fs::is_directory(opt.out_dir, ec))
@@ -125,10 +126,10 @@ void prepare_directory(const SweepManifest& m, const SweepOptions& opt) {
     }
     if (old.hash != m.hash)
       throw ScenarioError(fmt::format(
-          "{}: --resume: the grid changed since this sweep started (content hash {} then, {} "
-          "now: the grid file, its base scenario or --set values were edited); refusing to mix "
-          "results of two grids. Run it into another --out.",
-          manifest_path, old.hash, m.hash));
+          "{}: --resume: the grid changed since this sweep started ({}; content hash {} then, "
+          "{} now); refusing to mix results of two grids. Undo the edit or --set value, or run "
+          "it into another --out.",
+          manifest_path, describe_grid_change(old, m, g, opt.out_dir), old.hash, m.hash));
     if (old.shard_index != m.shard_index || old.shard_count != m.shard_count)
       throw ScenarioError(fmt::format(
           "{}: --resume: this directory holds shard {}/{}, not {}/{}; expected the same --shard",
@@ -270,7 +271,7 @@ SweepSummary run_sweep(const Grid& g, const SweepOptions& opt) {
                                     opt.shard_count));
   const SweepManifest m = make_manifest(g, opt.shard_index, opt.shard_count);
   check_grid_builds(g);
-  prepare_directory(m, opt);
+  prepare_directory(g, m, opt);
 
   SweepSummary sum;
   sum.out_dir = opt.out_dir;

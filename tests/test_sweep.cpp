@@ -224,6 +224,11 @@ TEST_CASE("--resume after a real kill runs only what is missing, with the same r
   CHECK(run_rlx("sweep " + kGolden + " --set train.steps=1000 --out " + killed + " --resume",
                 out) == 2);
   CHECK_THAT(out, Catch::Contains("the grid changed since this sweep started"));
+  // ... naming the key that changed, read from the trials' config.yaml.
+  CHECK_THAT(out, Catch::Contains("train.steps is 150000 in the sweep's trials, 1000 now"));
+  CHECK(run_rlx("sweep " + kGolden + set + " --set learner.gamma=0.9 --out " + killed + " --resume",
+                out) == 2);
+  CHECK_THAT(out, Catch::Contains("learner.gamma is 0.999 in the sweep's trials, 0.9 now"));
 }
 
 TEST_CASE("Ctrl-C checkpoints the running trials and exits 130; --resume completes the sweep",
