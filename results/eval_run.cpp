@@ -40,6 +40,8 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   std::vector<ControlMetrics> control;
   std::vector<double> durations;
   double sum = 0, sum_sq = 0, err_sum = 0, err_sq_sum = 0, len_sum = 0, goal_sum = 0;
+  double reached_goal_sum = 0;
+  int reached = 0;
   int successes = 0;
   long index = 0;
   for (const GreedyEpisode& ep : episodes) {
@@ -58,6 +60,8 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
     len_sum += static_cast<double>(ep.length);
     goal_sum += static_cast<double>(ep.steps_to_goal);
     successes += ep.success;
+    reached += ep.reached_goal;
+    if (ep.reached_goal) reached_goal_sum += static_cast<double>(ep.steps_to_goal);
   }
   const double n = opt.episodes;
   out.episodes = opt.episodes;
@@ -69,6 +73,7 @@ EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions
   out.rms_final_error = std::sqrt(out.mean_sq_final_error);
   out.mean_length = len_sum / n;
   out.mean_steps_to_goal = goal_sum / n;
+  out.mean_steps_to_goal_reached = reached > 0 ? reached_goal_sum / reached : std::nan("");
   out.control = summarize_control_metrics(control, durations);
   out.csv = csv.text();
   return out;

@@ -25,6 +25,9 @@ struct EvalOutcome {
   double mean_sq_final_error = 0, rms_final_error = 0;
   double mean_length = 0;
   double mean_steps_to_goal = 0;  // first step with success_if, env.max_steps if never
+  // The same mean over the episodes that reached the goal only (NaN when none did), so that
+  // speed and the success rate are reported apart (003 Table 6's effectiveness).
+  double mean_steps_to_goal_reached = 0;
   bool has_error = false;
   int episodes = 0;
   std::string scenario_name, learner;

@@ -45,6 +45,7 @@ double evaluation_metric(const MetricSpec& m, const EvalOutcome& r) {
   if (m.field == "mean_sq_final_error") return r.has_error ? r.mean_sq_final_error : std::nan("");
   if (m.field == "rms_final_error") return r.has_error ? r.rms_final_error : std::nan("");
   if (m.field == "mean_steps_to_goal") return r.mean_steps_to_goal;
+  if (m.field == "mean_steps_to_goal_reached") return r.mean_steps_to_goal_reached;
   const auto& names = ControlMetrics::names();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (m.field == "mean_" + names[i]) return r.control.mean[i];

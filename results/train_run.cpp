@@ -92,6 +92,39 @@ std::string read_text(const std::string& path) {
   return buf.str();
 }
 
+// A checkpoint: the learner's and the trainer's state, with the scenario and run metadata.
+TensorStore checkpoint_store(const Scenario& s, const Trainer& trainer, const Learner& learner,
+                             std::uint64_t seed, const std::string& scenario_yaml,
+                             const std::string& last_update_pairs) {
+  TensorStore store;
+  learner.save(store);
+  trainer.save(store);
+  stamp_checkpoint_format(store);
+  store.metadata()["rlx.version"] = RLX_VERSION;
+  store.metadata()["rlx.scenario"] = scenario_yaml;
+  store.metadata()["rlx.learner"] = s.learner.type;
+  store.metadata()["rlx.seed"] = std::to_string(seed);
+  store.metadata()["rlx.step"] = std::to_string(trainer.step());
+  // Not the trainer's state, but summary.json reports it: a commit rewritten from this
+  // checkpoint (--resume after a kill before the marker) must say the same.
+  store.metadata()["rlx.last_update"] = last_update_pairs;
+  return store;
+}
+
+// train.keep_best: the agent of the evaluation that just beat every earlier one, as a
+// checkpoint `rlx eval` and `rlx simulate` read (its step and mean return in the metadata).
+// Written before training goes on, so a kill can lose it only together with that evaluation,
+// which --resume then repeats.
+void write_best_checkpoint(const Scenario& s, const std::string& dir, const Trainer& trainer,
+                           const Learner& learner, std::uint64_t seed,
+                           const std::string& scenario_yaml) {
+  TensorStore store = checkpoint_store(s, trainer, learner, seed, scenario_yaml, "[]");
+  store.metadata()["rlx.best_eval_step"] = std::to_string(trainer.evals().back().steps);
+  store.metadata()["rlx.best_eval_mean_return"] =
+      fmt::format("{}", trainer.evals().back().mean_return);
+  save_safetensors(dir + "/checkpoint_best.safetensors", store);
+}
+
 void write_outputs(const Scenario& s, const std::string& dir, const Trainer& trainer,
                    const Learner& learner, std::uint64_t seed, const std::string& status,
                    const std::string& scenario_yaml, const LearnerMetrics& last,
@@ -103,21 +136,9 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
     last_update[k] = v;
     last_pairs.push_back({k, v});
   }
-  if (with_checkpoint) {
-    TensorStore store;
-    learner.save(store);
-    trainer.save(store);
-    stamp_checkpoint_format(store);
-    store.metadata()["rlx.version"] = RLX_VERSION;
-    store.metadata()["rlx.scenario"] = scenario_yaml;
-    store.metadata()["rlx.learner"] = s.learner.type;
-    store.metadata()["rlx.seed"] = std::to_string(seed);
-    store.metadata()["rlx.step"] = std::to_string(trainer.step());
-    // Not the trainer's state, but summary.json reports it: a commit rewritten from this
-    // checkpoint (--resume after a kill before the marker) must say the same.
-    store.metadata()["rlx.last_update"] = last_pairs.dump();
-    save_safetensors(dir + "/checkpoint.safetensors", store);
-  }
+  if (with_checkpoint)
+    save_safetensors(dir + "/checkpoint.safetensors",
+                     checkpoint_store(s, trainer, learner, seed, scenario_yaml, last_pairs.dump()));
 
   long successful = 0;
   for (const auto& e : trainer.episodes()) successful += e.success ? 1 : 0;
@@ -399,6 +420,8 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   try {
     while (!trainer.finished()) {
       trainer.run_for(chunk);
+      if (trainer.at_new_best())
+        write_best_checkpoint(s, out.dir, trainer, *learner, seed, scenario_yaml);
       if (trainer.at_checkpoint() && !trainer.finished())
         write_outputs(s, out.dir, trainer, *learner, seed, "running", scenario_yaml, last_update());
       // A terminal gets a live line; a log file a line per 10 % of the budget.

@@ -26,7 +26,8 @@ struct MetricSpec {
   // training: steps, episodes, successful_episodes, wall_s, steps_per_s, and with
   //           train.stop_when threshold_reached, steps_to_threshold, time_to_threshold.
   // evaluate: mean_return, std_return, success_rate, mean_length, mean_final_error,
-  //           mean_sq_final_error, rms_final_error, mean_steps_to_goal, mean_<control metric>
+  //           mean_sq_final_error, rms_final_error, mean_steps_to_goal,
+  //           mean_steps_to_goal_reached, mean_<control metric>
   //           (settling_time, overshoot, iae, ...).
   std::string field;
   // Source::evaluate only: episodes, the seed of their initial states, and --set style

@@ -36,7 +36,7 @@ const std::vector<std::string> kStopFields = {"threshold_reached", "steps_to_thr
 const std::vector<std::string> kEvaluateFields = [] {
   std::vector<std::string> f{"mean_return",     "std_return",        "success_rate",
                              "mean_length",     "mean_final_error",  "mean_sq_final_error",
-                             "rms_final_error", "mean_steps_to_goal"};
+                             "rms_final_error", "mean_steps_to_goal", "mean_steps_to_goal_reached"};
   for (const auto& name : ControlMetrics::names()) f.push_back("mean_" + name);
   return f;
 }();

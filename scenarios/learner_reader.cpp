@@ -100,9 +100,9 @@ void read_stop_rule(Reader& r, const Entry& e, StopRule& rule) {
 }  // namespace
 
 void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
-  for (const auto& e : r.entries(
-           section.value, section.path,
-           {"steps", "episodes", "seeds", "n_envs", "eval", "checkpoint_every", "stop_when"})) {
+  for (const auto& e : r.entries(section.value, section.path,
+                                 {"steps", "episodes", "seeds", "n_envs", "eval",
+                                  "checkpoint_every", "stop_when", "keep_best"})) {
     if (e.key == "steps") tc.steps = read_count(r, e, 1);
     if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
     if (e.key == "n_envs") {
@@ -112,6 +112,7 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
                fmt::format("at most {} envs stepped in lockstep", kMaxEnvs));
     }
     if (e.key == "checkpoint_every") tc.checkpoint_every = read_count(r, e, 0);
+    if (e.key == "keep_best") tc.keep_best = r.boolean(e.value, e.path);
     if (e.key == "seeds") {
       tc.seeds.clear();
       if (e.value.IsSequence()) {

@@ -246,6 +246,7 @@ void train(YAML::Emitter& out, const TrainConfig& t) {
       out << YAML::Key << "window" << YAML::Value << t.stop_when.window;
     out << YAML::EndMap;
   }
+  if (t.keep_best) out << YAML::Key << "keep_best" << YAML::Value << true;  // only when set
   out << YAML::EndMap;
 }
 

@@ -7,6 +7,7 @@
 #
 #   scripts/fuzz.sh [SECONDS]          all targets (docs/reliability.md)
 #   RLX_FUZZ_TARGETS="fuzz_csv fuzz_expression" scripts/fuzz.sh 600
+#   RLX_FUZZ_SEED=1 scripts/fuzz.sh 60    libFuzzer's -seed (CI: the same mutations each run)
 #
 # Builds the clang ASan+UBSan build with the fuzz targets (scripts/test-sanitize.sh clang
 # builds the same folder) when needed. The working corpus in build-asan-clang/fuzz/corpus/
@@ -75,6 +76,7 @@ for t in "${targets[@]}"; do
   start=$(date +%s)
   rc=0
   "$build/fuzz/$t" "$corpus" "${dirs[@]}" -max_total_time="$secs" -timeout=25 -rss_limit_mb=1024 \
+    ${RLX_FUZZ_SEED:+-seed="$RLX_FUZZ_SEED"} \
     -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || rc=$?
   wall=$(($(date +%s) - start))
   stat() { sed -n "s/^stat::$1: *//p" "$log" | tail -n 1; }

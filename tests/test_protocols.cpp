@@ -1,13 +1,15 @@
 // 001 chapter 3's protocols: train.stop_when (Fig. 3.4, "train until the reward passes 350")
 // with steps_to_threshold / time_to_threshold, best-of-k tables (Figs. 3.3, 3.5: "3 trainings,
 // best policy kept") that keep every seed, and the mean squared final position error of an
-// evaluation (Fig. 3.5).
+// evaluation (Fig. 3.5); goal-reaching steps over the successful tests only (003 Table 6) and
+// the kept best agent, train.keep_best (002).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/config/schema.hpp"
+#include "core/io/safetensors.hpp"
 #include "results/csv.hpp"
 #include "results/eval_run.hpp"
 #include "results/sweep_table.hpp"
@@ -318,4 +320,77 @@ TEST_CASE("cart-pole encoders at the resolutions of fig_3_6_9 quantise and diffe
     prev_theta = theta;
   }
   CHECK(max_dev > 0.0);  // the measured rate is not the true one: the noise Fig. 3.7 shows
+}
+
+TEST_CASE("mean_steps_to_goal_reached averages the episodes that reached the goal only",
+          "[unit][eval][metrics]") {
+  const test::TempDir tmp("steps_reached");
+  std::string out;
+  // A goal that some episodes reach (the cart strays 0.8 m) and some do not.
+  REQUIRE(test::run_rlx("train " + kQ +
+                            " --set train.steps=2000 --set train.eval.every=0 --set "
+                            "'env.success_if=abs(x) > 0.8' --quiet --out " +
+                            tmp.str(),
+                        out) == 0);
+  EvalOptions eo;
+  eo.episodes = 25;
+  eo.seed = 3;
+  const EvalOutcome ev = evaluate_checkpoint(tmp.str() + "/seed0/checkpoint.safetensors", eo);
+  const CsvTable rows = parse_csv(ev.csv, "eval.csv");
+  REQUIRE(rows.rows.size() == 25);
+  double reached_sum = 0, all_sum = 0;
+  int reached = 0;
+  for (const auto& row : rows.rows) {
+    const double steps = std::stod(row[column(rows, "steps_to_goal")]);
+    const double length = std::stod(row[column(rows, "length")]);
+    all_sum += steps;
+    // An episode that never reached it counts env.max_steps (500), past its own end.
+    if (steps <= length) {
+      reached_sum += steps;
+      ++reached;
+    }
+  }
+  INFO("episodes that reached the goal: " << reached);
+  REQUIRE(reached > 0);
+  REQUIRE(reached < 25);  // both kinds, so the two means differ
+  CHECK(ev.mean_steps_to_goal == Approx(all_sum / 25).epsilon(1e-12));
+  CHECK(ev.mean_steps_to_goal_reached == Approx(reached_sum / reached).epsilon(1e-12));
+  CHECK(ev.mean_steps_to_goal_reached < ev.mean_steps_to_goal);
+}
+
+TEST_CASE("train.keep_best keeps the agent of the best evaluation without changing training",
+          "[unit][train][keep_best]") {
+  const test::TempDir tmp("keep_best");
+  const std::string set =
+      " --set train.steps=6000 --set 'train.eval={every: 500, episodes: 3}' --set "
+      "'train.seeds=[0]' --quiet";
+  std::string out;
+  REQUIRE(test::run_rlx("train " + kQ + set + " --out " + tmp.str() + "/plain", out) == 0);
+  REQUIRE(test::run_rlx(
+              "train " + kQ + set + " --set train.keep_best=true --out " + tmp.str() + "/best",
+              out) == 0);
+  const std::string plain = tmp.str() + "/plain/seed0", best = tmp.str() + "/best/seed0";
+  CHECK_FALSE(std::filesystem::exists(plain + "/checkpoint_best.safetensors"));
+  // Stopping at each new best to save it leaves the run itself as it was.
+  CHECK(test::read_file(best + "/evals.csv") == test::read_file(plain + "/evals.csv"));
+  CHECK(test::read_file(best + "/episodes.csv") == test::read_file(plain + "/episodes.csv"));
+
+  // The kept agent is the one of the first evaluation with the highest mean return.
+  const CsvTable evals = read_csv_file(best + "/evals.csv");
+  REQUIRE(evals.rows.size() == 12);
+  std::size_t argmax = 0;
+  for (std::size_t i = 1; i < evals.rows.size(); ++i)
+    if (std::stod(evals.rows[i][1]) > std::stod(evals.rows[argmax][1])) argmax = i;
+  INFO("best evaluation at step " << evals.rows[argmax][0]);
+  REQUIRE(argmax + 1 < evals.rows.size());  // not the final agent, so the files differ
+  const TensorStore kept = load_safetensors(best + "/checkpoint_best.safetensors");
+  CHECK(kept.metadata().at("rlx.best_eval_step") == evals.rows[argmax][0]);
+  CHECK(kept.metadata().at("rlx.step") == evals.rows[argmax][0]);
+  CHECK(std::stod(kept.metadata().at("rlx.best_eval_mean_return")) ==
+        Approx(std::stod(evals.rows[argmax][1])).epsilon(1e-12));
+  CHECK(test::read_file(best + "/checkpoint_best.safetensors") !=
+        test::read_file(best + "/checkpoint.safetensors"));
+  // rlx eval reads it like any checkpoint.
+  REQUIRE(test::run_rlx("eval " + best + "/checkpoint_best.safetensors --episodes 2", out) == 0);
+  CHECK_THAT(out, Catch::Contains("after " + evals.rows[argmax][0] + " steps"));
 }

@@ -333,3 +333,26 @@ TEST_CASE("random SIGKILL, SIGTERM and SIGINT at 20 points; --resume ends byte-i
       check_train_equal(dir, tref);
   }
 }
+
+TEST_CASE("train.keep_best: a kill after a best agent was saved resumes into the same files",
+          "[unit][reliability][resume][keep_best]") {
+  const rlx::test::TempDir tmp("test_kill_best", rlx::test::memory_temp_root());
+  const std::string set =
+      " --set train.steps=3000 --set train.checkpoint_every=1000"
+      " --set 'train.seeds=[0]' --set 'train.eval={every: 250, episodes: 2}'"
+      " --set train.keep_best=true -q";
+  std::string out;
+  const std::string ref = tmp.str() + "/ref";
+  REQUIRE(run_rlx("train " + kQ + set + " --out " + ref, out) == 0);
+  for (const long n : {1L, 2L, 3L}) {
+    const std::string dir = tmp.str() + "/k" + std::to_string(n);
+    const Run r = run_env(kill_after(n, "checkpoint_best.safetensors"),
+                          "train " + kQ + set + " --out " + dir);
+    if (!r.killed) break;  // fewer new bests than n
+    INFO("killed after saving best agent " << n);
+    REQUIRE(run_rlx("train " + kQ + set + " --out " + dir + " --resume", out) == 0);
+    check_train_equal(dir, ref);
+    CHECK(read_file(dir + "/seed0/checkpoint_best.safetensors") ==
+          read_file(ref + "/seed0/checkpoint_best.safetensors"));
+  }
+}

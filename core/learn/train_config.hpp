@@ -40,6 +40,9 @@ struct TrainConfig {
   EvalConfig eval;
   long checkpoint_every = 0;  // env steps between checkpoints (0 = at the end only)
   StopRule stop_when;
+  // Keep the best agent (002 keeps the agent of its best evaluation): after each train.eval
+  // whose mean return beats every earlier one, checkpoint_best.safetensors is rewritten.
+  bool keep_best = false;
 
   bool operator==(const TrainConfig&) const = default;
 };

@@ -56,7 +56,8 @@ std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int e
     ep.length = env.steps();
     ep.success = env.success();
     ep.final_error = env.has_error() ? env.error() : 0.0;
-    if (ep.steps_to_goal < 0) ep.steps_to_goal = env.config().max_steps;
+    ep.reached_goal = ep.steps_to_goal >= 0;
+    if (!ep.reached_goal) ep.steps_to_goal = env.config().max_steps;
     if (recorder) ep.control = recorder->metrics();
     out.push_back(ep);
   }
@@ -148,6 +149,9 @@ void Trainer::evaluate_now() {
   Rng rng(Rng::derive_seed(seed_, kEvalStream + static_cast<std::uint64_t>(evals_done_)));
   EvalRecord rec = evaluate_greedy(*eval_env_, learner_, cfg_.eval.episodes, rng);
   rec.steps = step_;
+  // train.keep_best: strictly better than every earlier evaluation (the first always is).
+  at_new_best_ = cfg_.keep_best;
+  for (const EvalRecord& e : evals_) at_new_best_ = at_new_best_ && rec.mean_return > e.mean_return;
   evals_.push_back(rec);
   ++evals_done_;
   timings_.eval_s += now_seconds() - t0;
@@ -181,6 +185,7 @@ void Trainer::run_for(long max_steps) {
   // n does not divide them.
   const long stop = std::min(step_ + std::max(1L, max_steps), next_boundary());
   TransitionBatch batch{&obs_, &actions_, &rewards_, &next_obs_, &terminated_, &truncated_};
+  at_new_best_ = false;
   while (step_ < stop && !finished()) {
     const double t0 = now_seconds();
     learner_.act(obs_, learner_rng_, actions_);
@@ -236,7 +241,10 @@ void Trainer::run_for(long max_steps) {
         obs_.col(i) = next_obs_.col(i);
       }
     }
-    if (cfg_.eval.every > 0 && step_ / cfg_.eval.every > before / cfg_.eval.every) evaluate_now();
+    if (cfg_.eval.every > 0 && step_ / cfg_.eval.every > before / cfg_.eval.every) {
+      evaluate_now();
+      if (at_new_best_) return;  // the caller saves this agent before it learns on
+    }
   }
   // The final evaluation, unless the schedule just made one.
   if (finished() && (evals_.empty() || evals_.back().steps != step_)) evaluate_now();

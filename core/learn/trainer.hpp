@@ -44,7 +44,8 @@ struct GreedyEpisode {
   // The first step at which success_if held, or env.max_steps when it never did (so a
   // mean over episodes is "steps to reach the goal" with failures counted as the budget).
   long steps_to_goal = 0;
-  ControlMetrics control;  // filled when run with a MetricRecorder
+  bool reached_goal = false;  // success_if held at some step
+  ControlMetrics control;     // filled when run with a MetricRecorder
 };
 
 // `episodes` greedy episodes of a learner on `env`, initial states from `rng`; with a
@@ -73,7 +74,8 @@ class Trainer {
           const TrainConfig& cfg, std::uint64_t seed);
 
   // Runs until `max_steps` more env steps have been taken, the budget is spent, or a
-  // checkpoint point (train.checkpoint_every) is reached, whichever comes first. Throws
+  // checkpoint point (train.checkpoint_every) is reached, or (train.keep_best) an evaluation
+  // sets a new best, whichever comes first. Throws
   // IntegrationError (solver failure) or std::runtime_error (non-finite learner output).
   void run_for(long max_steps);
 
@@ -87,6 +89,9 @@ class Trainer {
   long steps_to_threshold() const { return threshold_step_; }
   double time_to_threshold() const { return threshold_wall_s_; }
   bool at_checkpoint() const;  // the last run_for() stopped at a checkpoint point
+  // train.keep_best: the last run_for() stopped right after an evaluation whose mean return
+  // beat every earlier one, so the caller can save this agent (checkpoint_best.safetensors).
+  bool at_new_best() const { return at_new_best_; }
   long step() const { return step_; }
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
   const std::vector<EvalRecord>& evals() const { return evals_; }
@@ -131,6 +136,7 @@ class Trainer {
   LearnerMetrics last_metrics_;
   TrainerTimings timings_;
   long threshold_step_ = -1;  // the step of the evaluation that met train.stop_when
+  bool at_new_best_ = false;
   double threshold_wall_s_ = std::numeric_limits<double>::quiet_NaN();
   double wall_offset_ = 0.0;  // wall seconds of earlier sessions (resume)
   double start_time_ = 0.0;
