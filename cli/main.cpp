@@ -66,7 +66,7 @@ Command add_simulate(CLI::App& app, Overrides& overrides) {
   cmd->add_flag("--stochastic", o->args.stochastic,
                 "Sample a checkpoint's exploration policy instead of its greedy action");
   cmd->add_option("--steps", o->args.steps, "Control steps, >= 1 (default: env.max_steps)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000000));
   cmd->add_option("--seed", o->args.seed, "Seed of the initial-state and goal sampling")
       ->capture_default_str();
   cmd->add_option("--out", o->args.out,
@@ -117,7 +117,7 @@ Command add_sweep(CLI::App& app, Overrides& overrides) {
   cmd->add_option("--jobs,-j", o->jobs,
                   "Trials run at once, each single-threaded "
                   "(default: the number of cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
   cmd->add_option("--out", o->out, "Output directory (default: sweeps/<grid name>)");
   cmd->add_flag("--resume", o->resume, "Run only the trials missing in --out (same grid required)");
   cmd->add_option("--shard", o->shard,
@@ -157,7 +157,7 @@ Command add_eval(CLI::App& app, Overrides& overrides) {
       ->required();
   cmd->add_option("--episodes", o->episodes, "Episodes to run")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000000));
   cmd->add_option("--seed", o->seed, "Seed of initial states, goals and sensor noise")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Directory for eval.csv (default: summary only)");

@@ -86,7 +86,10 @@ TEST_CASE("simulate --steps 0 or -3 is refused", "[unit][reliability][cli]") {
   CHECK(run_rlx("simulate " + kQ + " --steps 0", out) == 2);
   CHECK_THAT(out, Catch::Contains("--steps"));
   CHECK(run_rlx("simulate " + kQ + " --steps -3", out) == 2);
-  CHECK_THAT(out, Catch::Contains("--steps"));
+  CHECK_THAT(out, Catch::Contains("--steps: Value -3 not in range 1 to 1000000000"));
+  // Counts of the other commands name their range too, not the largest double.
+  CHECK(run_rlx("sweep " + kQ + " --jobs -1", out) == 2);
+  CHECK_THAT(out, Catch::Contains("--jobs: Value -1 not in range 0 to 4096"));
 }
 
 TEST_CASE("a CSV given as a checkpoint is 'not a safetensors file'", "[unit][reliability][cli]") {
