@@ -37,11 +37,15 @@ seeds="$build/fuzz/seeds"
 if [ ! -f "$seeds/.done" ]; then
   rm -rf "$seeds"
   mkdir -p "$seeds"/{fuzz_scenario,fuzz_grid,fuzz_safetensors,fuzz_csv}
+  # Not the crane's: building one compiles a MuJoCo model (the library's XML compiler, not
+  # rlx code), seconds under ASan, and its reproduction grid builds 15 of them, which ran into
+  # the 25 s timeout and slowed the YAML targets to a few executions/s. The crane's
+  # parameters go through the same schema reader as every other plant's.
   while IFS= read -r f; do
     flat=$(echo "${f#"$root"/scenarios/}" | tr / _)
     cp "$f" "$seeds/fuzz_scenario/$flat"
     cp "$f" "$seeds/fuzz_grid/$flat"
-  done < <(find "$root/scenarios" -name '*.yaml' | sort)
+  done < <(find "$root/scenarios" -name '*.yaml' -not -path '*/scenarios/crane/*' | sort)
   cp "$root"/results/golden/*.csv "$seeds/fuzz_csv/"
   # Tiny trainings (a few hundred steps, small networks): their checkpoints and CSVs.
   runs="$build/fuzz/seed-runs"
