@@ -40,6 +40,10 @@ learner:
   noise_mu: 0.0
   noise_theta: 0.15
   noise_sigma: 0.2
+  # Ours: the OU process steps at the env's control period, 0.05 s. 003 does not give it;
+  # keras-rl's OrnsteinUhlenbeckProcess defaults to dt = 0.01, under which the noise is
+  # smoother and smaller per step. table_6_ou_dt.yaml runs Table 6 under both.
+  noise_dt: 0.05
 train:
   steps: 187500
   seeds: [0]
