@@ -44,6 +44,19 @@ std::size_t column(const CsvTable& t, const std::string& name) {
   return static_cast<std::size_t>(it - t.header.begin());
 }
 
+// Q-learning on the Gymnasium cart-pole for 2,000 steps with `set` (--set options) into
+// `dir`, then 25 greedy episodes of the final checkpoint from evaluation seed 3.
+EvalOutcome train_and_evaluate(const std::string& dir, const std::string& set) {
+  std::string out;
+  REQUIRE(test::run_rlx("train " + kQ + " --set train.steps=2000 --set train.eval.every=0 " + set +
+                            " --quiet --out " + dir,
+                        out) == 0);
+  EvalOptions eo;
+  eo.episodes = 25;
+  eo.seed = 3;
+  return evaluate_checkpoint(dir + "/seed0/checkpoint.safetensors", eo);
+}
+
 }  // namespace
 
 TEST_CASE("train.stop_when stops at the first evaluation that reaches the threshold",
@@ -257,17 +270,8 @@ TEST_CASE("a sweep with table.best reports the best seed beside all of them",
 
 TEST_CASE("mean_sq_final_error is the mean of the squared final errors", "[unit][eval][metrics]") {
   const test::TempDir tmp("final_mse");
-  std::string out;
   // A signed error, so squaring is not the identity on |e|.
-  REQUIRE(test::run_rlx("train " + kQ +
-                            " --set train.steps=2000 --set train.eval.every=0 --set "
-                            "env.error=x --quiet --out " +
-                            tmp.str(),
-                        out) == 0);
-  EvalOptions eo;
-  eo.episodes = 25;
-  eo.seed = 3;
-  const EvalOutcome ev = evaluate_checkpoint(tmp.str() + "/seed0/checkpoint.safetensors", eo);
+  const EvalOutcome ev = train_and_evaluate(tmp.str(), "--set env.error=x");
   const CsvTable rows = parse_csv(ev.csv, "eval.csv");
   REQUIRE(rows.rows.size() == 25);
   double sq = 0, sum = 0;
@@ -325,17 +329,8 @@ TEST_CASE("cart-pole encoders at the resolutions of fig_3_6_9 quantise and diffe
 TEST_CASE("mean_steps_to_goal_reached averages the episodes that reached the goal only",
           "[unit][eval][metrics]") {
   const test::TempDir tmp("steps_reached");
-  std::string out;
   // A goal that some episodes reach (the cart strays 0.8 m) and some do not.
-  REQUIRE(test::run_rlx("train " + kQ +
-                            " --set train.steps=2000 --set train.eval.every=0 --set "
-                            "'env.success_if=abs(x) > 0.8' --quiet --out " +
-                            tmp.str(),
-                        out) == 0);
-  EvalOptions eo;
-  eo.episodes = 25;
-  eo.seed = 3;
-  const EvalOutcome ev = evaluate_checkpoint(tmp.str() + "/seed0/checkpoint.safetensors", eo);
+  const EvalOutcome ev = train_and_evaluate(tmp.str(), "--set 'env.success_if=abs(x) > 0.8'");
   const CsvTable rows = parse_csv(ev.csv, "eval.csv");
   REQUIRE(rows.rows.size() == 25);
   double reached_sum = 0, all_sum = 0;
