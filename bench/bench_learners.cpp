@@ -1,5 +1,7 @@
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // The update of every network learner at 64-64 and 256-256 hidden layers, on synthetic
 // Pendulum-shaped transitions (obs 3, act 1; DQN obs 4 with 2 actions), and the heap
 // allocations per update after warm-up (counting malloc wrappers below, this binary only).

@@ -1,5 +1,7 @@
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // The small MLP's forward, forward+backward and a full training step (forward, MSE, backward,
 // Adam) for the networks the learners use: 7-128-128-1 (cart-pole SAC critic) and 3-64-64-1
 // (Pendulum), batch 1 (acting) and 256 (a replay minibatch), float and double.

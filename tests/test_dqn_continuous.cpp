@@ -3,7 +3,9 @@
 // split against independent computations, the per-episode epsilon schedule, determinism,
 // bit-exact checkpoint resume, and learning on the MEUR roll axis with a test-local loop.
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>

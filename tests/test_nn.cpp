@@ -1,5 +1,7 @@
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>

@@ -4,7 +4,9 @@
 // against finite differences, determinism, bit-exact checkpoint resume, and learning on the
 // Gymnasium Pendulum-v1 twin and the 001 cart-pole balance task with a test-local env loop.
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -3,7 +3,9 @@
 // update of each learner worked by hand, determinism, bit-exact checkpoint resume, and the
 // issue-4 acceptance runs on Doya's pendulum with a test-local env loop.
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,9 @@
 // baselines, the time-limit bootstrap), determinism, bit-exact checkpoint resume mid-episode,
 // and measurable improvement on the Gymnasium Pendulum-v1 twin with a test-local loop.
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,9 @@
 // lists worked by hand, TD updates worked by hand, determinism, bit-exact checkpoint resume,
 // and learning on the Gymnasium CartPole-v1 twin with a test-local env loop.
 // GCC 12 false positive in its own AVX-512 intrinsics (GCC bug 105593) under -march=native.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
