@@ -33,7 +33,7 @@ constexpr int kColourCount = static_cast<int>(std::size(kSeriesColours));
 constexpr int kFirstLine = 2;                          // cmap0 index of series i: 2 + i mod n
 constexpr int kFirstBand = kFirstLine + kColourCount;  // the same colours, translucent
 constexpr int kGrid = kFirstBand + kColourCount;       // light grey grid lines
-constexpr int kForeground = 1;  // cmap0 index 0 is the background (plscolbg)
+constexpr int kForeground = 1;                         // cmap0 index 0 is the background (plscolbg)
 
 int line_colour(std::size_t i) { return kFirstLine + static_cast<int>(i % kColourCount); }
 // Past the palette, series k also gets PLplot's dash pattern 1 + k / 8 (8 patterns), so up
