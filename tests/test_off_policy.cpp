@@ -267,12 +267,11 @@ TEST_CASE("Off-policy actions: uniform warm-up, then bounded policy actions", "[
     auto learner = make(type, tiny(type), 1);
     EnvLoop loop(pendulum(), 5);
     Rng rng(6);
-    double s = 0, s2 = 0;
+    double s2 = 0;
     for (int t = 0; t < 50; ++t) {  // learning_starts = 50: all uniform (plus noise)
       loop.step(*learner, rng);
       const float a = loop.actions(0, 0);
       REQUIRE(std::abs(a) <= 1.0f);
-      s += a;
       s2 += a * a;
     }
     CHECK(s2 / 50 > 0.15);  // U(-1, 1) has E[a^2] = 1/3; a policy at init would be near 0
