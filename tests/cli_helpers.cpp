@@ -34,6 +34,10 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
 pid_t spawn_rlx(const std::vector<std::string>& args) {
   std::vector<std::string> argv_text = {RLX_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());

@@ -34,6 +34,8 @@ int run_shell(const std::string& cmd, std::string& output);
 int run_rlx(const std::string& args, std::string& output);
 
 std::string read_file(const std::string& path);
+// Writes `text` to `path` byte for byte (a hand-made bad input).
+void write_text(const std::string& path, const std::string& text);
 
 // Starts `rlx ARGS...` (stderr to /dev/null) without a shell; returns its pid.
 pid_t spawn_rlx(const std::vector<std::string>& args);

@@ -22,6 +22,7 @@
 using namespace rlx;
 using rlx::test::read_file;
 using rlx::test::run_rlx;
+using rlx::test::write_text;
 namespace fs = std::filesystem;
 
 namespace {
@@ -33,10 +34,6 @@ const std::string kQLearning = kSrc + "/scenarios/cartpole/gym_q_learning.yaml";
 const std::string kShortTrain =
     " --set train.steps=2000 --set 'train.seeds=[0]' --set 'train.eval={every: 1000, "
     "episodes: 2}'";
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
 
 // The bytes of a safetensors file with its JSON header replaced by `header`.
 std::string with_header(const nlohmann::json& header, const std::string& file_bytes) {

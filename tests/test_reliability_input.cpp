@@ -18,6 +18,7 @@
 namespace fs = std::filesystem;
 using rlx::test::read_file;
 using rlx::test::run_rlx;
+using rlx::test::write_text;
 
 namespace {
 
@@ -27,10 +28,6 @@ const std::string kGolden = kSrc + "/scenarios/ci/golden_grid.yaml";
 const std::string kShort =
     " --set train.steps=600 --set 'train.seeds=[0]' --set 'train.eval={every: 300, episodes: 2}' "
     "-q";
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
 
 }  // namespace
 
