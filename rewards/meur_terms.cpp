@@ -1,7 +1,8 @@
 // The unicycle (MEUR) rewards of 002 Section 3.3 on normalised states. The thesis states
 // neither the weights nor the normalisation ranges: the defaults below are our choice
-// (each state divided by a range of the size it reaches in a recovering episode, and the
-// velocity penalty weighted down so the angle terms dominate). See docs/rewards.md.
+// (each state divided by a range of the size it reaches in a recovering episode, the wheel
+// angle by twice the test offset, and the velocity penalty weighted down so the angle terms
+// dominate). See docs/rewards.md.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -81,7 +82,11 @@ struct LongitudinalParams {
   std::string phi_dp = "0";
   double range_theta_p = 0.5;
   double range_dtheta_p = 5.0;
-  double range_phi_dw = 50.0;
+  // c = 10 rad: twice the thesis's 5 rad test offset, so a run that balances but stays at the
+  // start scores about half of one that returns (R_d 0.5 against 1); with 50 rad the distance
+  // term barely registered (0.9 against 1). Beyond 10 rad R_d < 0: drifting away twice the
+  // start distance costs more than falling.
+  double range_phi_dw = 10.0;
   double range_dphi_dw = 50.0;
   double w_pa = 1.0;
   double w_pv = 0.1;

@@ -2,9 +2,11 @@
 #if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -108,6 +110,49 @@ TEST_CASE("activations match the Keras formulas", "[unit][nn]") {
   CHECK(activation_from_name("selu") == Activation::kSelu);
   CHECK(to_string(Activation::kSigmoid) == "sigmoid");
   CHECK_THROWS_WITH(activation_from_name("swish"), Catch::Contains("elu, linear, relu"));
+}
+
+TEST_CASE("float elu and selu are within 2 ulp of expm1, every magnitude and odd shape",
+          "[unit][nn]") {
+  // 37 rows: two full 16-entry chunks and a partial one; values from -200 to 3, through
+  // the series / exp boundary at |v| = 0.35 and down to 1e-30 (where expm1(v) = v).
+  std::vector<float> values;
+  for (float v = -200.0f; v < 3.0f; v += 0.0137f) values.push_back(v);
+  for (float m = 1e-30f; m < 1.0f; m *= 1.7f) values.push_back(-m);
+  for (const float b : {0.35f, -0.35f}) {
+    values.push_back(std::nextafter(b, 0.0f));
+    values.push_back(b);
+    values.push_back(std::nextafter(b, 2 * b));
+  }
+  values.push_back(0.0f);
+  values.push_back(-0.0f);
+  const Eigen::Index rows = 37;
+  const auto cols = static_cast<Eigen::Index>((values.size() + rows - 1) / rows);
+  values.resize(static_cast<std::size_t>(rows * cols), -1.0f);
+  const Eigen::MatrixXf x = Eigen::Map<const Eigen::MatrixXf>(values.data(), rows, cols);
+  for (const Activation a : {Activation::kElu, Activation::kSelu}) {
+    INFO(to_string(a));
+    Eigen::MatrixXf y = x;
+    apply_activation<float>(a, y);
+    for (Eigen::Index k = 0; k < x.size(); ++k) {
+      const double xd = x(k);
+      const double scale = a == Activation::kSelu ? 1.0507009873554804934 : 1.0;
+      const double alpha = a == Activation::kSelu ? 1.6732632423543772848 : 1.0;
+      const double ref = scale * (xd > 0 ? xd : alpha * std::expm1(xd));
+      const auto ref_f = static_cast<float>(ref);
+      constexpr float kInf = std::numeric_limits<float>::infinity();
+      const float ulp = std::max(std::fabs(std::nextafter(ref_f, kInf) - ref_f),
+                                 std::fabs(std::nextafter(ref_f, -kInf) - ref_f));
+      INFO("x = " << x(k) << ", got " << y(k) << ", expected " << ref);
+      CHECK(std::fabs(static_cast<double>(y(k)) - ref) <= 2.0 * ulp);
+    }
+  }
+  // NaN stays NaN; -inf gives -alpha (scaled).
+  Eigen::MatrixXf special(2, 1);
+  special << std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::infinity();
+  apply_activation<float>(Activation::kElu, special);
+  CHECK(std::isnan(special(0)));
+  CHECK(special(1) == -1.0f);
 }
 
 TEST_CASE("activation derivatives match central differences", "[unit][nn]") {

@@ -220,9 +220,9 @@ TEST_CASE("meur_longitudinal and meur_lateral on normalised states", "[unit][rew
   VarTable v;
   v.add("theta_p", 0.25);   // / 0.5  -> 0.5
   v.add("dtheta_p", 2.5);   // / 5    -> 0.5
-  v.add("phi_dw", 10.0);    // / 50   -> 0.2
+  v.add("phi_dw", 2.0);     // / 10   -> 0.2
   v.add("dphi_dw", -25.0);  // / 50   -> -0.5
-  v.add("phi_goal", 10.0);
+  v.add("phi_goal", 2.0);
   // P_pa = -0.5, P_pv = -0.5, R_d = 1 - 0.2 = 0.8: R = -0.5 - 0.05 + 0.8.
   CHECK(eval(node("meur_longitudinal"), v) == Approx(0.25));
   // At the destination R_d = 1.

@@ -10,11 +10,11 @@ plant:
   integrator: {method: rk4, substeps: 1}
   dt: 0.1
 env:
-  max_steps: 200  # 20 s at 0.1 s
+  max_steps: 200  # 20 s at 0.1 s (ours: the thesis gives no episode length)
   init:
     theta_r: uniform(-0.2, 0.2)
   observe: [theta_r, dtheta_r, dphi_rw]
-  terminate_if: abs(theta_r) > 0.6
+  terminate_if: abs(theta_r) > 0.6  # ours: the thesis gives no termination rule
   success_if: abs(theta_r) < 0.05
 # Reward (3.21) plus a constant 1 per step. The thesis's cumulative rewards are positive
 # (~3000, Tables 4.7-4.11) while (3.21) alone is a sum of penalties; with penalties only,

@@ -11,14 +11,14 @@ plant:
   integrator: {method: rk4, substeps: 1}
   dt: 0.1
 env:
-  max_steps: 200  # 20 s at 0.1 s
+  max_steps: 200  # 20 s at 0.1 s (ours: the thesis gives no episode length)
   init:
     theta_p: uniform(-0.2, 0.2)
     phi_dw: uniform(-5, 5)
   goals:
     phi_dp: 0
   observe: [theta_p, dtheta_p, phi_dw, dphi_dw]
-  terminate_if: abs(theta_p) > 0.6
+  terminate_if: abs(theta_p) > 0.6  # ours: the thesis gives no termination rule
   success_if: abs(theta_p) < 0.05
   error: abs(phi_dw - phi_dp)  # distance to the set point at the episode end (rlx eval)
 # Reward (3.20); its distance term R_d = 1 - |phi_dp - phi_dw| / c keeps the per-step reward

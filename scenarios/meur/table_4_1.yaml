@@ -1,9 +1,12 @@
 # 002 Table 4.1: cumulative reward of the trained DQN (the thesis's form: Q(s, a) network,
 # golden-section greedy action; learner dqn_continuous) on the MEUR longitudinal model for
 # five network structures, everything else as Table 4.6 (scenarios/meur/longitudinal_dqn.yaml).
-# The thesis trains 100 training steps (episodes of 20 s) and then reports the cumulative
-# reward of one run from the fixed initial state (theta_p, dtheta_p, phi_dw, dphi_dw) =
-# (0.2, 0, 5, 0). Thesis figures: 957, 3478, 3416, 3213, 3146 (one training each).
+# The thesis trains 100 training steps and then reports the cumulative reward of one run
+# from the fixed initial state (theta_p, dtheta_p, phi_dw, dphi_dw) = (0.2, 0, 5, 0).
+# Thesis figures: 957, 3478, 3416, 3213, 3146 (one training each).
+# Ours, not the thesis's (it states none of them): 20 s episodes (200 steps of 0.1 s), the
+# termination at |theta_p| > 0.6 rad, the reward's weights and ranges (rlx list rewards
+# meur_longitudinal), the 10 seeds and the 20,000-step budget below.
 # Run: rlx sweep scenarios/meur/table_4_1.yaml   (results: docs/reproductions.md)
 name: table-4-1
 description: 002 Table 4.1, NN structures of the longitudinal DQN, cumulative reward from (0.2, 0, 5, 0)
