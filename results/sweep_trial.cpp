@@ -30,6 +30,12 @@ double training_metric(const MetricSpec& m, const nlohmann::json& summary) {
       const auto it = summary.find(m.field);
       return it == summary.end() || it->is_null() ? std::nan("") : it->get<double>();
     }
+    case MetricSpec::Source::last_update: {
+      const auto lu = summary.find("last_update");
+      if (lu == summary.end() || !lu->is_object()) return std::nan("");
+      const auto it = lu->find(m.field);
+      return it == lu->end() || !it->is_number() ? std::nan("") : it->get<double>();
+    }
     case MetricSpec::Source::evaluate:
       break;
   }

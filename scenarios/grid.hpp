@@ -17,14 +17,17 @@ namespace rlx {
 struct MetricSpec {
   std::string name;  // the results.csv column
   enum class Source {
-    final_eval,  // the last greedy evaluation of training (train.eval): eval.<field>
-    best_eval,   // the evaluation with the highest mean return: best_eval.<field>
-    training,    // the training run itself: train.<field>
-    evaluate,    // a greedy evaluation after training, with its own overrides
+    final_eval,   // the last greedy evaluation of training (train.eval): eval.<field>
+    best_eval,    // the evaluation with the highest mean return: best_eval.<field>
+    training,     // the training run itself: train.<field>
+    last_update,  // the learner's last update: update.<field> (summary.json's last_update)
+    evaluate,     // a greedy evaluation after training, with its own overrides
   } source = Source::final_eval;
   // final_eval / best_eval: mean_return, std_return, success_rate, mean_length.
   // training: steps, episodes, successful_episodes, wall_s, steps_per_s, and with
   //           train.stop_when threshold_reached, steps_to_threshold, time_to_threshold.
+  // last_update: whatever the learner reports (dqn_continuous: loss, val_loss, ...); a
+  //           field it does not report is an empty cell.
   // evaluate: mean_return, std_return, success_rate, mean_length, mean_final_error,
   //           mean_sq_final_error, rms_final_error, mean_steps_to_goal,
   //           mean_steps_to_goal_reached, mean_<control metric>

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <set>
 
@@ -34,8 +35,8 @@ const std::vector<std::string> kStopFields = {"threshold_reached", "steps_to_thr
                                               "time_to_threshold"};
 // The evaluation's own fields, then mean_<control metric> (core/control/control_metrics.hpp).
 const std::vector<std::string> kEvaluateFields = [] {
-  std::vector<std::string> f{"mean_return",     "std_return",        "success_rate",
-                             "mean_length",     "mean_final_error",  "mean_sq_final_error",
+  std::vector<std::string> f{"mean_return",     "std_return",         "success_rate",
+                             "mean_length",     "mean_final_error",   "mean_sq_final_error",
                              "rms_final_error", "mean_steps_to_goal", "mean_steps_to_goal_reached"};
   for (const auto& name : ControlMetrics::names()) f.push_back("mean_" + name);
   return f;
@@ -133,7 +134,16 @@ std::vector<std::uint64_t> read_seeds(Reader& r, const Entry& e) {
   return seeds;
 }
 
-// "eval.mean_return", "best_eval.success_rate", "train.wall_s".
+bool is_identifier(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s)
+    if (!(std::islower(static_cast<unsigned char>(c)) ||
+          std::isdigit(static_cast<unsigned char>(c)) || c == '_'))
+      return false;
+  return true;
+}
+
+// "eval.mean_return", "best_eval.success_rate", "train.wall_s", "update.val_loss".
 MetricSpec read_metric_name(Reader& r, const YAML::Node& n, const std::string& path) {
   const std::string t = r.text(n, path);
   MetricSpec m;
@@ -155,7 +165,14 @@ MetricSpec read_metric_name(Reader& r, const YAML::Node& n, const std::string& p
   } else if (group == "train") {
     m.source = MetricSpec::Source::training;
     fields = &kTrainFields;
+  } else if (group == "update" && is_identifier(field)) {
+    // The learner's own update metrics (`rlx list learners`' "update metrics"), e.g.
+    // update.val_loss: the names depend on the learner, so any identifier is taken.
+    m.source = MetricSpec::Source::last_update;
+    m.field = field;
+    return m;
   }
+  all.push_back("update.<learner metric>");
   if (!fields || !contains(*fields, field))
     r.fail_unknown(n, path, "unknown metric", t, all,
                    ", or {name: ..., evaluate: {...}, value: ...}");

@@ -3,10 +3,12 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -285,6 +287,34 @@ TEST_CASE("train.episodes budgets episodes; steps stay a cap", "[unit][sweep]") 
                       "/cap",
                   out) == 0);
   CHECK(std::stol(read_csv_file(dir + "/cap/seed0/episodes.csv").rows.back()[1]) <= 300);
+}
+
+TEST_CASE("update.<field> reports the learner's last update metric; one it lacks is empty",
+          "[unit][sweep][cli]") {
+  const test::TempDir tmp("test_sweep_update_metric");
+  const std::string& dir = tmp.str();
+  const std::string grid = write_grid(dir,
+                                      "set: {train.steps: 2000}\nseeds: 1\n"
+                                      "metrics: [update.epsilon, update.val_loss]\n");
+  std::string out;
+  REQUIRE(run_rlx("sweep " + grid + " --out " + dir + "/out", out) == 0);
+  const CsvTable r = read_csv_file(dir + "/out/results.csv");
+  REQUIRE(r.rows.size() == 1);
+  // The trial's summary.json holds the same epsilon (q_learning reports epsilon, not val_loss).
+  const auto summary =
+      nlohmann::json::parse(read_file(dir + "/out/trials/s000/seed0/summary.json"));
+  const double eps = summary.at("last_update").at("epsilon").get<double>();
+  CHECK(eps > 0.0);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(r.header.begin(), r.header.end(), name);
+    REQUIRE(it != r.header.end());
+    return static_cast<std::size_t>(it - r.header.begin());
+  };
+  CHECK(std::stod(r.rows[0][column("update.epsilon")]) == Approx(eps).epsilon(1e-9));
+  CHECK(r.rows[0][column("update.val_loss")].empty());
+  // update. needs a field name.
+  CHECK_THAT(load_error(write_grid(dir, "seeds: 1\nmetrics: [update.]\n")),
+             Catch::Contains("update.<learner metric>"));
 }
 
 TEST_CASE("the golden grid's table matches results/golden", "[unit][sweep][golden]") {
