@@ -1,0 +1,36 @@
+# 002 Table 4.10, 'learning rate' (eq. 3.1's alpha) of the lateral DQN.
+# Thesis: 0.1 3207, 0.2 3499 (best), 0.3 3331, 0.4 3156, 0.5 3245 ("no notable difference").
+# 'learning rate' read as eq. (3.1)'s alpha, as in Table 4.4 (ours).
+# Block 4.7-4.11 (lateral DQN): one factor varied around Table 4.12
+# (scenarios/meur/lateral_dqn.yaml), cumulative reward of one greedy run from
+# (theta_r, dtheta_r, phi_rw, dphi_rw) = (0.2, 0, 0, 0) after training, as the thesis reports it.
+# Ours, not the thesis's (it states none of them): the 20 s episodes, the termination at
+# |theta_r| > 0.6 rad, the training start distribution, the reward's weights and ranges plus
+# the +1 per step alive bonus (lateral_dqn.yaml), the seeds and the 20,000-step budget.
+# The thesis trains once per setting; its own repeat spread for this block's baseline is 569
+# (2943, 2930, 2993, 3499, 3012 in Tables 4.7-4.11).
+# Run: rlx sweep scenarios/meur/table_4_10.yaml --jobs 2   (results: docs/reproductions.md)
+name: table-4-10
+description: 002 Table 4.10, 'learning rate' (eq. 3.1's alpha) of the lateral DQN
+base: lateral_dqn.yaml
+grid:
+  learner.alpha: [0.1, 0.2, 0.3, 0.4, 0.5]
+seeds: 5
+metrics:
+  - name: cumulative_reward  # the thesis's number: one greedy run from the test start
+    evaluate:
+      episodes: 1
+      set: {env.init.theta_r: 0.2, env.init.dtheta_r: 0, env.init.phi_rw: 0, env.init.dphi_rw: 0}
+    value: mean_return
+  - name: balanced_steps  # steps of that run before |theta_r| > 0.6 (200 = the whole 20 s)
+    evaluate:
+      episodes: 1
+      set: {env.init.theta_r: 0.2, env.init.dtheta_r: 0, env.init.phi_rw: 0, env.init.dphi_rw: 0}
+    value: mean_length
+  - eval.mean_return
+  - update.val_loss  # MAE of the last fit on its held-out 30 %
+  - train.episodes   # = fits (one per finished episode)
+  - train.wall_s
+table:
+  rows: learner.alpha
+  baseline: {learner.alpha: 0.2}
