@@ -181,9 +181,12 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   write_file_atomic(dir + "/evals.csv", evals_csv(trainer.evals()));
 }
 
+// Longest a log file goes without a progress line while a trial runs.
+constexpr double kQuietLogSeconds = 30.0;
+
 // "seed 0 (1/3): step 2000/10000 (20%), 5321 steps/s, eval -12.3 +- 4.5 (std over 10
 // episodes), ETA 2 s": the ETA covers the seeds still to come at this seed's rate.
-std::string progress_text(std::uint64_t seed, const Trainer& t, long budget,
+std::string progress_text(std::uint64_t seed, const Trainer& t, long budget, long episode_budget,
                           const TrainOptions& opt, int eval_episodes) {
   const double wall = t.wall_seconds();
   const double rate = t.step() / std::max(1e-9, wall);
@@ -196,8 +199,11 @@ std::string progress_text(std::uint64_t seed, const Trainer& t, long budget,
   const double eta = rate > 0 ? left / rate : 0.0;
   const std::string place =
       opt.trial_count > 1 ? fmt::format(" ({}/{})", opt.trial_number, opt.trial_count) : "";
-  return fmt::format("seed {}{}: step {}/{} ({:.0f}%), {:.0f} steps/s, {}, ETA {:.0f} s", seed,
-                     place, t.step(), budget, 100.0 * t.step() / budget, rate, eval, eta);
+  // An episode budget (train.episodes) ends most runs before the step cap: show both.
+  const std::string episodes =
+      episode_budget > 0 ? fmt::format(", episode {}/{}", t.episodes().size(), episode_budget) : "";
+  return fmt::format("seed {}{}: step {}/{} ({:.0f}%){}, {:.0f} steps/s, {}, ETA {:.0f} s", seed,
+                     place, t.step(), budget, 100.0 * t.step() / budget, episodes, rate, eval, eta);
 }
 
 // Evaluations not yet in run.log, from index `from`.
@@ -417,6 +423,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   ProgressLine progress(opt.log, opt.tty);
   const long chunk = std::max(1L, std::min(s.train.steps / 100, 20000L));
   long last_logged_decile = trainer.step() * 10 / s.train.steps;
+  double last_line_wall = trainer.wall_seconds();
   try {
     while (!trainer.finished()) {
       trainer.run_for(chunk);
@@ -424,10 +431,15 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
         write_best_checkpoint(s, out.dir, trainer, *learner, seed, scenario_yaml);
       if (trainer.at_checkpoint() && !trainer.finished())
         write_outputs(s, out.dir, trainer, *learner, seed, "running", scenario_yaml, last_update());
-      // A terminal gets a live line; a log file a line per 10 % of the budget.
+      // A terminal gets a live line; a log file a line per 10 % of the budget, and one at
+      // least every 30 s (a slow learner, or an episode budget far below the step cap).
       const long decile = trainer.step() * 10 / s.train.steps;
-      if (opt.tty || decile > last_logged_decile)
-        progress.update(progress_text(seed, trainer, s.train.steps, opt, s.train.eval.episodes));
+      if (opt.tty || decile > last_logged_decile ||
+          trainer.wall_seconds() - last_line_wall >= kQuietLogSeconds) {
+        progress.update(progress_text(seed, trainer, s.train.steps, s.train.episodes, opt,
+                                      s.train.eval.episodes));
+        last_line_wall = trainer.wall_seconds();
+      }
       last_logged_decile = decile;
       log_evals(*log, trainer, evals_logged);
       evals_logged = trainer.evals().size();
@@ -443,7 +455,8 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
         break;
       }
     }
-    progress.finish(progress_text(seed, trainer, s.train.steps, opt, s.train.eval.episodes));
+    progress.finish(
+        progress_text(seed, trainer, s.train.steps, s.train.episodes, opt, s.train.eval.episodes));
   } catch (const IoError&) {
     throw;  // the outputs cannot be written (disk full): no result; --resume retries it
   } catch (const std::filesystem::filesystem_error&) {
