@@ -20,8 +20,12 @@ env:
   observe: [theta_r, dtheta_r, dphi_rw]
   terminate_if: abs(theta_r) > 0.6
   success_if: abs(theta_r) < 0.05
+# Reward (3.21) is a sum of penalties (<= 0 per step), so ending an episode early would pay;
+# the +1 per step alive bonus (ours, as in lateral_dqn.yaml) makes staying up worth more.
 reward:
-  term: meur_lateral
+  sum:
+    - {term: meur_lateral}
+    - {term: expr, formula: "1"}
 learner:
   type: a2c_meur
   hidden: [100, 100]
