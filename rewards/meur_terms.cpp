@@ -107,7 +107,9 @@ Schema<LongitudinalParams> longitudinal_schema() {
            kPositive);
   s.number("range_dtheta_p", &P::range_dtheta_p, "rad/s", "normalisation b of dtheta_p (> 0)",
            kPositive);
-  s.number("range_phi_dw", &P::range_phi_dw, "rad", "normalisation c of phi_dw and phi_dp (> 0)",
+  s.number("range_phi_dw", &P::range_phi_dw, "rad",
+           "normalisation c of phi_dw and phi_dp (> 0); ours: twice the 5 rad offset of 002's "
+           "test start, so that staying there earns R_d = 0.5 and returning 1",
            kPositive);
   s.number("range_dphi_dw", &P::range_dphi_dw, "rad/s", "normalisation d of dphi_dw (> 0)",
            kPositive);
