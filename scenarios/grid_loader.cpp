@@ -166,8 +166,8 @@ MetricSpec read_metric_name(Reader& r, const YAML::Node& n, const std::string& p
     m.source = MetricSpec::Source::training;
     fields = &kTrainFields;
   } else if (group == "update" && is_identifier(field)) {
-    // The learner's own update metrics (`rlx list learners`' "update metrics"), e.g.
-    // update.val_loss: the names depend on the learner, so any identifier is taken.
+    // The learner's own update metrics (summary.json's last_update), e.g. update.val_loss:
+    // the names depend on the learner, so any identifier is taken.
     m.source = MetricSpec::Source::last_update;
     m.field = field;
     return m;
