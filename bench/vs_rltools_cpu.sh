@@ -22,7 +22,10 @@ work=$(mktemp -d)
 cpu() { /usr/bin/time -f "%U %S" -o "$work/time" "$@" >"$work/log" 2>&1 ||
   { echo "failed: $*" >&2; tail -3 "$work/log" >&2; }
   awk '{printf "%.3f", $1 + $2}' "$work/time"; }
+# A fresh --out per round: rlx train refuses a directory that already holds a run (the
+# anchor script reuses one, so its rounds after the first fail against today's rlx).
 rlx_run() { local scen=$1; shift; local s=(); for k in "$@"; do s+=(--set "$k"); done
+  rm -rf "$work/rlx"
   cpu "$RLX" train "scenarios/pendulum/$scen" --seed 0 --out "$work/rlx" "${s[@]}"; }
 rlt_run() { (cd "$work" && cpu env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE OPENBLAS_NUM_THREADS=1 "$here/rltools/$1"); }
 for c in "${cases[@]}"; do
