@@ -6,7 +6,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <set>
 
@@ -19,6 +18,7 @@ namespace {
 using scenario_detail::contains;
 using scenario_detail::Entry;
 using scenario_detail::find_entry;
+using scenario_detail::is_identifier;
 using scenario_detail::join_names;
 using scenario_detail::Reader;
 
@@ -132,15 +132,6 @@ std::vector<std::uint64_t> read_seeds(Reader& r, const Entry& e) {
     seeds.push_back(s);
   }
   return seeds;
-}
-
-bool is_identifier(const std::string& s) {
-  if (s.empty()) return false;
-  for (const char c : s)
-    if (!(std::islower(static_cast<unsigned char>(c)) ||
-          std::isdigit(static_cast<unsigned char>(c)) || c == '_'))
-      return false;
-  return true;
 }
 
 // "eval.mean_return", "best_eval.success_rate", "train.wall_s", "update.val_loss".

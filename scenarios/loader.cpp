@@ -31,6 +31,7 @@ using scenario_detail::contains;
 using scenario_detail::Entry;
 using scenario_detail::find_entry;
 using scenario_detail::index_path;
+using scenario_detail::is_identifier;
 using scenario_detail::join_names;
 using scenario_detail::read_learner;
 using scenario_detail::read_plant;
@@ -45,13 +46,6 @@ std::vector<std::string> names_of(const std::vector<Quantity>& qs) {
 }
 
 // ------------------------------------------------------------------------------------ env
-
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  });
-}
 
 // Names already bound in the env's variable table: a goal or define must not reuse one.
 struct TakenNames {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <climits>
@@ -52,6 +53,13 @@ std::string join_names(const std::vector<std::string>& names) {
   if (names.size() <= kMaxListed) return rlx::join_names(names);
   const std::vector<std::string> head(names.begin(), names.begin() + kMaxListed);
   return fmt::format("{}, ... ({} in all)", rlx::join_names(head), names.size());
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
 }
 
 std::string read_text_file(const std::string& path) {

@@ -20,6 +20,8 @@ std::string index_path(const std::string& parent, std::size_t i);
 // "a, b, c", abbreviated past 24 names ("..., (N in all)"); used in "expected one of ..."
 // lists.
 std::string join_names(const std::vector<std::string>& names);
+// A letter or '_', then letters, digits and '_': a name a formula can use.
+bool is_identifier(const std::string& s);
 
 // One key: value pair of a mapping, with its dotted path.
 struct Entry {
