@@ -38,9 +38,12 @@ A2cMeur::A2cMeur(const A2cMeurConfig& cfg, Rng& rng)
   init_network(critic_, cfg.net.init, 1.0f, rng);
   target_ = critic_;                                               // line 1: V' starts as V
   const nn::AdamConfig adam{cfg.learning_rate, 0.9, 0.999, 1e-7};  // Keras Adam epsilon
-  opt_actor_ = nn::Adam<float>(actor_.num_params(), adam);
+  nn::AdamConfig adam_actor = adam;
+  if (cfg.actor_learning_rate > 0) adam_actor.lr = cfg.actor_learning_rate;
+  opt_actor_ = nn::Adam<float>(actor_.num_params(), adam_actor);
   opt_critic_ = nn::Adam<float>(critic_.num_params(), adam);
   pending_u_.resize(cfg.act_dim, cfg.n_envs);
+  if (cfg.importance_clip > 0) behaviour_logp_ = Eigen::VectorXf::Zero(cfg.buffer_size);
 }
 
 void A2cMeur::act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) {
@@ -48,11 +51,14 @@ void A2cMeur::act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions
   const int m = cfg_.act_dim;
   actions.resize(m, obs.cols());
   pending_u_.resize(m, obs.cols());
+  pending_logp_.setZero(obs.cols());
   for (Eigen::Index e = 0; e < obs.cols(); ++e)
     for (int j = 0; j < m; ++j) {
       const float mu = std::tanh(out(j, e));  // tanh-bounded mean: |mu| <= max torque
       const float sigma = bounded_std(out(m + j, e), cfg_.min_std, cfg_.max_std);
-      const float u = mu + sigma * static_cast<float>(rng.normal());
+      const auto n = static_cast<float>(rng.normal());
+      const float u = mu + sigma * n;
+      pending_logp_(e) += -0.5f * n * n - std::log(sigma) - kHalfLog2Pi;
       pending_u_(j, e) = u;
       actions(j, e) = std::clamp(u, -1.0f, 1.0f);  // the torque limit
     }
@@ -74,6 +80,7 @@ void A2cMeur::observe(const TransitionBatch& b) {
   has_pending_ = false;
   for (int e = 0; e < cfg_.n_envs; ++e) {
     const auto i = static_cast<std::size_t>(e);
+    if (cfg_.importance_clip > 0) behaviour_logp_(memory_.pos()) = pending_logp_(e);
     memory_.add(b.obs->col(e).data(), pending_u_.col(e).data(), (*b.rewards)(e),
                 b.next_obs->col(e).data(), (*b.terminated)[i] != 0);
     if ((*b.terminated)[i] || (*b.truncated)[i]) ++pending_episodes_;
@@ -90,6 +97,10 @@ bool A2cMeur::update(Rng& rng, LearnerMetrics& metrics) {
   metrics.set("actor_loss", last.actor);
   metrics.set("std", last.mean_std);
   metrics.set("train_steps", static_cast<double>(train_steps_));
+  if (cfg_.target_kl > 0) {
+    metrics.set("kl", last.kl);
+    metrics.set("actor_epochs", last.actor_epochs);
+  }
   return true;
 }
 
@@ -99,8 +110,11 @@ void A2cMeur::train_step(Rng& rng, Losses& out) {
   random_permutation(selected_, size, rng);
   const int n_sel = std::min(cfg_.train_samples, size);
   selected_.resize(static_cast<std::size_t>(n_sel));
+  if (cfg_.target_kl > 0) snapshot_policy();
   Losses sum;
-  long batches = 0;
+  long batches = 0, actor_batches = 0;
+  bool actor_on = true;
+  const auto kl_limit = 1.5 * cfg_.target_kl;
   for (int epoch = 0; epoch < cfg_.n_epochs; ++epoch) {
     random_permutation(order_, n_sel, rng);  // Keras fit(shuffle=True)
     for (int start = 0; start < n_sel; start += cfg_.batch_size) {
@@ -110,7 +124,12 @@ void A2cMeur::train_step(Rng& rng, Losses& out) {
         indices_[static_cast<std::size_t>(k)] =
             selected_[static_cast<std::size_t>(order_[static_cast<std::size_t>(start + k)])];
       memory_.gather(indices_, batch_);
-      train_minibatch(sum);
+      const double kl = train_minibatch(start, actor_on, sum);
+      if (actor_on) {
+        ++actor_batches;
+        sum.kl = kl;  // the last KL the actor saw, before its last step
+      }
+      if (actor_on && cfg_.target_kl > 0 && kl > kl_limit) actor_on = false;
       ++batches;
     }
   }
@@ -119,11 +138,30 @@ void A2cMeur::train_step(Rng& rng, Losses& out) {
   if (train_steps_ % cfg_.target_update_interval == 0) target_.params() = critic_.params();
   const double nbat = std::max<long>(batches, 1);
   out.critic = sum.critic / nbat;
-  out.actor = sum.actor / nbat;
-  out.mean_std = sum.mean_std / nbat;
+  const double nact = std::max<long>(actor_batches, 1);
+  out.actor = sum.actor / nact;
+  out.mean_std = sum.mean_std / nact;
+  out.kl = sum.kl;
+  const double per_epoch = std::max(1, (n_sel + cfg_.batch_size - 1) / cfg_.batch_size);
+  out.actor_epochs = static_cast<double>(actor_batches) / per_epoch;
 }
 
-void A2cMeur::train_minibatch(Losses& sum) {
+void A2cMeur::snapshot_policy() {
+  const int n_sel = static_cast<int>(selected_.size()), m = cfg_.act_dim;
+  indices_.assign(selected_.begin(), selected_.end());
+  ReplaySample all;
+  memory_.gather(indices_, all);
+  const auto& out = actor_.forward(all.obs, ws_);
+  old_mu_.resize(m, n_sel);
+  old_sigma_.resize(m, n_sel);
+  for (int k = 0; k < n_sel; ++k)
+    for (int j = 0; j < m; ++j) {
+      old_mu_(j, k) = std::tanh(out(j, k));
+      old_sigma_(j, k) = bounded_std(out(m + j, k), cfg_.min_std, cfg_.max_std);
+    }
+}
+
+double A2cMeur::train_minibatch(int start, bool actor_on, Losses& sum) {
   const int nb = static_cast<int>(batch_.obs.cols());
   const int m = cfg_.act_dim;
   const auto gamma = static_cast<float>(cfg_.gamma);
@@ -145,12 +183,16 @@ void A2cMeur::train_minibatch(Losses& sum) {
   critic_.zero_grad();
   critic_.backward_params(tape_critic_, dv_);
   opt_critic_.step(critic_.params(), critic_.grad());
+  sum.critic += c / nb;
+  if (!actor_on) return 0;
   // Line 15: L = -log pi(u | mu, sigma) delta, delta a constant.
   const auto& out = actor_.forward_train(batch_.obs, tape_actor_);
   dout_actor_.resize(2 * m, nb);
-  double a = 0, s = 0;
+  double a = 0, s = 0, kl = 0;
   for (int k = 0; k < nb; ++k) {
-    const float w = -delta_(k) / static_cast<float>(nb);  // dL/dlog pi
+    const auto pos = static_cast<Eigen::Index>(order_[static_cast<std::size_t>(start + k)]);
+    float w = -delta_(k) / static_cast<float>(nb);  // dL/dlog pi
+    if (cfg_.importance_clip > 0) w *= importance_weight(out, k);
     for (int j = 0; j < m; ++j) {
       const float mu = std::tanh(out(j, k)), raw = out(m + j, k);
       const float sigma = bounded_std(raw, cfg_.min_std, cfg_.max_std);
@@ -158,6 +200,10 @@ void A2cMeur::train_minibatch(Losses& sum) {
       const float logp = -0.5f * z * z - std::log(sigma) - kHalfLog2Pi;
       a += w * logp;
       s += sigma;
+      if (cfg_.target_kl > 0) {  // KL(N(mu0, sigma0) || N(mu, sigma))
+        const double s0 = old_sigma_(j, pos), d = old_mu_(j, pos) - mu;
+        kl += std::log(sigma / s0) + (s0 * s0 + d * d) / (2.0 * sigma * sigma) - 0.5;
+      }
       dout_actor_(j, k) = w * z / sigma * (1.0f - mu * mu);  // via tanh
       const float sg = sigmoid(raw);  // d sigma / d raw = (max - min) sg (1 - sg)
       dout_actor_(m + j, k) = w * (z * z - 1.0f) / sigma * std_range * sg * (1.0f - sg);
@@ -166,9 +212,22 @@ void A2cMeur::train_minibatch(Losses& sum) {
   actor_.zero_grad();
   actor_.backward_params(tape_actor_, dout_actor_);
   opt_actor_.step(actor_.params(), actor_.grad());
-  sum.critic += c / nb;
   sum.actor += a;
   sum.mean_std += s / (nb * m);
+  return kl / nb;
+}
+
+float A2cMeur::importance_weight(const Eigen::MatrixXf& out, int k) const {
+  const int m = cfg_.act_dim;
+  double logp = 0;
+  for (int j = 0; j < m; ++j) {
+    const float mu = std::tanh(out(j, k));
+    const float sigma = bounded_std(out(m + j, k), cfg_.min_std, cfg_.max_std);
+    const float z = (batch_.actions(j, k) - mu) / sigma;
+    logp += -0.5f * z * z - std::log(sigma) - kHalfLog2Pi;
+  }
+  const double log_b = behaviour_logp_(indices_[static_cast<std::size_t>(k)]);
+  return static_cast<float>(std::min(cfg_.importance_clip, std::exp(std::min(logp - log_b, 50.0))));
 }
 
 void A2cMeur::visit_state(StateVisitor& v) {
@@ -210,6 +269,7 @@ void A2cMeur::visit_memory(StateVisitor& v) {
   v.f32("replay.u", u.data(), {cap, ad});
   v.f32("replay.reward", reward.data(), {cap});
   v.i64("replay.terminal", terminal.data(), {cap});
+  if (cfg_.importance_clip > 0) v.f32("replay.behaviour_logp", behaviour_logp_.data(), {cap});
   v.value("replay.pos", pos);
   v.value("replay.size", size);
   if (!v.loading()) return;
@@ -267,6 +327,20 @@ const Schema<A2cMeurConfig>& a2c_meur_schema() {
              1e-6, 10);
     t.number("max_std", &C::max_std, "", "upper bound of the policy's standard deviation", 1e-6,
              100);
+    t.number("target_kl", &C::target_kl, "",
+             "ours: stop the actor's epochs of a training step once a minibatch's mean "
+             "KL(pi_before || pi) exceeds 1.5 target_kl (SB3 PPO's rule; the critic keeps its "
+             "epochs); 0 = off, Algorithm 3 as printed, whose 100 epochs drive the mean to its "
+             "bound",
+             0, 100);
+    t.number("actor_learning_rate", &C::actor_learning_rate, "",
+             "ours: the actor's Adam step where it differs from learning_rate; 0 = "
+             "learning_rate",
+             0, 10);
+    t.number("importance_clip", &C::importance_clip, "",
+             "ours: weight line 15's loss on a replayed action by min(c, pi(u|s) / b(u|s)), b "
+             "the policy that acted (truncated importance weight, as ACER); 0 = off",
+             0, 1e6);
     t.include(net_shape_schema(), &C::net);
     return t;
   }();

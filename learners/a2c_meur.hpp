@@ -22,6 +22,15 @@
 // unclipped u (as SB3). Bounding mu and sigma is what keeps -log pi(u) delta bounded on replayed
 // actions: with an unbounded mean or sigma the actor loss of line 15 diverges over 100 epochs.
 // Keras' 0.3 validation split is not reproduced (every selected sample trains).
+// target_kl (ours, off by default): line 15's loss is linear in mu wherever the critic is
+// unbiased (E[delta | s] = 0), so 100 epochs of Adam drive the mean to its bound (a bang-bang
+// policy); with target_kl > 0 the actor stops its epochs of a training step once a minibatch's
+// mean KL(pi_before || pi) exceeds 1.5 target_kl (the rule of SB3's PPO), the critic goes on.
+// importance_clip c > 0 (ours, off by default): line 15's loss on a replayed experience is
+// weighted by rho = min(c, pi(u | s) / b(u | s)) (held fixed), b the policy that acted, whose
+// log-density the memory then keeps: the truncated importance weight of ACER / V-trace. Without
+// it, replayed actions of older, wider policies dominate the gradient once sigma shrinks
+// (|z| = |u - mu| / sigma grows).
 // Greedy action: mu.
 #include <cstdint>
 #include <string>
@@ -43,6 +52,9 @@ struct A2cMeurConfig {
   int buffer_size = 100000, train_samples = 1000, batch_size = 100, n_epochs = 100;
   int target_update_interval = 1;
   double min_std = 0.05, max_std = 1.0;
+  double target_kl = 0;            // 0: off (Algorithm 3 as printed)
+  double actor_learning_rate = 0;  // 0: learning_rate
+  double importance_clip = 0;      // 0: off (Algorithm 3 as printed)
   // From the LearnerContext (set by the factory).
   int obs_dim = 0, act_dim = 0, n_envs = 1;
 };
@@ -62,12 +74,18 @@ class A2cMeur final : public Learner {
 
  private:
   struct Losses {
-    double critic = 0, actor = 0, mean_std = 0;
+    double critic = 0, actor = 0, mean_std = 0, kl = 0, actor_epochs = 0;
   };
   void train_step(Rng& rng, Losses& out);
-  // One minibatch (the gathered columns of batch_): critic step then actor step.
-  void train_minibatch(Losses& sum);
+  // The policy's (mu, sigma) on the selected experiences before this training step's epochs.
+  void snapshot_policy();
+  // One minibatch (the gathered columns of batch_, positions `start` of order_ in the
+  // selection): critic step, then the actor step unless the KL rule has stopped the actor.
+  // Returns the minibatch's mean KL(pi_before || pi) before its actor step.
+  double train_minibatch(int start, bool actor_on, Losses& sum);
   void visit_memory(StateVisitor& v);
+  // min(importance_clip, pi(u | s) / b(u | s)) of column k of batch_, out the actor's output.
+  float importance_weight(const Eigen::MatrixXf& out, int k) const;
 
   A2cMeurConfig cfg_;
   nn::Mlp<float> actor_, critic_, target_;
@@ -76,6 +94,8 @@ class A2cMeur final : public Learner {
   std::int64_t pending_episodes_ = 0, train_steps_ = 0;
   // Per-step scratch.
   Eigen::MatrixXf pending_u_;
+  Eigen::VectorXf pending_logp_;    // log b(u | s) of the pending actions, one per env
+  Eigen::VectorXf behaviour_logp_;  // per memory slot, kept when importance_clip > 0
   bool has_pending_ = false;
   nn::Mlp<float>::Workspace ws_;
   nn::Mlp<float>::Tape tape_actor_, tape_critic_;
@@ -84,6 +104,7 @@ class A2cMeur final : public Learner {
   ReplaySample batch_;
   Eigen::MatrixXf dout_actor_, dv_;
   Eigen::VectorXf delta_;
+  Eigen::MatrixXf old_mu_, old_sigma_;  // act_dim x n_sel: the policy before the epochs
 };
 
 }  // namespace rlx

@@ -309,6 +309,14 @@ const std::vector<Case>& cases() {
         {"batch_size", "50"},
         {"target_update_interval", "2"}},
        2},
+      {"a2c_meur",
+       {{"n_epochs", "3"},
+        {"train_samples", "200"},
+        {"batch_size", "50"},
+        {"target_kl", "0.001"},
+        {"importance_clip", "1"},
+        {"actor_learning_rate", "3e-4"}},
+       2},
   };
   return c;
 }
@@ -423,4 +431,78 @@ TEST_CASE(
     const auto evals = learning_curve(balance(), "ppo", {}, 1, 100000, 10000, seed);
     CHECK(best(evals) >= 400.0);
   }
+}
+
+// ---- a2c_meur's optional trust region and importance weights ----------------------------
+
+namespace {
+
+// Forwards to a learner and keeps the metrics of its last update.
+class MetricsTap final : public rlx::Learner {
+ public:
+  explicit MetricsTap(rlx::Learner& inner) : inner_(inner) {}
+  void act(const Eigen::MatrixXf& o, Rng& r, Eigen::MatrixXf& a) override { inner_.act(o, r, a); }
+  void act_greedy(const Eigen::MatrixXf& o, Eigen::MatrixXf& a) override {
+    inner_.act_greedy(o, a);
+  }
+  void observe(const rlx::TransitionBatch& b) override { inner_.observe(b); }
+  bool update(Rng& r, rlx::LearnerMetrics& m) override {
+    const bool updated = inner_.update(r, m);
+    if (updated) last = m;
+    return updated;
+  }
+  void visit_state(rlx::StateVisitor& v) override { inner_.visit_state(v); }
+  std::string name() const override { return inner_.name(); }
+  double get(const std::string& key) const {
+    for (const auto& [k, x] : last.values)
+      if (k == key) return x;
+    return std::nan("");
+  }
+  bool has(const std::string& key) const { return !std::isnan(get(key)); }
+  rlx::LearnerMetrics last;
+
+ private:
+  rlx::Learner& inner_;
+};
+
+// One pendulum episode (200 steps, so one training step at its end), metrics of that update.
+MetricsTap first_update(const Values& v, Trained& t) {
+  t.loop = std::make_unique<EnvLoop>(pendulum(), 1, 5);
+  t.learner = make("a2c_meur", v, t.loop->context(200), t.rng);
+  MetricsTap tap(*t.learner);
+  while (t.loop->steps < 200) t.loop->step(tap, t.rng);
+  return tap;
+}
+
+}  // namespace
+
+TEST_CASE("a2c_meur's target_kl stops the actor's epochs once the policy has moved", "[unit]") {
+  const Values base = {{"n_epochs", "50"}, {"train_samples", "200"}, {"batch_size", "50"}};
+  Trained off{nullptr, nullptr, Rng(5)}, on{nullptr, nullptr, Rng(5)};
+  const auto tap_off = first_update(base, off);
+  CHECK_FALSE(tap_off.has("actor_epochs"));  // Algorithm 3 as printed: no KL bookkeeping
+  Values kl = base;
+  kl.emplace_back("target_kl", "0.0001");
+  const auto tap_on = first_update(kl, on);
+  REQUIRE(tap_on.has("actor_epochs"));
+  CHECK(tap_on.get("actor_epochs") < 50.0);       // stopped early ...
+  CHECK(tap_on.get("kl") > 1.5 * 0.0001);         // ... because the KL passed 1.5 target_kl
+  CHECK(tap_on.get("critic_loss") == Approx(tap_off.get("critic_loss")));  // critic unaffected
+}
+
+TEST_CASE("a2c_meur's importance weight is 1 on the acting policy's own fresh actions",
+          "[unit]") {
+  // One epoch of one minibatch over one episode's 200 transitions: the actor has not moved
+  // since it acted, so pi(u | s) / b(u | s) = 1 for every sample (up to float rounding) and
+  // the weighted loss equals the unweighted one. A weight read from the wrong memory slot, or
+  // a behaviour log-density computed differently, would not.
+  const Values base = {{"n_epochs", "1"}, {"train_samples", "200"}, {"batch_size", "200"}};
+  Values is = base;
+  is.emplace_back("importance_clip", "1000");
+  Trained a{nullptr, nullptr, Rng(5)}, b{nullptr, nullptr, Rng(5)};
+  const auto plain = first_update(base, a);
+  const auto weighted = first_update(is, b);
+  REQUIRE(plain.has("actor_loss"));
+  CHECK(weighted.get("actor_loss") == Approx(plain.get("actor_loss")).epsilon(1e-4));
+  CHECK(weighted.get("critic_loss") == Approx(plain.get("critic_loss")));
 }
