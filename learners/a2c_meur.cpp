@@ -330,8 +330,7 @@ const Schema<A2cMeurConfig>& a2c_meur_schema() {
     t.number("target_kl", &C::target_kl, "",
              "ours: stop the actor's epochs of a training step once a minibatch's mean "
              "KL(pi_before || pi) exceeds 1.5 target_kl (SB3 PPO's rule; the critic keeps its "
-             "epochs); 0 = off, Algorithm 3 as printed, whose 100 epochs drive the mean to its "
-             "bound",
+             "epochs); 0 = off (Algorithm 3 as printed)",
              0, 100);
     t.number("actor_learning_rate", &C::actor_learning_rate, "",
              "ours: the actor's Adam step where it differs from learning_rate; 0 = "
