@@ -14,16 +14,16 @@
 # 4096 counts/rev for theta and 0.1 mm for x (SEEDS.md); the push = an impulse on omega at
 # t = 6 s (after the swing-up), weak 2 rad/s, strong 8 rad/s (an unactuated pendulum needs
 # omega >= 7.7 rad/s from upright to go over: 0.5 (m a^2 + J) omega^2 = 2 m g a).
-# Measured (docs/reproductions.md): for seed 0's policy, 2 rad/s is already a push it falls
-# from (one full turn, upright again 1.7 s later: the thesis's "strong push" behaviour) and
-# 8 rad/s spins it 4 turns without re-stabilising; 1 rad/s is the weak push it recovers from
-# without falling (rlx simulate scan over 0.5-8 rad/s, commands in the docs).
+# Measured (docs/reproductions.md, December 2026): of seeds 0-2 only seed 0 stays upright
+# from the test start (12.4 cm short of xd); with the encoders none does. Seed 0 recovers
+# from 0.5 and 1 rad/s without falling, goes over once at 1.5 to 4 rad/s and three times at
+# 8 rad/s, and balances again 1.8 to 3.4 s later (rlx simulate scan, commands in the docs).
 # env.error and env.success_if below only report (training does not use them). The
-# *_push_success metrics need |x - xd| < 5 cm at t = 10 s, which this policy misses even
-# unpushed (7.4 cm): read the trajectories, not those two columns.
+# *_push_success metrics need |x - xd| < 5 cm at t = 10 s, which these policies miss even
+# unpushed: read the trajectories, not those two columns.
 # Run: rlx sweep scenarios/cartpole/fig_3_6_9.yaml --jobs 2 --out sweeps/fig_3_6_9
 # then the trajectories of one trained policy (docs/reproductions.md lists the commands):
-#   rlx simulate scenarios/cartpole/swingup.yaml --policy sweeps/fig_3_6_9/trials/s000/seed0/checkpoint.safetensors \
+#   rlx simulate scenarios/cartpole/swingup.yaml --policy 'sweeps/fig_3_6_9/trials/s000_learning_rate=3.0e-4/seed0/checkpoint.safetensors' \
 #     --set env.init.x=-0.5 --set env.init.theta=pi --set env.goals.xd=0.5 --set env.goals.od=1 \
 #     [--set 'env.sensors=[...]'] [--set 'env.disturbances=[...]'] --out traj.csv
 name: fig-3-6-9
