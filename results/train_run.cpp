@@ -183,6 +183,10 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
 
 // Longest a log file goes without a progress line while a trial runs.
 constexpr double kQuietLogSeconds = 30.0;
+// The longest a run_for() call may take: how often Ctrl-C / SIGTERM and the progress line are
+// looked at when a step is slow (a2c_meur's 100-epoch fit per 3-step episode made a
+// 2,000-step chunk take 100 s). Where a chunk ends changes no result.
+constexpr double kChunkSeconds = 1.0;
 
 // "seed 0 (1/3): step 2000/10000 (20%), 5321 steps/s, eval -12.3 +- 4.5 (std over 10
 // episodes), ETA 2 s": the ETA covers the seeds still to come at this seed's rate.
@@ -426,7 +430,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   double last_line_wall = trainer.wall_seconds();
   try {
     while (!trainer.finished()) {
-      trainer.run_for(chunk);
+      trainer.run_for(chunk, kChunkSeconds);
       if (trainer.at_new_best())
         write_best_checkpoint(s, out.dir, trainer, *learner, seed, scenario_yaml);
       if (trainer.at_checkpoint() && !trainer.finished())

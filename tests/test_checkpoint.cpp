@@ -167,6 +167,26 @@ TEST_CASE("a trainer stopped, saved and resumed ends where an uninterrupted one 
   CHECK(st.get_int("trainer.step") == 3000);
 }
 
+TEST_CASE("run_for's time bound stops after one lockstep step and changes no result",
+          "[unit][checkpoint]") {
+  const Scenario s = balance(
+      {"train.steps=3000", "train.eval.every=1000", "train.eval.episodes=2", "train.n_envs=2"});
+  const int obs_dim = make_env(s)->obs_dim();
+  NoisyLinearLearner timed_learner(obs_dim, 1), plain_learner(obs_dim, 1);
+  Trainer timed(envs_of(s, 2), make_env(s), timed_learner, s.train, 11);
+  Trainer plain(envs_of(s, 2), make_env(s), plain_learner, s.train, 11);
+  timed.run_for(1000, 0.0);  // a zero time bound: exactly one lockstep step of the 2 envs
+  CHECK(timed.step() == 2);
+  while (!timed.finished()) timed.run_for(1000, 0.0);
+  while (!plain.finished()) plain.run_for(1000);
+  TensorStore a, b;
+  timed_learner.save(a);
+  timed.save(a);
+  plain_learner.save(b);
+  plain.save(b);
+  CHECK(serialize_safetensors(a) == serialize_safetensors(b));
+}
+
 TEST_CASE("a resumed trainer continues drawn disturbances and held or frozen samples bit for bit",
           "[unit][checkpoint][disturbances]") {
   // Episodes of 100 steps, so the interruption at 1234 falls after the push (step 25) and

@@ -178,7 +178,8 @@ bool Trainer::meets_stop_rule(const EvalRecord& e) const {
   return v >= rule.at_least;
 }
 
-void Trainer::run_for(long max_steps) {
+void Trainer::run_for(long max_steps, double max_wall_s) {
+  const double started = now_seconds();
   const int n = static_cast<int>(envs_.size());
   const int od = static_cast<int>(obs_.rows()), ad = static_cast<int>(actions_.rows());
   // Lockstep steps advance the counter by n; boundaries are crossed, not hit exactly, when
@@ -245,6 +246,7 @@ void Trainer::run_for(long max_steps) {
       evaluate_now();
       if (at_new_best_) return;  // the caller saves this agent before it learns on
     }
+    if (now_seconds() - started >= max_wall_s) break;
   }
   // The final evaluation, unless the schedule just made one.
   if (finished() && (evals_.empty() || evals_.back().steps != step_)) evaluate_now();

@@ -75,9 +75,12 @@ class Trainer {
 
   // Runs until `max_steps` more env steps have been taken, the budget is spent, or a
   // checkpoint point (train.checkpoint_every) is reached, or (train.keep_best) an evaluation
-  // sets a new best, whichever comes first. Throws
-  // IntegrationError (solver failure) or std::runtime_error (non-finite learner output).
-  void run_for(long max_steps);
+  // sets a new best, or `max_wall_s` seconds have passed (checked after each lockstep step,
+  // so at least one is taken), whichever comes first. Where it stops changes no result: the
+  // caller uses the time bound to look at Ctrl-C and its progress line often enough when a
+  // step is slow. Throws IntegrationError (solver failure) or std::runtime_error (non-finite
+  // learner output).
+  void run_for(long max_steps, double max_wall_s = std::numeric_limits<double>::infinity());
 
   bool finished() const {
     return step_ >= cfg_.steps || threshold_reached() ||
