@@ -149,9 +149,8 @@ void A2cMeur::train_step(Rng& rng, Losses& out) {
 void A2cMeur::snapshot_policy() {
   const int n_sel = static_cast<int>(selected_.size()), m = cfg_.act_dim;
   indices_.assign(selected_.begin(), selected_.end());
-  ReplaySample all;
-  memory_.gather(indices_, all);
-  const auto& out = actor_.forward(all.obs, ws_);
+  memory_.gather(indices_, snapshot_batch_);
+  const auto& out = actor_.forward(snapshot_batch_.obs, ws_);
   old_mu_.resize(m, n_sel);
   old_sigma_.resize(m, n_sel);
   for (int k = 0; k < n_sel; ++k)

@@ -104,6 +104,7 @@ class A2cMeur final : public Learner {
   ReplaySample batch_;
   Eigen::MatrixXf dout_actor_, dv_;
   Eigen::VectorXf delta_;
+  ReplaySample snapshot_batch_;         // the selected experiences, for snapshot_policy()
   Eigen::MatrixXf old_mu_, old_sigma_;  // act_dim x n_sel: the policy before the epochs
 };
 

@@ -246,7 +246,7 @@ void Trainer::run_for(long max_steps, double max_wall_s) {
       evaluate_now();
       if (at_new_best_) return;  // the caller saves this agent before it learns on
     }
-    if (now_seconds() - started >= max_wall_s) break;
+    if (t3 - started >= max_wall_s) break;  // t3: no extra clock read per step
   }
   // The final evaluation, unless the schedule just made one.
   if (finished() && (evals_.empty() || evals_.back().steps != step_)) evaluate_now();
