@@ -22,15 +22,18 @@
 // unclipped u (as SB3). Bounding mu and sigma is what keeps -log pi(u) delta bounded on replayed
 // actions: with an unbounded mean or sigma the actor loss of line 15 diverges over 100 epochs.
 // Keras' 0.3 validation split is not reproduced (every selected sample trains).
-// target_kl (ours, off by default): line 15's loss is linear in mu wherever the critic is
-// unbiased (E[delta | s] = 0), so 100 epochs of Adam drive the mean to its bound (a bang-bang
-// policy); with target_kl > 0 the actor stops its epochs of a training step once a minibatch's
-// mean KL(pi_before || pi) exceeds 1.5 target_kl (the rule of SB3's PPO), the critic goes on.
-// importance_clip c > 0 (ours, off by default): line 15's loss on a replayed experience is
-// weighted by rho = min(c, pi(u | s) / b(u | s)) (held fixed), b the policy that acted, whose
-// log-density the memory then keeps: the truncated importance weight of ACER / V-trace. Without
-// it, replayed actions of older, wider policies dominate the gradient once sigma shrinks
-// (|z| = |u - mu| / sigma grows).
+// Three options of ours, off by default (docs/reproductions.md, "002 Tables 4.13 to 4.20",
+// has what they changed; none made the thesis's settings learn):
+//   target_kl: the actor stops its epochs of a training step once a minibatch's mean
+//     KL(pi_before || pi) exceeds 1.5 target_kl (SB3 PPO's rule); the critic goes on. Line
+//     15's loss has no minimum in mu where E[delta | s] = 0, so nothing else limits how far
+//     100 epochs move the policy.
+//   importance_clip c: line 15's loss on a replayed experience is weighted by
+//     rho = min(c, pi(u | s) / b(u | s)) (held fixed), b the policy that acted, whose
+//     log-density the memory then keeps (ACER's truncated importance weight): replayed
+//     actions of older, wider policies otherwise weigh more as sigma shrinks (|z| grows).
+//   actor_learning_rate: the actor's own Adam step. At the thesis's 0.05 the tanh mean
+//     saturates within the first training steps (|mu| = 1, gradient 1 - mu^2 = 0).
 // Greedy action: mu.
 #include <cstdint>
 #include <string>
