@@ -15,6 +15,8 @@ namespace {
 constexpr float kHalfLog2Pi = 0.91893853320467274f;
 
 float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-x)); }
+// log N(u | mu, sigma) with z = (u - mu) / sigma.
+float normal_logp(float z, float sigma) { return -0.5f * z * z - std::log(sigma) - kHalfLog2Pi; }
 // sigma = min + (max - min) sigmoid(raw): bounded on both sides, so that -log pi(u) delta
 // (line 15) stays bounded on replayed actions.
 float bounded_std(float raw, double lo, double hi) {
@@ -58,7 +60,7 @@ void A2cMeur::act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions
       const float sigma = bounded_std(out(m + j, e), cfg_.min_std, cfg_.max_std);
       const auto n = static_cast<float>(rng.normal());
       const float u = mu + sigma * n;
-      pending_logp_(e) += -0.5f * n * n - std::log(sigma) - kHalfLog2Pi;
+      pending_logp_(e) += normal_logp(n, sigma);
       pending_u_(j, e) = u;
       actions(j, e) = std::clamp(u, -1.0f, 1.0f);  // the torque limit
     }
@@ -196,7 +198,7 @@ double A2cMeur::train_minibatch(int start, bool actor_on, Losses& sum) {
       const float mu = std::tanh(out(j, k)), raw = out(m + j, k);
       const float sigma = bounded_std(raw, cfg_.min_std, cfg_.max_std);
       const float z = (batch_.actions(j, k) - mu) / sigma;
-      const float logp = -0.5f * z * z - std::log(sigma) - kHalfLog2Pi;
+      const float logp = normal_logp(z, sigma);
       a += w * logp;
       s += sigma;
       if (cfg_.target_kl > 0) {  // KL(N(mu0, sigma0) || N(mu, sigma))
@@ -223,7 +225,7 @@ float A2cMeur::importance_weight(const Eigen::MatrixXf& out, int k) const {
     const float mu = std::tanh(out(j, k));
     const float sigma = bounded_std(out(m + j, k), cfg_.min_std, cfg_.max_std);
     const float z = (batch_.actions(j, k) - mu) / sigma;
-    logp += -0.5f * z * z - std::log(sigma) - kHalfLog2Pi;
+    logp += normal_logp(z, sigma);
   }
   const double log_b = behaviour_logp_(indices_[static_cast<std::size_t>(k)]);
   return static_cast<float>(std::min(cfg_.importance_clip, std::exp(std::min(logp - log_b, 50.0))));
