@@ -25,26 +25,55 @@
 namespace rlx {
 namespace sac {
 
+namespace {
+
+// The squashed Gaussian's transcendental functions (exp, tanh, log) over 16 samples at a
+// time, so that Eigen's vectorised versions run instead of one libm call per entry (which
+// were 6 % of a SAC Pendulum run). Values are gathered from and scattered to the strided
+// rows of the batch matrices; padding lanes hold zeros and are never stored.
+using Lanes = Eigen::Array<float, 16, 1>;
+constexpr Eigen::Index kChunk = 16;
+
+Lanes log_std_of(const Eigen::MatrixXf& out, Eigen::Index row, Eigen::Index b0, Eigen::Index w) {
+  Lanes v = Lanes::Zero();
+  for (Eigen::Index k = 0; k < w; ++k) v(k) = out(row, b0 + k);
+  return v.max(kLogStdMin).min(kLogStdMax);
+}
+
+Lanes gather(const Eigen::MatrixXf& m, Eigen::Index row, Eigen::Index b0, Eigen::Index w) {
+  Lanes v = Lanes::Zero();
+  for (Eigen::Index k = 0; k < w; ++k) v(k) = m(row, b0 + k);
+  return v;
+}
+
+void scatter(const Lanes& v, Eigen::MatrixXf& m, Eigen::Index row, Eigen::Index b0,
+             Eigen::Index w) {
+  for (Eigen::Index k = 0; k < w; ++k) m(row, b0 + k) = v(k);
+}
+
+}  // namespace
+
 void sample_squashed(const Eigen::MatrixXf& out, Rng& rng, Eigen::MatrixXf& eps, Eigen::MatrixXf& a,
                      Eigen::MatrixXf& logp) {
   const Eigen::Index A = out.rows() / 2, n = out.cols();
   eps.resize(A, n);
   a.resize(A, n);
   logp.resize(1, n);
+  // eps in the order (sample, then action), as the per-entry loop drew them.
+  for (Eigen::Index k = 0; k < eps.size(); ++k) eps(k) = static_cast<float>(rng.normal());
   const float half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * std::numbers::pi));
-  for (Eigen::Index b = 0; b < n; ++b) {
-    float lp = 0.0f;
+  for (Eigen::Index b0 = 0; b0 < n; b0 += kChunk) {
+    const Eigen::Index w = std::min(kChunk, n - b0);
+    Lanes lp = Lanes::Zero();
     for (Eigen::Index j = 0; j < A; ++j) {
-      const float log_std = std::clamp(out(A + j, b), kLogStdMin, kLogStdMax);
-      const float e = static_cast<float>(rng.normal());
-      const float u = out(j, b) + std::exp(log_std) * e;
-      const float t = std::tanh(u);
-      eps(j, b) = e;
-      a(j, b) = t;
+      const Lanes log_std = log_std_of(out, A + j, b0, w);
+      const Lanes e = gather(eps, j, b0, w);
+      const Lanes t = (gather(out, j, b0, w) + log_std.exp() * e).tanh();
+      scatter(t, a, j, b0, w);
       // log N(u; mu, std) = -eps^2/2 - log std - log sqrt(2 pi); tanh change of variables.
-      lp += -0.5f * e * e - log_std - half_log_2pi - std::log(1.0f - t * t + kTanhEps);
+      lp += -0.5f * e * e - log_std - half_log_2pi - (1.0f - t * t + kTanhEps).log();
     }
-    logp(0, b) = lp;
+    scatter(lp, logp, 0, b0, w);
   }
 }
 
@@ -53,17 +82,21 @@ void squashed_backward(const Eigen::MatrixXf& out, const Eigen::MatrixXf& eps,
                        Eigen::MatrixXf& dout) {
   const Eigen::Index A = a.rows(), n = a.cols();
   dout.resize(2 * A, n);
-  for (Eigen::Index b = 0; b < n; ++b)
+  for (Eigen::Index b0 = 0; b0 < n; b0 += kChunk) {
+    const Eigen::Index w = std::min(kChunk, n - b0);
     for (Eigen::Index j = 0; j < A; ++j) {
-      const float t = a(j, b);
-      const float one_m_t2 = 1.0f - t * t;
-      const float dj_du = (dj_da(j, b) + alpha_w * 2.0f * t / (one_m_t2 + kTanhEps)) * one_m_t2;
-      const float raw = out(A + j, b);
-      const bool inside = raw >= kLogStdMin && raw <= kLogStdMax;  // torch.clamp's gradient
-      const float std = std::exp(std::clamp(raw, kLogStdMin, kLogStdMax));
-      dout(j, b) = dj_du;
-      dout(A + j, b) = inside ? dj_du * std * eps(j, b) - alpha_w : 0.0f;
+      const Lanes t = gather(a, j, b0, w);
+      const Lanes one_m_t2 = 1.0f - t * t;
+      const Lanes dj_du =
+          (gather(dj_da, j, b0, w) + alpha_w * 2.0f * t / (one_m_t2 + kTanhEps)) * one_m_t2;
+      const Lanes raw = gather(out, A + j, b0, w);
+      const Lanes std = log_std_of(out, A + j, b0, w).exp();
+      const Lanes dlog_std = dj_du * std * gather(eps, j, b0, w) - alpha_w;
+      scatter(dj_du, dout, j, b0, w);
+      // torch.clamp's gradient: zero where the clamp is active
+      scatter((raw >= kLogStdMin && raw <= kLogStdMax).select(dlog_std, 0.0f), dout, A + j, b0, w);
     }
+  }
 }
 
 }  // namespace sac
@@ -134,6 +167,7 @@ class SacLearner final : public Learner {
       critic_targets_[i] = q;
       critic_opts_[i] = nn::Adam<float>(q.num_params(), adam);
     }
+    for (auto& w : won_) w.reserve(static_cast<std::size_t>(c.batch_size));
     log_alpha_ = Eigen::VectorXf::Constant(1, static_cast<float>(std::log(entropy.alpha_init)));
     alpha_grad_ = Eigen::VectorXf::Zero(1);
     alpha_opt_ = nn::Adam<float>(1, adam);
@@ -251,19 +285,25 @@ class SacLearner final : public Learner {
     offp::concat_rows(batch_.obs, a_pi_, sa_);
     q1_pi_ = critics_[0].forward_train(sa_, tape_critic_[0]);
     const Mat& q2 = critics_[1].forward_train(sa_, tape_critic_[1]);
-    dq1_.resize(1, B);
-    dq2_.resize(1, B);
     double actor_loss = 0.0;
+    won_[0].clear();  // keeps its capacity: no allocation
+    won_[1].clear();
     for (int b = 0; b < B; ++b) {
       // torch.min picks the first critic on ties; the gradient flows to the chosen one only.
       const bool first = q1_pi_(0, b) <= q2(0, b);
-      dq1_(0, b) = first ? -inv_b : 0.0f;
-      dq2_(0, b) = first ? 0.0f : -inv_b;
+      won_[first ? 0 : 1].push_back(b);
       actor_loss += alpha * logp_(0, b) - (first ? q1_pi_(0, b) : q2(0, b));
     }
     sums.actor += actor_loss / B;
-    dlda_ = critics_[0].backward_input(tape_critic_[0], dq1_).bottomRows(A);
-    dlda_ += critics_[1].backward_input(tape_critic_[1], dq2_).bottomRows(A);
+    // dJ/da: each critic back-propagates only the samples where it is the minimum (the
+    // other's gradient there is zero), half the products of a full pass through each.
+    dlda_.setZero(A, B);
+    dq_.setConstant(1, B, -inv_b);  // d(-mean min Q)/dQ of the winner; first n columns used
+    for (int i = 0; i < 2; ++i) {
+      const auto n = static_cast<Eigen::Index>(won_[i].size());
+      critics_[i].add_input_gradient(tape_critic_[i], won_[i], dq_.leftCols(n), ctx_.obs_dim,
+                                     dlda_);
+    }
     sac::squashed_backward(out, eps_, a_pi_, dlda_, alpha * inv_b, dout_actor_);
     actor_.zero_grad();
     actor_.backward_params(tape_actor_, dout_actor_);
@@ -293,7 +333,8 @@ class SacLearner final : public Learner {
   Mlp<float>::Tape tape_actor_, tape_critic_[2];
   Mat act_eps_, act_logp_;
   Mat eps_, a_pi_, logp_, eps_next_, next_a_, next_logp_, next_sa_, sa_, target_q_, loss_grad_;
-  Mat q1_pi_, dq1_, dq2_, dlda_, dout_actor_;
+  Mat q1_pi_, dq_, dlda_, dout_actor_;
+  std::vector<Eigen::Index> won_[2];  // step 5: the samples where critic i is the minimum
 };
 
 // ent_coef and target_entropy, which need the text and the context.

@@ -2,12 +2,15 @@
 // tile edges (rows 1 to 50, 100 and 200; columns not multiples of 8) and both B layouts; and
 // the determinism promises: the result of a column does not depend on the batch it is in,
 // and one call gives the same bits as the next.
+#include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/nn/gemm.hpp"
+#include "core/random/rng.hpp"
 
 namespace {
 
@@ -119,4 +122,25 @@ TEST_CASE("gemm: a column's bits do not depend on the batch, and calls repeat ex
         CHECK(first3[static_cast<std::size_t>(i)] == all[static_cast<std::size_t>(i)]);
       CHECK(run(p, out, 100) == all);
     }
+}
+
+TEST_CASE("transpose equals Eigen's transpose for block and edge shapes", "[nn][gemm]") {
+  for (const auto& [rows, cols] : {std::pair{1, 1},
+                                   {16, 16},
+                                   {64, 64},
+                                   {64, 4},
+                                   {4, 64},
+                                   {17, 33},
+                                   {256, 256},
+                                   {100, 37},
+                                   {31, 16}}) {
+    rlx::Rng rng(static_cast<std::uint64_t>(rows * 1000 + cols));
+    Eigen::MatrixXf w(rows + 3, cols);  // leading dimension rows + 3: a block of a larger matrix
+    for (Eigen::Index k = 0; k < w.size(); ++k) w(k) = static_cast<float>(rng.uniform(-1, 1));
+    Eigen::MatrixXf t = Eigen::MatrixXf::Constant(cols + 2, rows, 7.0f);
+    rlx::nn::transpose(w.data(), rows, cols, rows + 3, t.data(), cols + 2);
+    CAPTURE(rows, cols);
+    CHECK(t.topRows(cols) == w.topRows(rows).transpose());
+    CHECK((t.bottomRows(2).array() == 7.0f).all());  // nothing written beyond cols rows
+  }
 }

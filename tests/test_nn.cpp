@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "core/nn/activation.hpp"
@@ -352,6 +353,54 @@ TEST_CASE("float network gradients agree with the double network", "[unit][nn]")
     const Eigen::MatrixXf dxf = nf.backward(tf, dy.cast<float>());
     CHECK(rel_error(dxf.cast<double>(), dxd) < 1e-5);
     CHECK(rel_error(Md(nf.grad().cast<double>()), Md(nd.grad())) < 1e-5);
+  }
+}
+
+TEMPLATE_TEST_CASE("add_input_gradient gives each chosen sample backward_input's bits",
+                   "[unit][nn]", float, double) {
+  using M = Matrix<TestType>;
+  Rng rng(9);
+  for (const Activation act : {Activation::kRelu, Activation::kTanh}) {
+    // 64 wide: the float kernel's 64-row tile; 5 inputs, of which rows 3, 4 are wanted.
+    Mlp<TestType> net({5, 64, 64, 1}, act);
+    net.init(Init::kDefault, rng);
+    const Eigen::Index B = 37;
+    const M x = random_matrix(5, B, rng).template cast<TestType>();
+    const M dy = random_matrix(1, B, rng).template cast<TestType>();
+    typename Mlp<TestType>::Tape tape;
+    net.forward_train(x, tape);
+    const M full = net.backward_input(tape, dy);
+    std::vector<Eigen::Index> odd, rest;
+    for (Eigen::Index b = 0; b < B; ++b) (b % 3 == 1 ? odd : rest).push_back(b);
+    M dy_odd(1, static_cast<Eigen::Index>(odd.size()));
+    for (std::size_t k = 0; k < odd.size(); ++k)
+      dy_odd(0, static_cast<Eigen::Index>(k)) = dy(0, odd[k]);
+    M dst = M::Zero(2, B);
+    net.add_input_gradient(tape, odd, dy_odd, 3, dst);
+    // float: core/nn/gemm, whose columns do not depend on the batch, so the bits are equal;
+    // double (no learner trains one) uses Eigen's product, which blocks by shape.
+    const double tol = std::is_same_v<TestType, float> ? 0.0 : 1e-14;
+    for (Eigen::Index b = 0; b < B; ++b) {
+      CAPTURE(b);
+      const bool chosen = b % 3 == 1;
+      for (Eigen::Index r = 0; r < 2; ++r)
+        CHECK(std::abs(double(dst(r, b)) - (chosen ? double(full(3 + r, b)) : 0.0)) <= tol);
+    }
+    // It adds: a second call with the other samples completes the batch, and the tape is
+    // left as forward_train() wrote it (backward_input gives the same bits again).
+    M dy_rest(1, static_cast<Eigen::Index>(rest.size()));
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      dy_rest(0, static_cast<Eigen::Index>(k)) = dy(0, rest[k]);
+    net.add_input_gradient(tape, rest, dy_rest, 3, dst);
+    CHECK((dst - full.bottomRows(2)).cwiseAbs().maxCoeff() <= tol);
+    CHECK(net.backward_input(tape, dy) == full);
+    const M before = dst;
+    net.add_input_gradient(tape, {}, M::Zero(1, 0), 3, dst);  // no samples: nothing changes
+    CHECK(dst == before);
+    CHECK_THROWS_WITH(net.add_input_gradient(tape, {B}, M::Zero(1, 1), 3, dst),
+                      Catch::Contains("outside the taped batch"));
+    CHECK_THROWS_WITH(net.add_input_gradient(tape, {0}, M::Zero(1, 1), 2, dst),
+                      Catch::Contains("dst is 2 x 37"));
   }
 }
 

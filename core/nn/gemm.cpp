@@ -49,7 +49,7 @@ void tile(const GemmArgs& g, std::int64_t i0, std::int64_t j0, __mmask16 last) {
   const std::int64_t k = g.k, lda = g.lda, bsp = g.bsp, bsj = g.bsj;
   constexpr auto kAll = static_cast<__mmask16>(0xFFFF);
   __m512 acc[R][NR];
-#pragma GCC unroll 3
+#pragma GCC unroll 4
   for (int r = 0; r < R; ++r)
 #pragma GCC unroll 8
     for (int c = 0; c < NR; ++c) acc[r][c] = _mm512_setzero_ps();
@@ -57,19 +57,19 @@ void tile(const GemmArgs& g, std::int64_t i0, std::int64_t j0, __mmask16 last) {
   const float* b = g.b + j0 * bsj;
   for (std::int64_t p = 0; p < k; ++p, a += lda, b += bsp) {
     __m512 av[R];
-#pragma GCC unroll 3
+#pragma GCC unroll 4
     for (int r = 0; r < R; ++r)
       av[r] = _mm512_maskz_loadu_ps(r + 1 == R ? last : kAll, a + r * kLanes);
 #pragma GCC unroll 8
     for (int c = 0; c < NR; ++c) {
       const __m512 bv = _mm512_set1_ps(b[c * bsj]);
-#pragma GCC unroll 3
+#pragma GCC unroll 4
       for (int r = 0; r < R; ++r) acc[r][c] = _mm512_fmadd_ps(av[r], bv, acc[r][c]);
     }
   }
 #pragma GCC unroll 8
   for (int c = 0; c < NR; ++c)
-#pragma GCC unroll 3
+#pragma GCC unroll 4
     for (int r = 0; r < R; ++r) {
       const __mmask16 mask = r + 1 == R ? last : kAll;
       const std::int64_t off = i0 + r * kLanes + (j0 + c) * g.ldc;
@@ -103,11 +103,37 @@ void tile_cols(const GemmArgs& g, std::int64_t i0, std::int64_t j0, std::int64_t
   }
 }
 
+// A 64-row product with B read down its columns (a 64-wide layer's forward or dL/dx): one
+// tile of four registers (all 64 rows) by 5 columns, 20 accumulators. Per step of p it loads
+// each broadcast of B once for 64 rows instead of twice for two 32-row tiles; measured on
+// the development machine 3.79 us against 4.09 us for 64 x 100 x 64. (The weight gradient,
+// whose B is read across, measured no gain and keeps the 32 x 8 tile.)
+template <GemmOut O>
+void rows64(const GemmArgs& g) {
+  constexpr std::int64_t kCols = 5;
+  constexpr auto kAll = static_cast<__mmask16>(0xFFFF);
+  std::int64_t j0 = 0;
+  for (; j0 + kCols <= g.n; j0 += kCols) tile<4, kCols, O>(g, 0, j0, kAll);
+  switch (g.n - j0) {
+    case 4:
+      return tile<4, 4, O>(g, 0, j0, kAll);
+    case 3:
+      return tile<4, 3, O>(g, 0, j0, kAll);
+    case 2:
+      return tile<4, 2, O>(g, 0, j0, kAll);
+    case 1:
+      return tile<4, 1, O>(g, 0, j0, kAll);
+    default:
+      return;
+  }
+}
+
 // Row blocks of 32 (two registers); a remainder of at most 16 rows after a full block joins
 // it as one block of three registers (a 100-row layer is 32 + 32 + 36, not 32 x 3 + 4: a
 // one-register tile costs nearly as much per column as a two-register one).
 template <GemmOut O>
 void general(const GemmArgs& g) {
+  if (g.m == 64 && g.bsp == 1) return rows64<O>(g);
   for (std::int64_t j0 = 0; j0 < g.n; j0 += kTileCols) {
     const std::int64_t cols = std::min<std::int64_t>(kTileCols, g.n - j0);
     for (std::int64_t i0 = 0; i0 < g.m;) {
@@ -194,7 +220,58 @@ void run(const GemmArgs& g) {
   general<O>(g);
 }
 
+// A 16 x 16 block: 16 columns of src (16 floats each) in, 16 columns of dst out. Four rounds
+// of lane shuffles: pairs of elements, pairs of pairs, then 128-bit quarters twice.
+void transpose16(const float* s, std::int64_t lds, float* d, std::int64_t ldd) {
+  __m512 r[16], t[16];
+#pragma GCC unroll 16
+  for (int i = 0; i < 16; ++i) r[i] = _mm512_loadu_ps(s + i * lds);
+#pragma GCC unroll 8
+  for (int i = 0; i < 16; i += 2) {
+    t[i] = _mm512_unpacklo_ps(r[i], r[i + 1]);
+    t[i + 1] = _mm512_unpackhi_ps(r[i], r[i + 1]);
+  }
+#pragma GCC unroll 4
+  for (int i = 0; i < 16; i += 4) {
+    r[i] = _mm512_shuffle_ps(t[i], t[i + 2], 0x44);
+    r[i + 1] = _mm512_shuffle_ps(t[i], t[i + 2], 0xEE);
+    r[i + 2] = _mm512_shuffle_ps(t[i + 1], t[i + 3], 0x44);
+    r[i + 3] = _mm512_shuffle_ps(t[i + 1], t[i + 3], 0xEE);
+  }
+#pragma GCC unroll 4
+  for (int i = 0; i < 4; ++i) {
+    t[i] = _mm512_shuffle_f32x4(r[i], r[i + 4], 0x88);
+    t[i + 4] = _mm512_shuffle_f32x4(r[i], r[i + 4], 0xDD);
+    t[i + 8] = _mm512_shuffle_f32x4(r[i + 8], r[i + 12], 0x88);
+    t[i + 12] = _mm512_shuffle_f32x4(r[i + 8], r[i + 12], 0xDD);
+  }
+#pragma GCC unroll 8
+  for (int i = 0; i < 8; ++i) {
+    r[i] = _mm512_shuffle_f32x4(t[i], t[i + 8], 0x88);
+    r[i + 8] = _mm512_shuffle_f32x4(t[i], t[i + 8], 0xDD);
+  }
+#pragma GCC unroll 16
+  for (int i = 0; i < 16; ++i) _mm512_storeu_ps(d + i * ldd, r[i]);
+}
+
+void transpose_impl(const float* src, std::int64_t rows, std::int64_t cols, std::int64_t lds,
+                    float* dst, std::int64_t ldd) {
+  const std::int64_t r16 = rows - rows % kLanes, c16 = cols - cols % kLanes;
+  for (std::int64_t j = 0; j < c16; j += kLanes)
+    for (std::int64_t i = 0; i < r16; i += kLanes)
+      transpose16(src + i + j * lds, lds, dst + j + i * ldd, ldd);
+  // The edges (rows or columns beyond the last multiple of 16), element by element.
+  for (std::int64_t j = 0; j < cols; ++j)
+    for (std::int64_t i = j < c16 ? r16 : 0; i < rows; ++i) dst[j + i * ldd] = src[i + j * lds];
+}
+
 #else  // portable: the same fused chains, one element at a time
+
+void transpose_impl(const float* src, std::int64_t rows, std::int64_t cols, std::int64_t lds,
+                    float* dst, std::int64_t ldd) {
+  for (std::int64_t j = 0; j < cols; ++j)
+    for (std::int64_t i = 0; i < rows; ++i) dst[j + i * ldd] = src[i + j * lds];
+}
 
 template <GemmOut O>
 void run(const GemmArgs& g) {
@@ -220,6 +297,11 @@ void run(const GemmArgs& g) {
 #endif
 
 }  // namespace
+
+void transpose(const float* src, std::int64_t rows, std::int64_t cols, std::int64_t lds, float* dst,
+               std::int64_t ldd) {
+  transpose_impl(src, rows, cols, lds, dst, ldd);
+}
 
 void gemm(const GemmArgs& g, GemmOut out) {
   if (g.m <= 0 || g.n <= 0) return;

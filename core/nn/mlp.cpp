@@ -184,6 +184,18 @@ auto Mlp<Scalar>::backward_input(Tape& tape, const ConstMatrixRef<Scalar>& dout)
   return backward_impl(tape, dout, nullptr, true);
 }
 
+template <typename Scalar>
+void Mlp<Scalar>::check_tape(const char* where, const Tape& tape) const {
+  const auto L = static_cast<std::size_t>(num_layers());
+  if (tape.batch == 0 || tape.out.size() != L || tape.input.rows() != in_dim())
+    throw std::invalid_argument(std::string(where) + ": the tape holds no forward_train() of " +
+                                describe());
+  for (std::size_t i = 0; i < L; ++i)
+    if (tape.out[i].rows() != sizes_[i + 1] || tape.out[i].cols() != tape.batch)
+      throw std::invalid_argument(std::string(where) +
+                                  ": the tape was filled by another network, not " + describe());
+}
+
 // Reverse-mode through y_l = f_l(W_l y_{l-1} + b_l), with y_0 = x:
 //   delta_l = dL/dy_l * f_l'      (elementwise, from the stored output y_l)
 //   dL/dW_l += delta_l y_{l-1}^T,  dL/db_l += sum over the batch of delta_l
@@ -192,13 +204,7 @@ template <typename Scalar>
 auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad,
                                 bool want_dinput) const -> const Mat& {
   const auto L = static_cast<std::size_t>(num_layers());
-  if (tape.batch == 0 || tape.out.size() != L || tape.input.rows() != in_dim())
-    throw std::invalid_argument("Mlp::backward: the tape holds no forward_train() of " +
-                                describe());
-  for (std::size_t i = 0; i < L; ++i)
-    if (tape.out[i].rows() != sizes_[i + 1] || tape.out[i].cols() != tape.batch)
-      throw std::invalid_argument("Mlp::backward: the tape was filled by another network, not " +
-                                  describe());
+  check_tape("Mlp::backward", tape);
   if (dout.rows() != out_dim() || dout.cols() != tape.batch)
     throw std::invalid_argument("Mlp::backward: dL/dout is " + std::to_string(dout.rows()) + " x " +
                                 std::to_string(dout.cols()) + ", expected " +
@@ -233,7 +239,8 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
       // dL/dy_{l-1} = W^T delta, with W^T copied so that the kernel reads it by columns; a
       // ReLU below is applied in the same pass (zero where its output was not positive).
       Mat& wt = tape.wt[i];
-      wt = weight(l).transpose();  // same shape every call: no allocation
+      wt.resize(cols(l), rows(l));  // same shape every call: no allocation
+      transpose(params_.data() + w_off(l), rows(l), cols(l), rows(l), wt.data(), cols(l));
       const bool gate = l > 0 && hidden_ == Activation::kRelu;
       gemm({.m = cols(l),
             .n = tape.batch,
@@ -277,6 +284,80 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
 template <typename Scalar>
 void Mlp<Scalar>::backward_params(Tape& tape, const ConstMatrixRef<Scalar>& dout) {
   backward_impl(tape, dout, grad_.data(), false);
+}
+
+// backward_input() restricted to `samples`: their layer outputs (the activation
+// derivatives need them) are copied into tape.picked, and the deltas and dL/dx use the first
+// n columns of the tape's batch-sized buffers, so nothing is allocated after the first call.
+template <typename Scalar>
+void Mlp<Scalar>::add_input_gradient(Tape& tape, const std::vector<Eigen::Index>& samples,
+                                     const ConstMatrixRef<Scalar>& dout, Eigen::Index row0,
+                                     MatrixRef<Scalar> dst) const {
+  check_tape("Mlp::add_input_gradient", tape);
+  const auto L = static_cast<std::size_t>(num_layers());
+  const auto n = static_cast<Eigen::Index>(samples.size());
+  const Eigen::Index cap = tape.batch;
+  if (dout.rows() != out_dim() || dout.cols() != n || n > cap)
+    throw std::invalid_argument(fmt::format(
+        "Mlp::add_input_gradient: dL/dout is {} x {}, expected {} x {} (out x the samples, at "
+        "most the taped batch of {})",
+        dout.rows(), dout.cols(), out_dim(), n, cap));
+  if (row0 < 0 || row0 >= in_dim() || dst.rows() != in_dim() - row0 || dst.cols() != cap)
+    throw std::invalid_argument(fmt::format(
+        "Mlp::add_input_gradient: dst is {} x {} for input rows from {}; expected {} x {}",
+        dst.rows(), dst.cols(), row0, in_dim() - row0, cap));
+  for (const Eigen::Index c : samples)
+    if (c < 0 || c >= cap)
+      throw std::invalid_argument(fmt::format(
+          "Mlp::add_input_gradient: sample {} is outside the taped batch of {}", c, cap));
+  if (n == 0) return;
+  auto fit = [cap](Mat& m, Eigen::Index rows) {
+    if (m.rows() != rows || m.cols() != cap) m.resize(rows, cap);
+  };
+  if (tape.picked.size() != L) tape.picked.resize(L);
+  for (std::size_t i = 0; i < L; ++i) {
+    Mat& p = tape.picked[i];
+    fit(p, sizes_[i + 1]);
+    fit(tape.delta[i], sizes_[i + 1]);
+    for (Eigen::Index k = 0; k < n; ++k)
+      p.col(k) = tape.out[i].col(samples[static_cast<std::size_t>(k)]);
+  }
+  fit(tape.dinput, in_dim());
+  tape.delta[L - 1].leftCols(n) = dout;
+  multiply_by_derivative<Scalar>(output_, tape.picked[L - 1].leftCols(n),
+                                 tape.delta[L - 1].leftCols(n));
+  for (int l = num_layers() - 1; l >= 0; --l) {
+    const auto i = static_cast<std::size_t>(l);
+    const Eigen::Index r0 = l == 0 ? row0 : 0, m = cols(l) - r0;  // dL/dx rows wanted
+    Mat& dprev = l == 0 ? tape.dinput : tape.delta[i - 1];
+    const bool gate = l > 0 && hidden_ == Activation::kRelu;
+    if constexpr (std::is_same_v<Scalar, float>) {
+      Mat& wt = tape.wt[i];
+      wt.resize(cols(l), rows(l));
+      transpose(params_.data() + w_off(l), rows(l), cols(l), rows(l), wt.data(), cols(l));
+      gemm({.m = m,
+            .n = n,
+            .k = rows(l),
+            .a = wt.data() + r0,
+            .lda = cols(l),
+            .b = tape.delta[i].data(),
+            .bsp = 1,
+            .bsj = rows(l),
+            .c = dprev.data(),
+            .ldc = dprev.rows(),
+            .gate = gate ? tape.picked[i - 1].data() : nullptr},
+           gate ? GemmOut::kStoreReluGate : GemmOut::kStore);
+      if (l > 0 && !gate)
+        multiply_by_derivative<Scalar>(hidden_, tape.picked[i - 1].leftCols(n), dprev.leftCols(n));
+    } else {
+      dprev.topLeftCorner(m, n).noalias() =
+          weight(l).rightCols(m).transpose() * tape.delta[i].leftCols(n);
+      if (l > 0)
+        multiply_by_derivative<Scalar>(hidden_, tape.picked[i - 1].leftCols(n), dprev.leftCols(n));
+    }
+  }
+  for (Eigen::Index k = 0; k < n; ++k)
+    dst.col(samples[static_cast<std::size_t>(k)]) += tape.dinput.col(k).head(in_dim() - row0);
 }
 
 template class Mlp<float>;

@@ -44,7 +44,8 @@ class Mlp {
     Mat input;
     std::vector<Mat> out;
     std::vector<Mat> delta;
-    std::vector<Mat> wt;  // W_l^T, backward's copy (float networks)
+    std::vector<Mat> wt;      // W_l^T, backward's copy (float networks)
+    std::vector<Mat> picked;  // add_input_gradient's copy of the outputs of its samples
     Mat dinput;
     Eigen::Index batch = 0;  // 0 until forward_train() has run
   };
@@ -107,6 +108,16 @@ class Mlp {
   void backward_params(Tape& tape, const ConstMatrixRef<Scalar>& dout);
   // dL/dx only; no parameter gradient is formed (an actor's loss through a frozen critic).
   const Mat& backward_input(Tape& tape, const ConstMatrixRef<Scalar>& dout) const;
+  // dL/dx for some samples of the taped batch only: column k of dout (out x samples.size())
+  // is dL/dy of sample samples[k], and rows [row0, in_dim) of that sample's dL/dx are ADDED to
+  // column samples[k] of dst ((in_dim - row0) x batch). For a loss that reaches each sample
+  // through one of several networks (SAC's min(Q1, Q2)): each network back-propagates only
+  // the samples it won, not the whole batch with zeros for the others. In a float network a
+  // sample's bits are those backward_input() gives it (core/nn/gemm's columns never depend
+  // on the other columns); a double one agrees to rounding.
+  void add_input_gradient(Tape& tape, const std::vector<Eigen::Index>& samples,
+                          const ConstMatrixRef<Scalar>& dout, Eigen::Index row0,
+                          MatrixRef<Scalar> dst) const;
 
  private:
   Eigen::Index rows(int l) const { return sizes_[static_cast<std::size_t>(l) + 1]; }
@@ -118,6 +129,7 @@ class Mlp {
   void check_layer(const char* where, int l) const;
   const Mat& backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad,
                            bool want_dinput) const;
+  void check_tape(const char* where, const Tape& tape) const;
 
   std::vector<int> sizes_;
   std::vector<Eigen::Index> offsets_;  // start of W_l in params_
