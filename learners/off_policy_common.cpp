@@ -163,9 +163,14 @@ void uniform_actions(Rng& rng, Eigen::MatrixXf& actions) {
 }
 
 void concat_rows(const Eigen::MatrixXf& top, const Eigen::MatrixXf& bottom, Eigen::MatrixXf& out) {
-  out.resize(top.rows() + bottom.rows(), top.cols());
-  out.topRows(top.rows()) = top;
-  out.bottomRows(bottom.rows()) = bottom;
+  const Eigen::Index t = top.rows(), b = bottom.rows(), r = t + b;
+  out.resize(r, top.cols());
+  // Column by column: Eigen's assignment of row blocks a few rows tall runs element-wise with
+  // runtime sizes (2 % of a SAC Pendulum run for three 4 x 100 concatenations per update).
+  for (Eigen::Index j = 0; j < top.cols(); ++j) {
+    std::copy_n(top.data() + j * t, t, out.data() + j * r);
+    std::copy_n(bottom.data() + j * b, b, out.data() + j * r + t);
+  }
 }
 
 void store_transitions(const TransitionBatch& b, ReplayBuffer& buffer, ActionNoise& noise,

@@ -144,3 +144,59 @@ TEST_CASE("transpose equals Eigen's transpose for block and edge shapes", "[nn][
     CHECK((t.bottomRows(2).array() == 7.0f).all());  // nothing written beyond cols rows
   }
 }
+
+// The header's promise, bit for bit: C(i, j) is one float FMA chain over p = 0, 1, ... from
+// 0, then the mode's one operation. Every path is covered: the 64-row tile, the 32 x 8 tile
+// with its 1- and 3-register edges, the few-row paths of both B layouts (16-column blocks and
+// their partial last block) and their fallback above 512 terms. (A one-output layer's
+// forward, m = 1 with contiguous A, sums 16 partial chains instead and is left out.)
+TEST_CASE("gemm: every entry is the ordered FMA chain, on every path", "[nn][gemm]") {
+  const GemmOut modes[] = {GemmOut::kStore, GemmOut::kStoreReluGate, GemmOut::kAdd, GemmOut::kBias,
+                           GemmOut::kBiasRelu};
+  unsigned seed = 100;
+  for (const int m : {1, 2, 3, 4, 5, 17, 40, 64, 100})
+    for (const int n : {1, 15, 16, 37})
+      for (const int k : {3, 16, 64, 600})
+        for (const bool nt : {false, true}) {
+          const Problem p = make(m, n, k, nt, seed++);
+          for (const GemmOut out : modes) {
+            const bool bsj1 = nt || k == 1, bsp1 = !nt || n == 1;
+            const bool row_vector_out =
+                m == 1 && bsj1 && (out == GemmOut::kStore || out == GemmOut::kAdd);
+            if (!row_vector_out && m == 1 && bsp1 && k >= 16 && out != GemmOut::kStoreReluGate)
+              continue;  // row_times_matrix: 16 partial chains
+            const std::vector<float> c = run(p, out, n);
+            int wrong = 0;
+            for (int j = 0; j < n; ++j)
+              for (int i = 0; i < m; ++i) {
+                float s = 0.0f;
+                for (int q = 0; q < k; ++q)
+                  s = std::fma(p.a[static_cast<std::size_t>(q) * m + i], b_at(p, q, j), s);
+                const std::size_t ij = static_cast<std::size_t>(j) * m + i;
+                const float bias = p.bias[static_cast<std::size_t>(i)];
+                float e = 0.0f;
+                switch (out) {
+                  case GemmOut::kStore:
+                    e = 0.0f + s;
+                    break;
+                  case GemmOut::kStoreReluGate:
+                    e = p.gate[ij] > 0.0f ? 0.0f + s : 0.0f;
+                    break;
+                  case GemmOut::kAdd:
+                    e = p.c0[ij] + s;
+                    break;
+                  case GemmOut::kBias:
+                    e = s + bias;
+                    break;
+                  case GemmOut::kBiasRelu:
+                    e = std::max(s + bias, 0.0f);
+                    break;
+                }
+                wrong += c[ij] != e;
+              }
+            INFO("m " << m << " n " << n << " k " << k << " nt " << nt << " mode "
+                      << static_cast<int>(out));
+            CHECK(wrong == 0);
+          }
+        }
+}

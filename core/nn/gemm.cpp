@@ -209,14 +209,78 @@ void row_times_matrix(const GemmArgs& g) {
   }
 }
 
+void transpose16(const float* s, std::int64_t lds, float* d, std::int64_t ldd);
+
+// At most 4 rows with B read down its columns (a layer of 1 to 4 outputs, or dL/dx for a
+// few inputs), where the general tile would use 4 or fewer of its 16 lanes: 16 columns of B
+// are transposed into a stack buffer, so that one register holds 16 columns' sums of one row.
+// Each sum is the tile's FMA chain over p from 0 (a * b commutes), so the bits are the same.
+constexpr std::int64_t kFewRows = 4, kFewRowsMaxK = 512;
+
+template <GemmOut O>
+void few_rows(const GemmArgs& g) {
+  alignas(64) float bt[kFewRowsMaxK * kLanes];  // bt[p * 16 + c] = B(p, j0 + c)
+  alignas(64) float sums[kLanes];
+  const std::int64_t k = g.k;
+  for (std::int64_t j0 = 0; j0 < g.n; j0 += kLanes) {
+    const std::int64_t w = std::min<std::int64_t>(kLanes, g.n - j0);
+    const float* b = g.b + j0 * g.bsj;
+    std::int64_t p0 = 0;
+    if (w == kLanes)
+      for (; p0 + kLanes <= k; p0 += kLanes) transpose16(b + p0, g.bsj, bt + p0 * kLanes, kLanes);
+    for (std::int64_t p = p0; p < k; ++p)
+      for (std::int64_t c = 0; c < kLanes; ++c)
+        bt[p * kLanes + c] = c < w ? b[p + c * g.bsj] : 0.0f;
+    for (std::int64_t i = 0; i < g.m; ++i) {
+      __m512 acc = _mm512_setzero_ps();
+      const float* a = g.a + i;
+      for (std::int64_t p = 0; p < k; ++p)
+        acc = _mm512_fmadd_ps(_mm512_set1_ps(a[p * g.lda]), _mm512_load_ps(bt + p * kLanes), acc);
+      _mm512_store_ps(sums, acc);
+      // finish<O>'s arithmetic, one column at a time (C's row is strided)
+      for (std::int64_t c = 0; c < w; ++c) {
+        const std::int64_t off = i + (j0 + c) * g.ldc;
+        float& out = g.c[off];
+        const float s = sums[c];
+        if constexpr (O == GemmOut::kStore) {
+          out = 0.0f + s;
+        } else if constexpr (O == GemmOut::kStoreReluGate) {
+          out = g.gate[off] > 0.0f ? 0.0f + s : 0.0f;
+        } else if constexpr (O == GemmOut::kAdd) {
+          out = out + s;
+        } else {
+          const float v = s + g.bias[i];
+          if constexpr (O == GemmOut::kBiasRelu) {
+            out = 0.0f > v ? 0.0f : v;  // _mm512_max_ps(0, v): v when NaN or a zero
+          } else {
+            out = v;
+          }
+        }
+      }
+    }
+  }
+}
+
 template <GemmOut O>
 void run(const GemmArgs& g) {
   if constexpr (O == GemmOut::kStore || O == GemmOut::kAdd) {
     if (g.m == 1 && g.bsj == 1) return row_vector_out<O>(g);
+    // a weight gradient of a few rows: the same, row by row
+    if (g.m <= kFewRows && g.bsj == 1) {
+      for (std::int64_t i = 0; i < g.m; ++i) {
+        GemmArgs r = g;
+        r.m = 1;
+        r.a = g.a + i;
+        r.c = g.c + i;
+        row_vector_out<O>(r);
+      }
+      return;
+    }
   }
   if constexpr (O != GemmOut::kStoreReluGate) {
     if (g.m == 1 && g.bsp == 1 && g.lda == 1 && g.k >= kLanes) return row_times_matrix<O>(g);
   }
+  if (g.m <= kFewRows && g.bsp == 1 && g.k >= kLanes && g.k <= kFewRowsMaxK) return few_rows<O>(g);
   general<O>(g);
 }
 
@@ -257,9 +321,15 @@ void transpose16(const float* s, std::int64_t lds, float* d, std::int64_t ldd) {
 void transpose_impl(const float* src, std::int64_t rows, std::int64_t cols, std::int64_t lds,
                     float* dst, std::int64_t ldd) {
   const std::int64_t r16 = rows - rows % kLanes, c16 = cols - cols % kLanes;
-  for (std::int64_t j = 0; j < c16; j += kLanes)
-    for (std::int64_t i = 0; i < r16; i += kLanes)
-      transpose16(src + i + j * lds, lds, dst + j + i * ldd, ldd);
+  // 32 x 32 super-blocks: with a leading dimension of 256 floats (1 KiB) the 16 rows a block
+  // writes fall into a few L1 sets, and a sweep over a whole 256-wide row of blocks evicts
+  // them before they are complete (256 x 256: 13 us in plain block order, 4 us so).
+  constexpr std::int64_t kSuper = 2 * kLanes;
+  for (std::int64_t jb = 0; jb < c16; jb += kSuper)
+    for (std::int64_t ib = 0; ib < r16; ib += kSuper)
+      for (std::int64_t j = jb; j < std::min(c16, jb + kSuper); j += kLanes)
+        for (std::int64_t i = ib; i < std::min(r16, ib + kSuper); i += kLanes)
+          transpose16(src + i + j * lds, lds, dst + j + i * ldd, ldd);
   // The edges (rows or columns beyond the last multiple of 16), element by element.
   for (std::int64_t j = 0; j < cols; ++j)
     for (std::int64_t i = j < c16 ? r16 : 0; i < rows; ++i) dst[j + i * ldd] = src[i + j * lds];

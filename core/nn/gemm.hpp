@@ -52,7 +52,7 @@ void gemm(const GemmArgs& g, GemmOut out);
 // dst = src^T: src is rows x cols (column-major, leading dimension lds), dst cols x rows
 // (leading dimension ldd). A copy, so exact. backward's W^T: with AVX-512, 16 x 16 blocks
 // are transposed in registers (Eigen's assignment of a transpose reads one operand with a
-// stride: 57 us for 256 x 256 on the development machine, this 4 us).
+// stride: 57 us for 256 x 256 on the development machine, this 6 us).
 void transpose(const float* src, std::int64_t rows, std::int64_t cols, std::int64_t lds, float* dst,
                std::int64_t ldd);
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -319,8 +320,11 @@ void Mlp<Scalar>::add_input_gradient(Tape& tape, const std::vector<Eigen::Index>
     Mat& p = tape.picked[i];
     fit(p, sizes_[i + 1]);
     fit(tape.delta[i], sizes_[i + 1]);
+    if (i + 1 == L && output_ == Activation::kLinear) continue;  // its derivative reads nothing
+    const Eigen::Index r = p.rows();
     for (Eigen::Index k = 0; k < n; ++k)
-      p.col(k) = tape.out[i].col(samples[static_cast<std::size_t>(k)]);
+      std::copy_n(tape.out[i].data() + samples[static_cast<std::size_t>(k)] * r, r,
+                  p.data() + k * r);
   }
   fit(tape.dinput, in_dim());
   tape.delta[L - 1].leftCols(n) = dout;

@@ -1,5 +1,6 @@
 #include "core/nn/optim.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -40,12 +41,20 @@ void Adam<Scalar>::step(VectorRef<Scalar> params, const ConstVectorRef<Scalar>& 
   const auto step_size = static_cast<Scalar>(config_.lr / bc1);
   const auto inv_sqrt_bc2 = static_cast<Scalar>(1.0 / std::sqrt(bc2));
   const auto eps = static_cast<Scalar>(config_.eps);
-  auto m = state_.m.array();
-  auto v = state_.v.array();
-  const auto g = grad.array();
-  m = b1 * m + (Scalar(1) - b1) * g;
-  v = b2 * v + (Scalar(1) - b2) * g.square();
-  params.array() -= step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+  // Blocks of 2,048 entries (8 KiB of each of m, v, grad and params, so they stay in L1
+  // between the three passes); the same expressions, so the same bits as whole-vector passes,
+  // which at 256-256 sizes (67k parameters) went to L2 three times.
+  constexpr Eigen::Index kBlock = 2048;
+  const Eigen::Index n = params.size();
+  for (Eigen::Index i = 0; i < n; i += kBlock) {
+    const Eigen::Index w = std::min(kBlock, n - i);
+    auto m = state_.m.segment(i, w).array();
+    auto v = state_.v.segment(i, w).array();
+    const auto g = grad.segment(i, w).array();
+    m = b1 * m + (Scalar(1) - b1) * g;
+    v = b2 * v + (Scalar(1) - b2) * g.square();
+    params.segment(i, w).array() -= step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+  }
 }
 
 template <typename Scalar>
