@@ -131,8 +131,10 @@ void rows64(const GemmArgs& g) {
 // Row blocks of 32 (two registers); a remainder of at most 16 rows after a full block joins
 // it as one block of three registers (a 100-row layer is 32 + 32 + 36, not 32 x 3 + 4: a
 // one-register tile costs nearly as much per column as a two-register one).
+// Not inlined into run(): inlined there next to the few-row paths, GCC 12 compiled the
+// weight gradient's tiles 20 % slower (256 x 256 x 256: 196 us against 157 us).
 template <GemmOut O>
-void general(const GemmArgs& g) {
+[[gnu::noinline]] void general(const GemmArgs& g) {
   if (g.m == 64 && g.bsp == 1) return rows64<O>(g);
   for (std::int64_t j0 = 0; j0 < g.n; j0 += kTileCols) {
     const std::int64_t cols = std::min<std::int64_t>(kTileCols, g.n - j0);
