@@ -36,8 +36,9 @@ constexpr Eigen::Index kChunk = 16;
 
 Lanes log_std_of(const Eigen::MatrixXf& out, Eigen::Index row, Eigen::Index b0, Eigen::Index w) {
   Lanes v = Lanes::Zero();
-  for (Eigen::Index k = 0; k < w; ++k) v(k) = out(row, b0 + k);
-  return v.max(kLogStdMin).min(kLogStdMax);
+  // std::clamp keeps a NaN (a diverged actor stays visible), which Eigen's max / min do not
+  for (Eigen::Index k = 0; k < w; ++k) v(k) = std::clamp(out(row, b0 + k), kLogStdMin, kLogStdMax);
+  return v;
 }
 
 Lanes gather(const Eigen::MatrixXf& m, Eigen::Index row, Eigen::Index b0, Eigen::Index w) {
