@@ -12,7 +12,8 @@
 // heap beyond 128 KiB (256-256 layers at batch 256), which glibc hands back to the system
 // after each product; Eigen's AVX-512 register tile (48 x 4) also wastes most of a 64-row
 // layer. This kernel reads the operands in place (they fit in L2 at these sizes) with a
-// 32 x 8 register tile and never allocates.
+// 32 x 8 register tile (64 x 5 for a 64-row layer; 1 to 4 rows go through a transposed
+// block of B instead) and never allocates.
 //
 // Determinism: every C(i, j) is a fused multiply-add chain over p = 0, 1, ..., k - 1 in that
 // order starting from 0 (one rounding per step), whatever the shape, the batch or the
