@@ -26,6 +26,7 @@ DqnContinuous::DqnContinuous(const DqnContinuousConfig& cfg, const LearnerContex
   explore_.assign(static_cast<std::size_t>(ctx.n_envs), 0);
   mb_x_.resize(ctx.obs_dim + 1, cfg.batch_size);
   mb_y_.resize(1, cfg.batch_size);
+  curves_.columns = {"train_step", "epoch", "window", "loss", "val_loss"};
 }
 
 double DqnContinuous::epsilon() const {
@@ -148,7 +149,7 @@ double DqnContinuous::form_targets() {
   return sum_y / static_cast<double>(n);
 }
 
-double DqnContinuous::fit(Rng& rng, int& n_train) {
+double DqnContinuous::fit(Rng& rng, int& n_train, bool record) {
   // Keras fit(x, y, epochs, batch_size, validation_split, shuffle=True): the last
   // validation_split of the samples (taken before shuffling) are held out; the training
   // part is reshuffled every epoch; the final partial batch is used.
@@ -176,23 +177,30 @@ double DqnContinuous::fit(Rng& rng, int& n_train) {
       opt_.step(q_.params(), q_.grad());
       epoch_loss += static_cast<double>(l) * nb;  // Keras: sample-weighted mean over the epoch
     }
+    if (record) {  // Keras' history: the epoch's loss and val_loss after its last step
+      const double row[] = {static_cast<double>(train_steps_ + 1), static_cast<double>(epoch + 1),
+                            static_cast<double>(n), epoch_loss / n_train, validation_loss(n_train)};
+      curves_.values.insert(curves_.values.end(), std::begin(row), std::end(row));
+    }
   }
   return epoch_loss / n_train;
+}
+
+double DqnContinuous::validation_loss(int n_train) {
+  const auto n = static_cast<int>(fit_x_.cols());
+  if (n_train >= n) return std::numeric_limits<double>::quiet_NaN();
+  const auto& pred = q_.forward(fit_x_.rightCols(n - n_train), ws_val_);
+  return nn::compute_loss<float>(cfg_.loss, pred, fit_y_.tail(n - n_train).transpose(), grad_val_);
 }
 
 void DqnContinuous::train_step(Rng& rng, double& loss, double& val_loss, double& mean_target) {
   select_window(rng);
   mean_target = form_targets();
   int n_train = 0;
-  loss = fit(rng, n_train);
+  const bool record = cfg_.fit_curves_every > 0 && (train_steps_ + 1) % cfg_.fit_curves_every == 0;
+  loss = fit(rng, n_train, record);
   // The held-out loss after the fit (Keras' val_loss of the last epoch).
-  const auto n = static_cast<int>(fit_x_.cols());
-  val_loss = std::numeric_limits<double>::quiet_NaN();
-  if (n_train < n) {
-    const auto& pred = q_.forward(fit_x_.rightCols(n - n_train), ws_val_);
-    val_loss =
-        nn::compute_loss<float>(cfg_.loss, pred, fit_y_.tail(n - n_train).transpose(), grad_val_);
-  }
+  val_loss = validation_loss(n_train);
   ++train_steps_;
   // Lines 17-18: theta' <- theta every target_update_interval training steps.
   if (train_steps_ % cfg_.target_update_interval == 0) target_.params() = q_.params();
@@ -207,6 +215,13 @@ void DqnContinuous::visit_state(StateVisitor& v) {
   v.value("dqn_continuous.pending_trains", pending_trains_);
   v.value("dqn_continuous.steps", steps_);
   v.value("dqn_continuous.train_steps", train_steps_);
+  if (cfg_.fit_curves_every > 0) {
+    v.vector("dqn_continuous.fit_curves", curves_.values);
+    if (v.loading() && curves_.values.size() % curves_.columns.size() != 0)
+      throw std::runtime_error(
+          "checkpoint tensor 'dqn_continuous.fit_curves' is not a whole "
+          "number of rows");
+  }
 }
 
 // ===== schema, spec and factory ==============================================================
@@ -275,7 +290,13 @@ void fit_options(Schema<C>& s) {
       .number("golden_tol", &C::golden_tol, "normalised action",
               "golden-section stop: bracket width in NORMALISED action units of [-1, 1]; the "
               "thesis's 0.05 N m is 0.05 / tau_max (lateral 0.00625, longitudinal 0.04)",
-              1e-6, 2);
+              1e-6, 2)
+      .integer("fit_curves_every", &C::fit_curves_every,
+               "0: off; n > 0: record the training loss and the held-out loss after every epoch "
+               "of every n-th fit (training steps n, 2n, ...) into fit_curves.csv, as Keras' "
+               "fit history (002 Figs. 4.2, 4.8); each recorded epoch costs one forward pass "
+               "over the held-out samples",
+               0, 1e9, "training steps");
 }
 
 std::unique_ptr<Learner> make_dqn_continuous(const LearnerConfig& cfg, const LearnerContext& ctx,

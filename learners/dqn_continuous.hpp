@@ -126,6 +126,7 @@ struct DqnContinuousConfig {
   nn::Loss loss = nn::Loss::kMae;
   int target_update_interval = 1;  // training steps between Q' <- Q
   double golden_tol = 0.05;        // bracket width, normalised action units
+  long fit_curves_every = 0;       // 0: off; n: per-epoch losses of every n-th fit
 };
 
 // The options in the order of the struct (rlx list learners dqn_continuous).
@@ -143,6 +144,9 @@ class DqnContinuous final : public Learner {
   void visit_state(StateVisitor& v) override;
   std::string name() const override { return "dqn_continuous"; }
   std::optional<PolicyGraph> policy_graph() const override;
+  const FitCurves* fit_curves() const override {
+    return cfg_.fit_curves_every > 0 ? &curves_ : nullptr;
+  }
 
   // eps_k = max(eps_min, eps_0 decay^k) after k finished episodes.
   double epsilon() const;
@@ -170,8 +174,11 @@ class DqnContinuous final : public Learner {
   void select_window(Rng& rng);
   // Targets of Algorithm 2 line 14 into fit_y_; returns their mean.
   double form_targets();
-  // Keras fit on fit_x_ -> fit_y_; returns the last epoch's training loss and n_train.
-  double fit(Rng& rng, int& n_train);
+  // Keras fit on fit_x_ -> fit_y_; returns the last epoch's training loss and n_train. With
+  // `record`, appends one row per epoch to curves_.
+  double fit(Rng& rng, int& n_train, bool record);
+  // The loss on the held-out part of the window (samples n_train ..), NaN when there is none.
+  double validation_loss(int n_train);
 
   DqnContinuousConfig cfg_;
   int obs_dim_ = 0;
@@ -195,6 +202,7 @@ class DqnContinuous final : public Learner {
   std::vector<long> window_;
   std::vector<int> order_;
   ReplaySample window_data_;
+  FitCurves curves_;  // columns: train_step, epoch, window, loss, val_loss
 };
 
 }  // namespace rlx

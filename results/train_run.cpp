@@ -67,6 +67,18 @@ nlohmann::json eval_json(const EvalRecord& e) {
   return j;
 }
 
+// One row per recorded epoch, the learner's columns (dqn_continuous: train_step, epoch,
+// window, loss, val_loss).
+std::string fit_curves_csv(const FitCurves& c) {
+  CsvWriter csv(c.columns);
+  const std::size_t w = c.columns.size();
+  for (std::size_t i = 0; i + w <= c.values.size(); i += w) {
+    for (std::size_t k = 0; k < w; ++k) csv.add(c.values[i + k]);
+    csv.end_row();
+  }
+  return csv.text();
+}
+
 // Reads timing.csv back (resume): wall seconds per episode (none when the file is missing).
 std::vector<double> read_timing(const std::string& path) {
   std::vector<double> out;
@@ -179,6 +191,8 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   write_file_atomic(dir + "/episodes.csv", episodes_csv(trainer.episodes(), has_success));
   write_file_atomic(dir + "/timing.csv", timing_csv(trainer.episodes()));
   write_file_atomic(dir + "/evals.csv", evals_csv(trainer.evals()));
+  if (const FitCurves* curves = learner.fit_curves())
+    write_file_atomic(dir + "/fit_curves.csv", fit_curves_csv(*curves));
 }
 
 // Longest a log file goes without a progress line while a trial runs.

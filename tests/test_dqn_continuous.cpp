@@ -18,8 +18,10 @@
 #include "core/env/env.hpp"
 #include "learners/dqn_continuous.hpp"
 #include "learners/registry.hpp"
+#include "results/csv.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"
 
 namespace {
@@ -251,6 +253,101 @@ TEST_CASE("dqn_continuous is deterministic and resumes from a checkpoint bit for
   Rng r3(0);
   auto l3 = make_learner(other, *env, r3);
   CHECK_THROWS_AS(l3->load(store), std::runtime_error);
+}
+
+TEST_CASE("dqn_continuous fit curves record Keras' history without changing training",
+          "[unit][dqn_continuous][fit_curves]") {
+  const std::vector<std::string> base = {"learner.epochs=3", "learner.hidden=[16, 16]",
+                                         "learner.memory_window=300", "learner.learning_starts=20"};
+  std::vector<std::string> with = base;
+  with.push_back("learner.fit_curves_every=2");
+  const rlx::Scenario plain_sc = rlx::load_scenario(kLateral, base);
+  const rlx::Scenario sc = rlx::load_scenario(kLateral, with);
+  auto env = rlx::make_env(sc);
+  auto run = [&](const rlx::Scenario& s, int episodes) {
+    Rng rng(5);
+    auto l = make_learner(s, *env, rng);
+    EnvLoop loop(s, 105);
+    loop.run_episodes(*l, rng, episodes);
+    return l;
+  };
+  const auto plain = run(plain_sc, 25);
+  const auto rec = run(sc, 25);
+  const auto& qp = dynamic_cast<rlx::DqnContinuous&>(*plain);
+  const auto& qr = dynamic_cast<rlx::DqnContinuous&>(*rec);
+  // The held-out forward passes touch neither the weights nor the random streams.
+  CHECK(qp.q_network().params() == qr.q_network().params());
+  CHECK(plain->fit_curves() == nullptr);
+
+  const rlx::FitCurves* c = rec->fit_curves();
+  REQUIRE(c != nullptr);
+  REQUIRE(c->columns ==
+          std::vector<std::string>{"train_step", "epoch", "window", "loss", "val_loss"});
+  const long fits = qr.train_steps() / 2;  // training steps 2, 4, ...
+  REQUIRE(fits >= 5);
+  REQUIRE(c->values.size() == static_cast<std::size_t>(fits * 3 * 5));
+  for (long f = 0; f < fits; ++f)
+    for (int e = 0; e < 3; ++e) {
+      const double* row = c->values.data() + (f * 3 + e) * 5;
+      CHECK(row[0] == static_cast<double>(2 * (f + 1)));
+      CHECK(row[1] == e + 1);
+      CHECK(row[2] >= 20);
+      CHECK(row[2] <= 300);
+      CHECK(std::isfinite(row[3]));
+      CHECK(row[3] >= 0);
+      CHECK(std::isfinite(row[4]));  // validation_split 0.3 holds samples out of every window
+      CHECK(row[4] >= 0);
+    }
+
+  // Resume mid-run: the recorded rows travel in the checkpoint.
+  Rng rng(7);
+  auto l1 = make_learner(sc, *env, rng);
+  EnvLoop loop1(sc, 107);
+  loop1.run_episodes(*l1, rng, 12);
+  rlx::TensorStore store;
+  l1->save(store);
+  Rng fresh(1);
+  auto l2 = make_learner(sc, *env, fresh);
+  l2->load(store);
+  CHECK(l2->fit_curves()->values == l1->fit_curves()->values);
+  Rng rng2 = rng;
+  EnvLoop loop2(sc, 0);
+  loop2.copy_state_from(loop1);
+  loop1.run_episodes(*l1, rng, 8);
+  loop2.run_episodes(*l2, rng2, 8);
+  CHECK(l2->fit_curves()->values == l1->fit_curves()->values);
+  CHECK(l1->fit_curves()->values.size() >
+        rlx::element_count(store.at("dqn_continuous.fit_curves").shape));
+
+  // A damaged record is named, not half-read.
+  rlx::TensorStore broken = store;
+  const double three[] = {1.0, 2.0, 3.0};
+  broken.put_f64("dqn_continuous.fit_curves", three, {3});
+  CHECK_THROWS_WITH(l2->load(broken), Catch::Contains("dqn_continuous.fit_curves"));
+}
+
+TEST_CASE("rlx train writes fit_curves.csv whose last row is the last update's losses",
+          "[unit][dqn_continuous][fit_curves][cli]") {
+  const rlx::test::TempDir tmp("fit_curves");
+  std::string out;
+  REQUIRE(rlx::test::run_rlx("train " + kLateral +
+                                 " --set train.steps=400 --set learner.epochs=4 --set "
+                                 "learner.fit_curves_every=1 --set 'train.seeds=[0]' --quiet "
+                                 "--out " +
+                                 tmp.str(),
+                             out) == 0);
+  const rlx::CsvTable t = rlx::read_csv_file(tmp.str() + "/seed0/fit_curves.csv");
+  REQUIRE(t.header ==
+          std::vector<std::string>{"train_step", "epoch", "window", "loss", "val_loss"});
+  REQUIRE(t.rows.size() >= 8);
+  REQUIRE(t.rows.size() % 4 == 0);
+  const std::string summary = rlx::test::read_file(tmp.str() + "/seed0/summary.json");
+  const auto& last = t.rows.back();
+  CHECK(last[1] == "4");
+  // summary.json's last_update holds the same numbers (the same shortest round-trip text).
+  CHECK_THAT(summary, Catch::Contains("\"loss\": " + last[3]));
+  CHECK_THAT(summary, Catch::Contains("\"val_loss\": " + last[4]));
+  CHECK_THAT(summary, Catch::Contains("\"train_steps\": " + last[0]));
 }
 
 TEST_CASE("dqn_continuous learns to hold the MEUR roll axis upright (short)",

@@ -54,6 +54,14 @@ struct LearnerMetrics {
   }
 };
 
+// What a learner records about its own fits beyond the per-update scalars: one row per epoch
+// of a recorded fit (dqn_continuous's fit_curves_every, the MAE curves of 002 Figs. 4.2 and
+// 4.8). The runner writes it as fit_curves.csv in the seed directory.
+struct FitCurves {
+  std::vector<std::string> columns;
+  std::vector<double> values;  // row-major: columns.size() entries per row
+};
+
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -85,6 +93,8 @@ class Learner {
   // The greedy policy as data (layers, observation normalisation, output head) for
   // `rlx export`; nullopt (the default) for a learner without a network policy.
   virtual std::optional<PolicyGraph> policy_graph() const;
+  // The recorded fit curves; nullptr (the default) when the learner records none.
+  virtual const FitCurves* fit_curves() const { return nullptr; }
 };
 
 }  // namespace rlx
