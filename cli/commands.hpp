@@ -38,6 +38,9 @@ int run_diff(const std::string& a, const std::string& b, double rtol, double ato
 
 // rlx plot curves | trajectory | table: write an SVG and/or PNG (by --out's extension).
 int run_plot_curves(const std::string& dir, const std::string& out, const std::string& title);
+// fit_curves.csv's loss against epoch for one recorded fit (fit < 0: each seed's last).
+int run_plot_fit(const std::string& dir, const std::string& loss, long fit, const std::string& out,
+                 const std::string& title);
 int run_plot_trajectory(const std::vector<std::string>& files,
                         const std::vector<std::string>& labels,
                         const std::vector<std::string>& vars, const std::string& scenario,

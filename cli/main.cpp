@@ -216,10 +216,11 @@ Command add_diff(CLI::App& app) {
 
 Command add_plot(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "plot", "Draw learning curves, trajectories or a sweep table as SVG and/or PNG");
+      "plot", "Draw learning curves, fit curves, trajectories or a sweep table as SVG and/or PNG");
   cmd->require_subcommand(1);
   struct Opts {
-    std::string dir, table, metric, scenario, out, title;
+    std::string dir, table, metric, scenario, out, title, loss = "val_loss";
+    long fit = -1;
     std::vector<std::string> files, labels, vars;
   };
   auto o = std::make_shared<Opts>();
@@ -232,6 +233,20 @@ Command add_plot(CLI::App& app) {
       ->required();
   curves->add_option("--out", o->out, out_help)->required();
   curves->add_option("--title", o->title, "Figure title (default: the directory name)");
+  auto* fit = cmd->add_subcommand(
+      "fit",
+      "A recorded fit's loss against its epochs (fit_curves.csv, dqn_continuous with "
+      "fit_curves_every): the mean over seeds with its 95 % Student-t band, one line per sweep "
+      "setting");
+  fit->add_option("dir", o->dir, "A train run (DIR/seed<k>/) or a sweep (DIR/trials/)")->required();
+  fit->add_option("--loss", o->loss, "val_loss (held out, the default) or loss (training)")
+      ->check(CLI::IsMember({"val_loss", "loss"}));
+  fit->add_option("--fit", o->fit,
+                  "Training step of the fit to draw, as fit_curves.csv's train_step (default: "
+                  "each seed's last recorded fit)")
+      ->check(CLI::PositiveNumber);
+  fit->add_option("--out", o->out, out_help)->required();
+  fit->add_option("--title", o->title, "Figure title (default: the directory, loss and fit)");
   auto* trajectory = cmd->add_subcommand(
       "trajectory", "States and inputs of trajectory CSVs against time, one panel per variable");
   trajectory->add_option("files", o->files, "Trajectory CSVs (rlx simulate --out), overlaid")
@@ -252,8 +267,10 @@ Command add_plot(CLI::App& app) {
   table->add_option("--metric", o->metric, "Metric, e.g. eval.mean_return")->required();
   table->add_option("--out", o->out, out_help)->required();
   table->add_option("--title", o->title, "Figure title (default: the metric)");
-  return {cmd, [o, curves, trajectory] {
+  return {cmd, [o, curves, fit, trajectory] {
             if (curves->parsed()) return rlx::cli::run_plot_curves(o->dir, o->out, o->title);
+            if (fit->parsed())
+              return rlx::cli::run_plot_fit(o->dir, o->loss, o->fit, o->out, o->title);
             if (trajectory->parsed())
               return rlx::cli::run_plot_trajectory(o->files, o->labels, o->vars, o->scenario,
                                                    o->out, o->title);

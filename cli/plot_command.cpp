@@ -37,6 +37,19 @@ int run_plot_curves(const std::string& dir, const std::string& out, const std::s
   });
 }
 
+int run_plot_fit(const std::string& dir, const std::string& loss, long fit, const std::string& out,
+                 const std::string& title) {
+  return plot(out, [&] {
+    const CurveSource src = fit_curve_source(loss, fit);
+    std::filesystem::path named = std::filesystem::absolute(dir).lexically_normal();
+    if (named.filename().empty()) named = named.parent_path();
+    const std::string which = fit < 0 ? "last recorded fit" : "fit " + std::to_string(fit);
+    return learning_curve_figure(
+        read_learning_curves(dir, src),
+        title.empty() ? named.filename().string() + ": " + loss + ", " + which : title, src);
+  });
+}
+
 int run_plot_trajectory(const std::vector<std::string>& files,
                         const std::vector<std::string>& labels,
                         const std::vector<std::string>& vars, const std::string& scenario,

@@ -1,5 +1,7 @@
 #include "results/learning_curves.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -14,15 +16,15 @@ namespace rlx {
 namespace fs = std::filesystem;
 namespace {
 
-// seed<k> subdirectories holding an evals.csv, in seed order (seed2 before seed10).
-std::vector<fs::path> seed_dirs(const fs::path& dir) {
+// seed<k> subdirectories holding the source's file, in seed order (seed2 before seed10).
+std::vector<fs::path> seed_dirs(const fs::path& dir, const CurveSource& src) {
   std::vector<std::pair<long, fs::path>> found;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (!e.is_directory() || name.rfind("seed", 0) != 0 || name.size() == 4) continue;
     if (!std::all_of(name.begin() + 4, name.end(), [](char c) { return c >= '0' && c <= '9'; }))
       continue;
-    if (fs::exists(e.path() / "evals.csv")) found.emplace_back(std::stol(name.substr(4)), e.path());
+    if (fs::exists(e.path() / src.file)) found.emplace_back(std::stol(name.substr(4)), e.path());
   }
   std::sort(found.begin(), found.end());
   std::vector<fs::path> out;
@@ -30,20 +32,44 @@ std::vector<fs::path> seed_dirs(const fs::path& dir) {
   return out;
 }
 
-SeedCurve read_seed_curve(const fs::path& seed_dir) {
-  const std::string file = (seed_dir / "evals.csv").string();
+SeedCurve read_seed_curve(const fs::path& seed_dir, const CurveSource& src) {
+  const std::string file = (seed_dir / src.file).string();
   const CsvTable t = read_csv_file(file);
   SeedCurve c;
   c.seed_dir = seed_dir.string();
-  c.steps = column_numbers(t, column_index(t, "steps", file));
-  c.returns = column_numbers(t, column_index(t, "mean_return", file));
-  return c;
+  c.steps = column_numbers(t, column_index(t, src.x, file));
+  c.returns = column_numbers(t, column_index(t, src.y, file));
+  if (src.group.empty()) return c;
+  const std::vector<double> group = column_numbers(t, column_index(t, src.group, file));
+  double want = src.group_value;
+  if (want < 0)
+    for (double g : group)
+      if (std::isfinite(g)) want = std::max(want, g);
+  SeedCurve kept;
+  kept.seed_dir = c.seed_dir;
+  for (std::size_t i = 0; i < group.size(); ++i)
+    if (group[i] == want) {
+      kept.steps.push_back(c.steps[i]);
+      kept.returns.push_back(c.returns[i]);
+    }
+  if (kept.steps.empty()) {
+    std::string have;
+    double last = -1;
+    for (double g : group)
+      if (g != last && std::isfinite(g)) {
+        have += (have.empty() ? "" : ", ") + fmt::format("{}", g);
+        last = g;
+      }
+    throw std::runtime_error(fmt::format("{}: no rows with {} = {} (recorded: {})", file, src.group,
+                                         want, have.empty() ? "none" : have));
+  }
+  return kept;
 }
 
-LearningCurve read_curve(const fs::path& dir, const std::string& label) {
+LearningCurve read_curve(const fs::path& dir, const std::string& label, const CurveSource& src) {
   LearningCurve c;
   c.label = label;
-  for (const auto& s : seed_dirs(dir)) c.seeds.push_back(read_seed_curve(s));
+  for (const auto& s : seed_dirs(dir, src)) c.seeds.push_back(read_seed_curve(s, src));
   c.points = curve_over_seeds(c.seeds);
   return c;
 }
@@ -69,6 +95,22 @@ std::string setting_label(const SweepManifest& m, std::size_t setting) {
 
 }  // namespace
 
+CurveSource fit_curve_source(const std::string& column, long fit) {
+  if (column != "val_loss" && column != "loss")
+    throw std::invalid_argument("--loss '" + column +
+                                "': fit_curves.csv has 'val_loss' (held-out) and 'loss' "
+                                "(training)");
+  CurveSource s;
+  s.file = "fit_curves.csv";
+  s.x = "epoch";
+  s.y = column;
+  s.x_label = "epoch of the fit";
+  s.y_label = column == "val_loss" ? "held-out loss (val_loss)" : "training loss";
+  s.group = "train_step";
+  s.group_value = fit < 0 ? -1.0 : static_cast<double>(fit);
+  return s;
+}
+
 std::vector<CurvePoint> curve_over_seeds(const std::vector<SeedCurve>& seeds) {
   std::map<double, std::vector<double>> at_step;  // ordered by steps
   for (const auto& s : seeds)
@@ -89,7 +131,7 @@ std::vector<CurvePoint> curve_over_seeds(const std::vector<SeedCurve>& seeds) {
   return points;
 }
 
-std::vector<LearningCurve> read_learning_curves(const std::string& dir) {
+std::vector<LearningCurve> read_learning_curves(const std::string& dir, const CurveSource& src) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw std::runtime_error("'" + dir + "': no such directory");
   std::vector<LearningCurve> curves;
@@ -98,7 +140,7 @@ std::vector<LearningCurve> read_learning_curves(const std::string& dir) {
     for (std::size_t i = 0; i < m.settings.size(); ++i) {
       const fs::path group = root / m.setting_dir(i);
       if (!fs::is_directory(group)) continue;  // another shard's setting
-      LearningCurve c = read_curve(group, setting_label(m, i));
+      LearningCurve c = read_curve(group, setting_label(m, i), src);
       if (!c.seeds.empty()) curves.push_back(std::move(c));
     }
   } else if (fs::is_directory(root / "trials")) {
@@ -107,34 +149,35 @@ std::vector<LearningCurve> read_learning_curves(const std::string& dir) {
       if (e.is_directory()) groups.push_back(e.path());
     std::sort(groups.begin(), groups.end());  // s001_ < s002_ ...: the grid's setting order
     for (const auto& g : groups) {
-      LearningCurve c = read_curve(g, setting_label(g.filename().string()));
+      LearningCurve c = read_curve(g, setting_label(g.filename().string()), src);
       if (!c.seeds.empty()) curves.push_back(std::move(c));
     }
-  } else if (fs::exists(root / "evals.csv")) {
+  } else if (fs::exists(root / src.file)) {
     LearningCurve c;
-    c.seeds.push_back(read_seed_curve(root));
+    c.seeds.push_back(read_seed_curve(root, src));
     c.label = root.filename().string();
     c.points = curve_over_seeds(c.seeds);
     curves.push_back(std::move(c));
   } else {
-    LearningCurve c = read_curve(root, "");
+    LearningCurve c = read_curve(root, "", src);
     if (!c.seeds.empty()) curves.push_back(std::move(c));
   }
   if (curves.empty())
-    throw std::runtime_error("'" + dir +
-                             "': no evals.csv found (looked for DIR/evals.csv, "
-                             "DIR/seed<k>/evals.csv and DIR/trials/*/seed<k>/evals.csv)");
+    throw std::runtime_error("'" + dir + "': no " + src.file + " found (looked for DIR/" +
+                             src.file + ", DIR/seed<k>/" + src.file + " and DIR/trials/*/seed<k>/" +
+                             src.file + ")");
   return curves;
 }
 
-Figure learning_curve_figure(const std::vector<LearningCurve>& curves, const std::string& title) {
+Figure learning_curve_figure(const std::vector<LearningCurve>& curves, const std::string& title,
+                             const CurveSource& src) {
   PlotPanel panel;
   std::size_t most_seeds = 0;
   for (const auto& c : curves) most_seeds = std::max(most_seeds, c.seeds.size());
   panel.title =
       most_seeds > 1 ? "mean over seeds, 95 % confidence band (Student t)" : "one seed: no band";
-  panel.x_label = "environment steps";
-  panel.y_label = "evaluation return";
+  panel.x_label = src.x_label;
+  panel.y_label = src.y_label;
   for (const auto& c : curves) {
     PlotSeries s;
     s.label = (c.label.empty() ? "mean" : c.label) + " (n=" + std::to_string(c.seeds.size()) + ")";

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "results/learning_curves.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/report_fixture.hpp"
 
@@ -107,4 +108,47 @@ TEST_CASE("rlx report: one self-contained, deterministic page with every section
                          "id=\"plot-table-0\"", "id=\"plot-table-3\""})
     CHECK_THAT(sh, Catch::Contains(id));
   CHECK_THAT(sh, Catch::Contains("learning_rate=0.1"));
+}
+
+TEST_CASE("rlx plot fit draws one recorded fit's loss per epoch, the mean over seeds",
+          "[cli][plot][fit_curves]") {
+  test::TempDir dir("plot_fit");
+  // Two seeds, fits recorded at training steps 2 and 4, three epochs each.
+  const std::string head = "train_step,epoch,window,loss,val_loss\n";
+  for (int seed : {0, 1}) {
+    fs::create_directories(dir / ("run/seed" + std::to_string(seed)));
+    std::ofstream f(dir / ("run/seed" + std::to_string(seed)) / "fit_curves.csv");
+    f << head;
+    for (int step : {2, 4})
+      for (int e = 1; e <= 3; ++e)
+        f << step << "," << e << ",100," << 0.1 * e << "," << step + e + seed << "\n";
+  }
+  const auto last = read_learning_curves((dir / "run").string(), fit_curve_source("val_loss", -1));
+  REQUIRE(last.size() == 1);
+  REQUIRE(last[0].points.size() == 3);
+  CHECK(last[0].points[0].steps == 1);
+  CHECK(last[0].points[0].n == 2);
+  CHECK(last[0].points[0].mean == Approx(5.5));  // (4 + 1 + 0, 4 + 1 + 1) / 2
+  const auto second = read_learning_curves((dir / "run").string(), fit_curve_source("loss", 2));
+  CHECK(second[0].points[2].mean == Approx(0.3));
+  CHECK_THROWS_WITH(fit_curve_source("mae", -1), Catch::Contains("'val_loss'"));
+
+  std::string out;
+  REQUIRE(test::run_rlx(
+              "plot fit " + (dir / "run").string() + " --out " + (dir / "fit.svg").string(), out) ==
+          0);
+  CHECK(test::read_file((dir / "fit.svg").string()).size() > 1000);
+  CHECK(test::run_rlx(
+            "plot fit " + (dir / "run").string() + " --fit 3 --out " + (dir / "bad.svg").string(),
+            out) == 2);
+  CHECK_THAT(out, Catch::Contains("fit_curves.csv: no rows with train_step = 3 (recorded: 2, 4)"));
+  CHECK_FALSE(fs::exists(dir / "bad.svg"));
+  CHECK(test::run_rlx(
+            "plot fit " + (dir / "missing").string() + " --out " + (dir / "bad.svg").string(),
+            out) == 2);
+  fs::create_directories(dir / "nofits");
+  CHECK(test::run_rlx(
+            "plot fit " + (dir / "nofits").string() + " --out " + (dir / "bad.svg").string(),
+            out) == 2);
+  CHECK_THAT(out, Catch::Contains("no fit_curves.csv found"));
 }

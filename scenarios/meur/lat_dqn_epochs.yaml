@@ -1,6 +1,7 @@
 # 002 section 4.2 / Fig. 4.8 (text only), epochs per fit of the lateral DQN.
 # Thesis (Fig. 4.8, MAE curves, no numbers): consistent. update.val_loss is the last fit's
-# held-out MAE (the curves over epochs are not written).
+# held-out MAE; the curves (training and held-out MAE after every epoch of every 10th fit)
+# are in each trial's fit_curves.csv (learner.fit_curves_every; recording changes no result).
 # Block 4.7-4.11 (lateral DQN): one factor varied around Table 4.12
 # (scenarios/meur/lateral_dqn.yaml), cumulative reward of one greedy run from
 # (theta_r, dtheta_r, phi_rw, dphi_rw) = (0.2, 0, 0, 0) after training, as the thesis reports it.
@@ -13,6 +14,8 @@
 name: lat-dqn-epochs
 description: 002 section 4.2 / Fig. 4.8 (text only), epochs per fit of the lateral DQN
 base: lateral_dqn.yaml
+set:
+  learner.fit_curves_every: 10  # fit_curves.csv: Keras' history of fits 10, 20, ...
 grid:
   learner.epochs: [50, 100, 200, 300]
 seeds: 5

@@ -1,7 +1,8 @@
 # 002 section 4.1 / Fig. 4.2 (text only), epochs per fit of the longitudinal DQN.
 # Thesis (Fig. 4.2, MAE curves, no numbers): consistent, no overfitting, the MAE barely falls
-# beyond 200 epochs. update.val_loss is the MAE of the last fit on its held-out 30 %
-# (the figure's curves over epochs are not written: only the last fit's value).
+# beyond 200 epochs. update.val_loss is the MAE of the last fit on its held-out 30 %;
+# the figure's curves, the training and held-out MAE after every epoch of every 10th fit,
+# are in each trial's fit_curves.csv (learner.fit_curves_every; recording changes no result).
 # Block 4.1-4.5 (longitudinal DQN): one factor varied around Table 4.6
 # (scenarios/meur/longitudinal_dqn.yaml), cumulative reward of one greedy run from
 # (theta_p, dtheta_p, phi_dw, dphi_dw) = (0.2, 0, 5, 0) after training, as the thesis reports it.
@@ -15,6 +16,8 @@
 name: lon-dqn-epochs
 description: 002 section 4.1 / Fig. 4.2 (text only), epochs per fit of the longitudinal DQN
 base: longitudinal_dqn.yaml
+set:
+  learner.fit_curves_every: 10  # fit_curves.csv: Keras' history of fits 10, 20, ...
 grid:
   learner.epochs: [50, 100, 200, 300]
 seeds: 5
