@@ -65,8 +65,10 @@ const Schema<CraneParams>& Crane::schema() {
                   "round(dt / physics_dt) steps",
                   1e-5, 0.05)
           .boolean("implicit", &P::implicit,
-                   "true: MuJoCo's implicit integrator (the servos' damping implicit, stable "
-                   "with stiff servos at the default step); false: semi-implicit Euler")
+                   "false (default): MuJoCo's semi-implicit Euler, stable with these servos at "
+                   "the 2 ms step and half the cost; true: MuJoCo 2.2's implicit integrator, "
+                   "which differentiates every velocity-dependent force including Coriolis "
+                   "(docs/plants.md; crane figures before 2026-12-23 used it)")
           .number("u1_max", &P::u1_max, "rad/s",
                   "slewing speed set-point range +-u1_max (not in the thesis)", 1e-6, 10)
           .number("u2_max", &P::u2_max, "rad/s", "boom speed set-point range", 1e-6, 10)

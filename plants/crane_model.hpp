@@ -15,7 +15,7 @@ struct CraneParams {
   // Table 4.4: q1 = pi/2 - l_theta + rand(); true: the episode's q1 is that offset rand().
   bool q1_from_log = true;
   double physics_dt = 0.002;  // MuJoCo time step [s]
-  bool implicit = true;       // MuJoCo integrator: implicit (true) or Euler
+  bool implicit = false;      // MuJoCo integrator: implicit (true) or Euler (docs/plants.md)
   // Speed set-point ranges (the input bounds) [rad/s or m/s].
   double u1_max = 0.3, u2_max = 0.3, u3_max = 0.3, u4_max = 0.3, u7_max = 1.0, u8_max = 1.0;
   // Velocity servos: the reference q_ref integrates the set point (q_ref' = u, kept inside the
