@@ -56,7 +56,7 @@ void A2cMeur::act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions
   pending_logp_.setZero(obs.cols());
   for (Eigen::Index e = 0; e < obs.cols(); ++e)
     for (int j = 0; j < m; ++j) {
-      const float mu = std::tanh(out(j, e));  // tanh-bounded mean: |mu| <= max torque
+      const float mu = mean_of(out(j, e));  // |mu| <= max torque unless linear_mean
       const float sigma = bounded_std(out(m + j, e), cfg_.min_std, cfg_.max_std);
       const auto n = static_cast<float>(rng.normal());
       const float u = mu + sigma * n;
@@ -69,12 +69,16 @@ void A2cMeur::act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions
 
 void A2cMeur::act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
   const auto& out = actor_.forward(obs, ws_);
-  actions = out.topRows(cfg_.act_dim).array().tanh();
+  if (cfg_.linear_mean)
+    actions = out.topRows(cfg_.act_dim).array().min(1.0f).max(-1.0f);
+  else
+    actions = out.topRows(cfg_.act_dim).array().tanh();
 }
 
 std::optional<PolicyGraph> A2cMeur::policy_graph() const {
-  // act_greedy: tanh of the mean rows; the sigma rows are not used
-  return network_policy("actor", actor_, PolicyHead::kTanh, cfg_.act_dim);
+  // act_greedy: tanh (or the clip) of the mean rows; the sigma rows are not used
+  return network_policy("actor", actor_, cfg_.linear_mean ? PolicyHead::kClip : PolicyHead::kTanh,
+                        cfg_.act_dim);
 }
 
 void A2cMeur::observe(const TransitionBatch& b) {
@@ -157,7 +161,7 @@ void A2cMeur::snapshot_policy() {
   old_sigma_.resize(m, n_sel);
   for (int k = 0; k < n_sel; ++k)
     for (int j = 0; j < m; ++j) {
-      old_mu_(j, k) = std::tanh(out(j, k));
+      old_mu_(j, k) = mean_of(out(j, k));
       old_sigma_(j, k) = bounded_std(out(m + j, k), cfg_.min_std, cfg_.max_std);
     }
 }
@@ -195,7 +199,7 @@ double A2cMeur::train_minibatch(int start, bool actor_on, Losses& sum) {
     float w = -delta_(k) / static_cast<float>(nb);  // dL/dlog pi
     if (cfg_.importance_clip > 0) w *= importance_weight(out, k);
     for (int j = 0; j < m; ++j) {
-      const float mu = std::tanh(out(j, k)), raw = out(m + j, k);
+      const float mu = mean_of(out(j, k)), raw = out(m + j, k);
       const float sigma = bounded_std(raw, cfg_.min_std, cfg_.max_std);
       const float z = (batch_.actions(j, k) - mu) / sigma;
       const float logp = normal_logp(z, sigma);
@@ -205,7 +209,7 @@ double A2cMeur::train_minibatch(int start, bool actor_on, Losses& sum) {
         const double s0 = old_sigma_(j, pos), d = old_mu_(j, pos) - mu;
         kl += std::log(sigma / s0) + (s0 * s0 + d * d) / (2.0 * sigma * sigma) - 0.5;
       }
-      dout_actor_(j, k) = w * z / sigma * (1.0f - mu * mu);  // via tanh
+      dout_actor_(j, k) = w * z / sigma * (cfg_.linear_mean ? 1.0f : 1.0f - mu * mu);  // via tanh
       const float sg = sigmoid(raw);  // d sigma / d raw = (max - min) sg (1 - sg)
       dout_actor_(m + j, k) = w * (z * z - 1.0f) / sigma * std_range * sg * (1.0f - sg);
     }
@@ -222,7 +226,7 @@ float A2cMeur::importance_weight(const Eigen::MatrixXf& out, int k) const {
   const int m = cfg_.act_dim;
   double logp = 0;
   for (int j = 0; j < m; ++j) {
-    const float mu = std::tanh(out(j, k));
+    const float mu = mean_of(out(j, k));
     const float sigma = bounded_std(out(m + j, k), cfg_.min_std, cfg_.max_std);
     const float z = (batch_.actions(j, k) - mu) / sigma;
     logp += normal_logp(z, sigma);
@@ -341,6 +345,10 @@ const Schema<A2cMeurConfig>& a2c_meur_schema() {
              "ours: weight line 15's loss on a replayed action by min(c, pi(u|s) / b(u|s)), b "
              "the policy that acted (truncated importance weight, as ACER); 0 = off",
              0, 1e6);
+    t.boolean("linear_mean", &C::linear_mean,
+              "ours: the policy mean is the raw output (002 section 4.3: a linear output "
+              "layer) and only the applied action is clipped to the torque limit; false: "
+              "mean = tanh(raw)");
     t.include(net_shape_schema(), &C::net);
     return t;
   }();

@@ -34,7 +34,11 @@
 //     actions of older, wider policies otherwise weigh more as sigma shrinks (|z| grows).
 //   actor_learning_rate: the actor's own Adam step. At the thesis's 0.05 the tanh mean
 //     saturates within the first training steps (|mu| = 1, gradient 1 - mu^2 = 0).
+//   linear_mean: mu is the raw output (002 section 4.3: "a linear activation function is used
+//     for the output layer"), and only the applied action is clipped to the torque limit;
+//     the gradient of -log pi in mu then never vanishes, and nothing bounds mu.
 // Greedy action: mu.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -58,6 +62,7 @@ struct A2cMeurConfig {
   double target_kl = 0;            // 0: off (Algorithm 3 as printed)
   double actor_learning_rate = 0;  // 0: learning_rate
   double importance_clip = 0;      // 0: off (Algorithm 3 as printed)
+  bool linear_mean = false;        // mean = the raw output, the action clipped (else tanh)
   // From the LearnerContext (set by the factory).
   int obs_dim = 0, act_dim = 0, n_envs = 1;
 };
@@ -87,6 +92,8 @@ class A2cMeur final : public Learner {
   // Returns the minibatch's mean KL(pi_before || pi) before its actor step.
   double train_minibatch(int start, bool actor_on, Losses& sum);
   void visit_memory(StateVisitor& v);
+  // The policy mean of a raw output: tanh(raw), or raw itself with linear_mean.
+  float mean_of(float raw) const { return cfg_.linear_mean ? raw : std::tanh(raw); }
   // min(importance_clip, pi(u | s) / b(u | s)) of column k of batch_, out the actor's output.
   float importance_weight(const Eigen::MatrixXf& out, int k) const;
 

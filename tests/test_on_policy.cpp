@@ -18,6 +18,7 @@
 
 #include "core/config_error.hpp"
 #include "core/env/env.hpp"
+#include "core/learn/policy_graph.hpp"
 #include "core/learn/rollout_buffer.hpp"
 #include "core/learn/running_mean_std.hpp"
 #include "learners/gaussian_policy.hpp"
@@ -317,6 +318,13 @@ const std::vector<Case>& cases() {
         {"importance_clip", "1"},
         {"actor_learning_rate", "3e-4"}},
        2},
+      {"a2c_meur",
+       {{"n_epochs", "2"},
+        {"train_samples", "200"},
+        {"batch_size", "50"},
+        {"linear_mean", "true"},
+        {"learning_rate", "1e-4"}},
+       1},
   };
   return c;
 }
@@ -485,13 +493,12 @@ TEST_CASE("a2c_meur's target_kl stops the actor's epochs once the policy has mov
   kl.emplace_back("target_kl", "0.0001");
   const auto tap_on = first_update(kl, on);
   REQUIRE(tap_on.has("actor_epochs"));
-  CHECK(tap_on.get("actor_epochs") < 50.0);       // stopped early ...
-  CHECK(tap_on.get("kl") > 1.5 * 0.0001);         // ... because the KL passed 1.5 target_kl
+  CHECK(tap_on.get("actor_epochs") < 50.0);  // stopped early ...
+  CHECK(tap_on.get("kl") > 1.5 * 0.0001);    // ... because the KL passed 1.5 target_kl
   CHECK(tap_on.get("critic_loss") == Approx(tap_off.get("critic_loss")));  // critic unaffected
 }
 
-TEST_CASE("a2c_meur's importance weight is 1 on the acting policy's own fresh actions",
-          "[unit]") {
+TEST_CASE("a2c_meur's importance weight is 1 on the acting policy's own fresh actions", "[unit]") {
   // One epoch of one minibatch over one episode's 200 transitions: the actor has not moved
   // since it acted, so pi(u | s) / b(u | s) = 1 for every sample (up to float rounding) and
   // the weighted loss equals the unweighted one. A weight read from the wrong memory slot, or
@@ -505,4 +512,37 @@ TEST_CASE("a2c_meur's importance weight is 1 on the acting policy's own fresh ac
   REQUIRE(plain.has("actor_loss"));
   CHECK(weighted.get("actor_loss") == Approx(plain.get("actor_loss")).epsilon(1e-4));
   CHECK(weighted.get("critic_loss") == Approx(plain.get("critic_loss")));
+}
+
+TEST_CASE("a2c_meur's linear_mean acts with the clipped raw mean and exports a clip head",
+          "[unit]") {
+  Trained lin{nullptr, nullptr, Rng(5)}, tanh_mean{nullptr, nullptr, Rng(5)};
+  const Values base = {{"n_epochs", "1"}, {"train_samples", "200"}, {"batch_size", "200"}};
+  Values v = base;
+  v.emplace_back("linear_mean", "true");
+  (void)first_update(v, lin);
+  (void)first_update(base, tanh_mean);
+  const auto g_lin = lin.learner->policy_graph();
+  const auto g_tanh = tanh_mean.learner->policy_graph();
+  REQUIRE(g_lin.has_value());
+  REQUIRE(g_tanh.has_value());
+  CHECK(g_lin->head == rlx::PolicyHead::kClip);
+  CHECK(g_tanh->head == rlx::PolicyHead::kTanh);
+  // The same initial weights and data: the raw means agree before the first update, so the
+  // greedy actions of an untrained pair differ only by tanh against the clip.
+  Trained a{nullptr, nullptr, Rng(9)}, b{nullptr, nullptr, Rng(9)};
+  a.loop = std::make_unique<EnvLoop>(pendulum(), 1, 5);
+  b.loop = std::make_unique<EnvLoop>(pendulum(), 1, 5);
+  a.learner = make("a2c_meur", v, a.loop->context(200), a.rng);
+  b.learner = make("a2c_meur", base, b.loop->context(200), b.rng);
+  Eigen::MatrixXf obs(3, 4), act_a, act_b;
+  obs << 0.1f, -0.5f, 1.0f, 0.0f, 0.9f, 0.3f, -1.0f, 0.2f, 5.0f, -8.0f, 0.5f, 2.0f;
+  a.learner->act_greedy(obs, act_a);
+  b.learner->act_greedy(obs, act_b);
+  for (int k = 0; k < 4; ++k) {
+    CHECK(act_a(0, k) >= -1.0f);
+    CHECK(act_a(0, k) <= 1.0f);
+    const float raw = std::atanh(act_b(0, k));
+    CHECK(act_a(0, k) == Approx(std::clamp(raw, -1.0f, 1.0f)).margin(1e-5));
+  }
 }
