@@ -148,8 +148,10 @@ TEST_CASE("transpose equals Eigen's transpose for block and edge shapes", "[nn][
 // The header's promise, bit for bit: C(i, j) is one float FMA chain over p = 0, 1, ... from
 // 0, then the mode's one operation. Every path is covered: the 64-row tile, the 32 x 8 tile
 // with its 1- and 3-register edges, the few-row paths of both B layouts (16-column blocks and
-// their partial last block) and their fallback above 512 terms. (A one-output layer's
-// forward, m = 1 with contiguous A, sums 16 partial chains instead and is left out.)
+// their partial last block) and their fallback above 512 terms. A one-output layer's
+// forward (m = 1 with contiguous A, row_times_matrix) is held to its own promise: 16 chains,
+// lane l over p = l, l + 16, ..., added by halving (lanes i and i + 8, then i + 4, i + 2,
+// i + 1), the tree of _mm512_reduce_add_ps in GCC and clang.
 TEST_CASE("gemm: every entry is the ordered FMA chain, on every path", "[nn][gemm]") {
   const GemmOut modes[] = {GemmOut::kStore, GemmOut::kStoreReluGate, GemmOut::kAdd, GemmOut::kBias,
                            GemmOut::kBiasRelu};
@@ -163,15 +165,25 @@ TEST_CASE("gemm: every entry is the ordered FMA chain, on every path", "[nn][gem
             const bool bsj1 = nt || k == 1, bsp1 = !nt || n == 1;
             const bool row_vector_out =
                 m == 1 && bsj1 && (out == GemmOut::kStore || out == GemmOut::kAdd);
-            if (!row_vector_out && m == 1 && bsp1 && k >= 16 && out != GemmOut::kStoreReluGate)
-              continue;  // row_times_matrix: 16 partial chains
+            const bool row_times_matrix =
+                !row_vector_out && m == 1 && bsp1 && k >= 16 && out != GemmOut::kStoreReluGate;
             const std::vector<float> c = run(p, out, n);
             int wrong = 0;
             for (int j = 0; j < n; ++j)
               for (int i = 0; i < m; ++i) {
                 float s = 0.0f;
-                for (int q = 0; q < k; ++q)
-                  s = std::fma(p.a[static_cast<std::size_t>(q) * m + i], b_at(p, q, j), s);
+                if (row_times_matrix) {
+                  float lane[16] = {};
+                  for (int q = 0; q < k; ++q)
+                    lane[q % 16] =
+                        std::fma(p.a[static_cast<std::size_t>(q)], b_at(p, q, j), lane[q % 16]);
+                  for (int half = 8; half >= 1; half /= 2)
+                    for (int l = 0; l < half; ++l) lane[l] = lane[l] + lane[l + half];
+                  s = lane[0];
+                } else {
+                  for (int q = 0; q < k; ++q)
+                    s = std::fma(p.a[static_cast<std::size_t>(q) * m + i], b_at(p, q, j), s);
+                }
                 const std::size_t ij = static_cast<std::size_t>(j) * m + i;
                 const float bias = p.bias[static_cast<std::size_t>(i)];
                 float e = 0.0f;

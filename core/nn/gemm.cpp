@@ -179,36 +179,41 @@ void row_vector_out(const GemmArgs& g) {
 }
 
 // m == 1, contiguous A and B columns: C(0, j) = a . B(:, j) with 16 partial sums over p
-// (p = l, l + 16, ...) and _mm512_reduce_add_ps's fixed tree; four columns share each load
-// of a. The general tile would use one lane in 16 here (a critic's output layer).
-template <GemmOut O>
-void row_times_matrix(const GemmArgs& g) {
-  constexpr int kCols = 4;
-  const std::int64_t k = g.k;
-  for (std::int64_t j0 = 0; j0 < g.n; j0 += kCols) {
-    const int cols = static_cast<int>(std::min<std::int64_t>(kCols, g.n - j0));
-    __m512 acc[kCols] = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(),
-                         _mm512_setzero_ps()};
-    for (std::int64_t p = 0; p < k; p += kLanes) {
-      const __mmask16 mask = lanes(k - p);
-      const __m512 av = _mm512_maskz_loadu_ps(mask, g.a + p);
-      for (int c = 0; c < cols; ++c)
-        acc[c] =
-            _mm512_fmadd_ps(av, _mm512_maskz_loadu_ps(mask, g.b + (j0 + c) * g.bsj + p), acc[c]);
-    }
-    for (int c = 0; c < cols; ++c) {
-      const float s = _mm512_reduce_add_ps(acc[c]);
-      float& out = g.c[(j0 + c) * g.ldc];
-      if constexpr (O == GemmOut::kStore) {
-        out = 0.0f + s;
-      } else if constexpr (O == GemmOut::kAdd) {
-        out = out + s;
-      } else {
-        const float v = s + g.bias[0];
-        out = O == GemmOut::kBiasRelu ? std::max(v, 0.0f) : v;
-      }
+// (p = l, l + 16, ...) and _mm512_reduce_add_ps's fixed tree. kCols columns share each load
+// of a, and each has its own chain, so the sums do not depend on how columns are grouped. The
+// general tile would use one lane in 16 here (a critic's output layer).
+template <GemmOut O, int kCols>
+void row_times_columns(const GemmArgs& g, std::int64_t j0) {
+  __m512 acc[kCols];
+#pragma GCC unroll 8
+  for (int c = 0; c < kCols; ++c) acc[c] = _mm512_setzero_ps();
+  for (std::int64_t p = 0; p < g.k; p += kLanes) {
+    const __mmask16 mask = lanes(g.k - p);
+    const __m512 av = _mm512_maskz_loadu_ps(mask, g.a + p);
+#pragma GCC unroll 8
+    for (int c = 0; c < kCols; ++c)
+      acc[c] = _mm512_fmadd_ps(av, _mm512_maskz_loadu_ps(mask, g.b + (j0 + c) * g.bsj + p), acc[c]);
+  }
+  for (int c = 0; c < kCols; ++c) {
+    const float s = _mm512_reduce_add_ps(acc[c]);
+    float& out = g.c[(j0 + c) * g.ldc];
+    if constexpr (O == GemmOut::kStore) {
+      out = 0.0f + s;
+    } else if constexpr (O == GemmOut::kAdd) {
+      out = out + s;
+    } else {
+      const float v = s + g.bias[0];
+      out = O == GemmOut::kBiasRelu ? std::max(v, 0.0f) : v;
     }
   }
+}
+
+// Eight columns at a time (eight independent FMA chains cover the FMA latency), then one.
+template <GemmOut O>
+void row_times_matrix(const GemmArgs& g) {
+  std::int64_t j0 = 0;
+  for (; j0 + 8 <= g.n; j0 += 8) row_times_columns<O, 8>(g, j0);
+  for (; j0 < g.n; ++j0) row_times_columns<O, 1>(g, j0);
 }
 
 void transpose16(const float* s, std::int64_t lds, float* d, std::int64_t ldd);
@@ -325,7 +330,8 @@ void transpose_impl(const float* src, std::int64_t rows, std::int64_t cols, std:
   const std::int64_t r16 = rows - rows % kLanes, c16 = cols - cols % kLanes;
   // 32 x 32 super-blocks: with a leading dimension of 256 floats (1 KiB) the 16 rows a block
   // writes fall into a few L1 sets, and a sweep over a whole 256-wide row of blocks evicts
-  // them before they are complete (256 x 256 in a bench harness: 13 us in plain block order, 4 us so).
+  // them before they are complete (256 x 256 in a bench harness: 13 us in plain block order, 4 us
+  // so).
   constexpr std::int64_t kSuper = 2 * kLanes;
   for (std::int64_t jb = 0; jb < c16; jb += kSuper)
     for (std::int64_t ib = 0; ib < r16; ib += kSuper)
