@@ -157,25 +157,45 @@ template <GemmOut O>
 
 // m == 1 with B's columns adjacent (bsj == 1, the weight gradient of a one-output layer):
 // 16 columns per register, the same FMA chain over p as the general tile, which would use
-// one lane in 16 here.
-template <GemmOut O>
-void row_vector_out(const GemmArgs& g) {
-  for (std::int64_t j0 = 0; j0 < g.n; j0 += kLanes) {
-    const __mmask16 mask = lanes(g.n - j0);
-    __m512 acc = _mm512_setzero_ps();
-    const float* b = g.b + j0;
-    for (std::int64_t p = 0; p < g.k; ++p, b += g.bsp)
-      acc = _mm512_fmadd_ps(_mm512_set1_ps(g.a[p * g.lda]), _mm512_maskz_loadu_ps(mask, b), acc);
-    float* cp = g.c + j0 * g.ldc;
+// one lane in 16 here. NB registers (16 NB columns) run side by side so that NB chains are in
+// flight; each column's chain is the same whatever NB.
+template <GemmOut O, int NB>
+void row_vector_block(const GemmArgs& g, std::int64_t j0) {
+  __mmask16 mask[NB];
+  __m512 acc[NB];
+#pragma GCC unroll 4
+  for (int c = 0; c < NB; ++c) {
+    const std::int64_t left = g.n - j0 - c * kLanes;
+    mask[c] = lanes(left > kLanes ? kLanes : left);
+    acc[c] = _mm512_setzero_ps();
+  }
+  const float* b = g.b + j0;
+  for (std::int64_t p = 0; p < g.k; ++p, b += g.bsp) {
+    const __m512 a = _mm512_set1_ps(g.a[p * g.lda]);
+#pragma GCC unroll 4
+    for (int c = 0; c < NB; ++c)
+      acc[c] = _mm512_fmadd_ps(a, _mm512_maskz_loadu_ps(mask[c], b + c * kLanes), acc[c]);
+  }
+  for (int c = 0; c < NB; ++c) {
+    const std::int64_t jc = j0 + c * kLanes;
+    float* cp = g.c + jc * g.ldc;
     if (g.ldc == 1) {
-      _mm512_mask_storeu_ps(cp, mask, finish<O>(acc, mask, cp, nullptr, nullptr));
+      _mm512_mask_storeu_ps(cp, mask[c], finish<O>(acc[c], mask[c], cp, nullptr, nullptr));
     } else {  // a strided row of C: the same sums, stored one by one
       alignas(64) float v[kLanes];
-      _mm512_store_ps(v, acc);
-      for (std::int64_t j = 0; j < std::min<std::int64_t>(kLanes, g.n - j0); ++j)
+      _mm512_store_ps(v, acc[c]);
+      for (std::int64_t j = 0; j < std::min<std::int64_t>(kLanes, g.n - jc); ++j)
         cp[j * g.ldc] = O == GemmOut::kAdd ? cp[j * g.ldc] + v[j] : 0.0f + v[j];
     }
   }
+}
+
+template <GemmOut O>
+void row_vector_out(const GemmArgs& g) {
+  constexpr std::int64_t kBlock = 4 * kLanes;
+  std::int64_t j0 = 0;
+  for (; j0 + kBlock <= g.n; j0 += kBlock) row_vector_block<O, 4>(g, j0);
+  for (; j0 < g.n; j0 += kLanes) row_vector_block<O, 1>(g, j0);
 }
 
 // m == 1, contiguous A and B columns: C(0, j) = a . B(:, j) with 16 partial sums over p
@@ -224,10 +244,26 @@ void transpose16(const float* s, std::int64_t lds, float* d, std::int64_t ldd);
 // Each sum is the tile's FMA chain over p from 0 (a * b commutes), so the bits are the same.
 constexpr std::int64_t kFewRows = 4, kFewRowsMaxK = 512;
 
+// sums[i * 16 + c] = sum_p A(i, p) bt[p * 16 + c] for i < M: the M chains side by side
+// (one FMA chain alone waits on its own latency), each the same chain as alone.
+template <int M>
+void few_row_sums(const float* a, std::int64_t lda, const float* bt, std::int64_t k, float* sums) {
+  __m512 acc[M];
+#pragma GCC unroll 4
+  for (int i = 0; i < M; ++i) acc[i] = _mm512_setzero_ps();
+  for (std::int64_t p = 0; p < k; ++p) {
+    const __m512 b = _mm512_load_ps(bt + p * kLanes);
+#pragma GCC unroll 4
+    for (int i = 0; i < M; ++i) acc[i] = _mm512_fmadd_ps(_mm512_set1_ps(a[i + p * lda]), b, acc[i]);
+  }
+#pragma GCC unroll 4
+  for (int i = 0; i < M; ++i) _mm512_store_ps(sums + i * kLanes, acc[i]);
+}
+
 template <GemmOut O>
 void few_rows(const GemmArgs& g) {
   alignas(64) float bt[kFewRowsMaxK * kLanes];  // bt[p * 16 + c] = B(p, j0 + c)
-  alignas(64) float sums[kLanes];
+  alignas(64) float all_sums[kFewRows * kLanes];
   const std::int64_t k = g.k;
   for (std::int64_t j0 = 0; j0 < g.n; j0 += kLanes) {
     const std::int64_t w = std::min<std::int64_t>(kLanes, g.n - j0);
@@ -238,12 +274,22 @@ void few_rows(const GemmArgs& g) {
     for (std::int64_t p = p0; p < k; ++p)
       for (std::int64_t c = 0; c < kLanes; ++c)
         bt[p * kLanes + c] = c < w ? b[p + c * g.bsj] : 0.0f;
+    switch (g.m) {
+      case 1:
+        few_row_sums<1>(g.a, g.lda, bt, k, all_sums);
+        break;
+      case 2:
+        few_row_sums<2>(g.a, g.lda, bt, k, all_sums);
+        break;
+      case 3:
+        few_row_sums<3>(g.a, g.lda, bt, k, all_sums);
+        break;
+      default:
+        few_row_sums<4>(g.a, g.lda, bt, k, all_sums);
+        break;
+    }
     for (std::int64_t i = 0; i < g.m; ++i) {
-      __m512 acc = _mm512_setzero_ps();
-      const float* a = g.a + i;
-      for (std::int64_t p = 0; p < k; ++p)
-        acc = _mm512_fmadd_ps(_mm512_set1_ps(a[p * g.lda]), _mm512_load_ps(bt + p * kLanes), acc);
-      _mm512_store_ps(sums, acc);
+      const float* sums = all_sums + i * kLanes;
       // finish<O>'s arithmetic, one column at a time (C's row is strided)
       for (std::int64_t c = 0; c < w; ++c) {
         const std::int64_t off = i + (j0 + c) * g.ldc;
