@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace rlx::nn {
@@ -46,7 +47,38 @@ void Adam<Scalar>::step(VectorRef<Scalar> params, const ConstVectorRef<Scalar>& 
   // which at 256-256 sizes (67k parameters) went to L2 three times.
   constexpr Eigen::Index kBlock = 2048;
   const Eigen::Index n = params.size();
-  for (Eigen::Index i = 0; i < n; i += kBlock) {
+  Eigen::Index i = 0;
+  {
+    // One pass over m, v, grad and params, a SIMD packet at a time, with the three
+    // expressions below spelled in Eigen's own packet functions in the order Eigen's
+    // expression evaluator applies them (its psqrt included, which with EIGEN_FAST_MATH is
+    // not libm's), so the bits are the Eigen expressions' bits. The tail of less than one
+    // packet goes through the expressions themselves.
+    namespace ei = Eigen::internal;
+    using Packet = typename ei::packet_traits<Scalar>::type;
+    constexpr Eigen::Index kP = ei::unpacket_traits<Packet>::size;
+    const Packet vb1 = ei::pset1<Packet>(b1), vc1 = ei::pset1<Packet>(Scalar(1) - b1);
+    const Packet vb2 = ei::pset1<Packet>(b2), vc2 = ei::pset1<Packet>(Scalar(1) - b2);
+    const Packet vstep = ei::pset1<Packet>(step_size), vinv = ei::pset1<Packet>(inv_sqrt_bc2);
+    const Packet veps = ei::pset1<Packet>(eps);
+    Scalar* pm = state_.m.data();
+    Scalar* pv = state_.v.data();
+    Scalar* pp = params.data();
+    const Scalar* pg = grad.data();
+    if (kP > 1)
+      for (; i + kP <= n; i += kP) {
+        const Packet g = ei::ploadu<Packet>(pg + i);
+        const Packet m = ei::padd(ei::pmul(vb1, ei::ploadu<Packet>(pm + i)), ei::pmul(vc1, g));
+        const Packet v =
+            ei::padd(ei::pmul(vb2, ei::ploadu<Packet>(pv + i)), ei::pmul(vc2, ei::pmul(g, g)));
+        ei::pstoreu(pm + i, m);
+        ei::pstoreu(pv + i, v);
+        const Packet den = ei::padd(ei::pmul(ei::psqrt(v), vinv), veps);
+        ei::pstoreu(pp + i,
+                    ei::psub(ei::ploadu<Packet>(pp + i), ei::pdiv(ei::pmul(vstep, m), den)));
+      }
+  }
+  for (; i < n; i += kBlock) {
     const Eigen::Index w = std::min(kBlock, n - i);
     auto m = state_.m.segment(i, w).array();
     auto v = state_.v.segment(i, w).array();
