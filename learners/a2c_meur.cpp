@@ -185,8 +185,7 @@ double A2cMeur::train_minibatch(int start, bool actor_on, Losses& sum) {
     dv_(0, k) = -2.0f * delta_(k) / static_cast<float>(nb);  // d mean(delta^2) / dV
   }
   // Line 14: the critic step.
-  critic_.zero_grad();
-  critic_.backward_params(tape_critic_, dv_);
+  critic_.set_grad(tape_critic_, dv_);
   opt_critic_.step(critic_.params(), critic_.grad());
   sum.critic += c / nb;
   if (!actor_on) return 0;
@@ -214,8 +213,7 @@ double A2cMeur::train_minibatch(int start, bool actor_on, Losses& sum) {
       dout_actor_(m + j, k) = w * (z * z - 1.0f) / sigma * std_range * sg * (1.0f - sg);
     }
   }
-  actor_.zero_grad();
-  actor_.backward_params(tape_actor_, dout_actor_);
+  actor_.set_grad(tape_actor_, dout_actor_);
   opt_actor_.step(actor_.params(), actor_.grad());
   sum.actor += a;
   sum.mean_std += s / (nb * m);

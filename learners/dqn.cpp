@@ -171,8 +171,7 @@ class Dqn final : public Learner {
     // dL/dQ(s, .) is dL/dQ(s, a) in the taken action's row and 0 elsewhere.
     dq_.setZero();
     for (int b = 0; b < B; ++b) dq_(action_[b], b) = loss_grad_(0, b);
-    q_net_.zero_grad();
-    q_net_.backward_params(tape_, dq_);
+    q_net_.set_grad(tape_, dq_);
     norm_sum += nn::clip_grad_norm(q_net_.grad(), static_cast<float>(cfg_.max_grad_norm));
     opt_.step(q_net_.params(), q_net_.grad());
   }

@@ -172,8 +172,7 @@ double DqnContinuous::fit(Rng& rng, int& n_train, bool record) {
       auto& grad = full ? grad_ : grad_tail_;
       const auto& pred = q_.forward_train(mb_x_.leftCols(nb), tape);
       const float l = nn::compute_loss<float>(cfg_.loss, pred, mb_y_.leftCols(nb), grad);
-      q_.zero_grad();
-      q_.backward_params(tape, grad);
+      q_.set_grad(tape, grad);
       opt_.step(q_.params(), q_.grad());
       epoch_loss += static_cast<double>(l) * nb;  // Keras: sample-weighted mean over the epoch
     }

@@ -277,8 +277,7 @@ class SacLearner final : public Learner {
       const Mat& q = critics_[i].forward_train(sa_, tape_critic_[i]);
       sums.critic += 0.5 * nn::mse_loss(q, target_q_, loss_grad_);
       loss_grad_ *= 0.5f;
-      critics_[i].zero_grad();
-      critics_[i].backward_params(tape_critic_[i], loss_grad_);
+      critics_[i].set_grad(tape_critic_[i], loss_grad_);
       critic_opts_[i].step(critics_[i].params(), critics_[i].grad());
     }
 
@@ -306,8 +305,7 @@ class SacLearner final : public Learner {
                                      dlda_);
     }
     sac::squashed_backward(out, eps_, a_pi_, dlda_, alpha * inv_b, dout_actor_);
-    actor_.zero_grad();
-    actor_.backward_params(tape_actor_, dout_actor_);
+    actor_.set_grad(tape_actor_, dout_actor_);
     actor_opt_.step(actor_.params(), actor_.grad());
 
     // 6. Target critics (SB3 tests gradient_step % interval; rlx counts all updates).

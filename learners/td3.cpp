@@ -150,8 +150,7 @@ class DeterministicActorCritic final : public Learner {
     for (std::size_t i = 0; i < critics_.size(); ++i) {
       const Mat& q = critics_[i].forward_train(sa_, tape_critic_[i]);
       loss += nn::compute_loss(cfg_.ac.critic_loss, q, target_q_, loss_grad_);
-      critics_[i].zero_grad();
-      critics_[i].backward_params(tape_critic_[i], loss_grad_);
+      critics_[i].set_grad(tape_critic_[i], loss_grad_);
       critic_opts_[i].step(critics_[i].params(), critics_[i].grad());
     }
     critic_loss += loss;
@@ -165,8 +164,7 @@ class DeterministicActorCritic final : public Learner {
     ++actor_steps;
     dq_.setConstant(1, B, -1.0f / static_cast<float>(B));              // d(-mean Q)/dQ
     const Mat& dx = critics_[0].backward_input(tape_critic_[0], dq_);  // critic frozen
-    actor_.zero_grad();
-    actor_.backward_params(tape_actor_, dx.bottomRows(ctx_.act_dim));  // dQ/da rows of dQ/d[s; a]
+    actor_.set_grad(tape_actor_, dx.bottomRows(ctx_.act_dim));         // dQ/da rows of dQ/d[s; a]
     actor_opt_.step(actor_.params(), actor_.grad());
     const auto tau = static_cast<float>(c.tau);
     for (std::size_t i = 0; i < critics_.size(); ++i)

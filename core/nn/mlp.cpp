@@ -203,7 +203,7 @@ void Mlp<Scalar>::check_tape(const char* where, const Tape& tape) const {
 //   dL/dy_{l-1} = W_l^T delta_l
 template <typename Scalar>
 auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad,
-                                bool want_dinput) const -> const Mat& {
+                                bool want_dinput, bool store) const -> const Mat& {
   const auto L = static_cast<std::size_t>(num_layers());
   check_tape("Mlp::backward", tape);
   if (dout.rows() != out_dim() || dout.cols() != tape.batch)
@@ -232,8 +232,10 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
               .bsj = 1,
               .c = grad + w_off(l),
               .ldc = rows(l)},
-             GemmOut::kAdd);
-        Eigen::Map<Vec>(grad + b_off(l), rows(l)) += delta.rowwise().sum();
+             store ? GemmOut::kStore : GemmOut::kAdd);  // kStore: 0 + s, as kAdd on zeros
+        Eigen::Map<Vec> db(grad + b_off(l), rows(l));
+        if (store) db.setZero();
+        db += delta.rowwise().sum();
       }
       if (l == 0 && !want_dinput) break;
       dprev.resize(cols(l), tape.batch);
@@ -261,6 +263,10 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
     if (grad != nullptr) {
       Eigen::Map<Mat> dw(grad + w_off(l), rows(l), cols(l));
       Eigen::Map<Vec> db(grad + b_off(l), rows(l));
+      if (store) {
+        dw.setZero();
+        db.setZero();
+      }
       // At batch 1 the product has depth 1: an outer product beats a depth-1 GEMM.
       if (batch1) {
         dw.noalias() += delta.col(0) * in.col(0).transpose();
@@ -285,6 +291,11 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
 template <typename Scalar>
 void Mlp<Scalar>::backward_params(Tape& tape, const ConstMatrixRef<Scalar>& dout) {
   backward_impl(tape, dout, grad_.data(), false);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::set_grad(Tape& tape, const ConstMatrixRef<Scalar>& dout) {
+  backward_impl(tape, dout, grad_.data(), false, true);
 }
 
 // backward_input() restricted to `samples`: their layer outputs (the activation

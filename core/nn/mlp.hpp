@@ -106,6 +106,9 @@ class Mlp {
   }
   // Same without dL/dx (one product less), for a loss whose input gradient is not used.
   void backward_params(Tape& tape, const ConstMatrixRef<Scalar>& dout);
+  // grad() = dL/dparams of this batch: zero_grad() then backward_params() in one pass (the
+  // weight gradients are stored where they would be added to zeros), the same bits.
+  void set_grad(Tape& tape, const ConstMatrixRef<Scalar>& dout);
   // dL/dx only; no parameter gradient is formed (an actor's loss through a frozen critic).
   const Mat& backward_input(Tape& tape, const ConstMatrixRef<Scalar>& dout) const;
   // dL/dx for some samples of the taped batch only: column k of dout (out x samples.size())
@@ -127,8 +130,9 @@ class Mlp {
   Activation activation(int l) const { return l + 1 == num_layers() ? output_ : hidden_; }
   void check_input(const char* where, const ConstMatrixRef<Scalar>& x) const;
   void check_layer(const char* where, int l) const;
+  // store: grad is overwritten (set_grad) instead of added to.
   const Mat& backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, Scalar* grad,
-                           bool want_dinput) const;
+                           bool want_dinput, bool store = false) const;
   void check_tape(const char* where, const Tape& tape) const;
 
   std::vector<int> sizes_;
