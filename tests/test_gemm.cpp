@@ -157,7 +157,7 @@ TEST_CASE("gemm: every entry is the ordered FMA chain, on every path", "[nn][gem
                            GemmOut::kBiasRelu};
   unsigned seed = 100;
   for (const int m : {1, 2, 3, 4, 5, 17, 40, 64, 100})
-    for (const int n : {1, 15, 16, 37})
+    for (const int n : {1, 15, 16, 37, 300})
       for (const int k : {3, 16, 64, 600})
         for (const bool nt : {false, true}) {
           const Problem p = make(m, n, k, nt, seed++);

@@ -163,7 +163,7 @@ template <GemmOut O, int NB>
 void row_vector_block(const GemmArgs& g, std::int64_t j0) {
   __mmask16 mask[NB];
   __m512 acc[NB];
-#pragma GCC unroll 4
+#pragma GCC unroll 16
   for (int c = 0; c < NB; ++c) {
     const std::int64_t left = g.n - j0 - c * kLanes;
     mask[c] = lanes(left > kLanes ? kLanes : left);
@@ -172,7 +172,7 @@ void row_vector_block(const GemmArgs& g, std::int64_t j0) {
   const float* b = g.b + j0;
   for (std::int64_t p = 0; p < g.k; ++p, b += g.bsp) {
     const __m512 a = _mm512_set1_ps(g.a[p * g.lda]);
-#pragma GCC unroll 4
+#pragma GCC unroll 16
     for (int c = 0; c < NB; ++c)
       acc[c] = _mm512_fmadd_ps(a, _mm512_maskz_loadu_ps(mask[c], b + c * kLanes), acc[c]);
   }
@@ -190,11 +190,13 @@ void row_vector_block(const GemmArgs& g, std::int64_t j0) {
   }
 }
 
+// 256 columns (one row of B's 1 KiB of floats per p, read once) while they last, then 64,
+// then 16 at a time.
 template <GemmOut O>
 void row_vector_out(const GemmArgs& g) {
-  constexpr std::int64_t kBlock = 4 * kLanes;
   std::int64_t j0 = 0;
-  for (; j0 + kBlock <= g.n; j0 += kBlock) row_vector_block<O, 4>(g, j0);
+  for (; j0 + 16 * kLanes <= g.n; j0 += 16 * kLanes) row_vector_block<O, 16>(g, j0);
+  for (; j0 + 4 * kLanes <= g.n; j0 += 4 * kLanes) row_vector_block<O, 4>(g, j0);
   for (; j0 < g.n; j0 += kLanes) row_vector_block<O, 1>(g, j0);
 }
 
