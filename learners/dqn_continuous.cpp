@@ -198,8 +198,9 @@ void DqnContinuous::train_step(Rng& rng, double& loss, double& val_loss, double&
   int n_train = 0;
   const bool record = cfg_.fit_curves_every > 0 && (train_steps_ + 1) % cfg_.fit_curves_every == 0;
   loss = fit(rng, n_train, record);
-  // The held-out loss after the fit (Keras' val_loss of the last epoch).
-  val_loss = validation_loss(n_train);
+  // The held-out loss after the fit (Keras' val_loss of the last epoch; a recorded fit has
+  // just computed it as its last row's val_loss).
+  val_loss = record ? curves_.values.back() : validation_loss(n_train);
   ++train_steps_;
   // Lines 17-18: theta' <- theta every target_update_interval training steps.
   if (train_steps_ % cfg_.target_update_interval == 0) target_.params() = q_.params();

@@ -378,8 +378,8 @@ void transpose_impl(const float* src, std::int64_t rows, std::int64_t cols, std:
   const std::int64_t r16 = rows - rows % kLanes, c16 = cols - cols % kLanes;
   // 32 x 32 super-blocks: with a leading dimension of 256 floats (1 KiB) the 16 rows a block
   // writes fall into a few L1 sets, and a sweep over a whole 256-wide row of blocks evicts
-  // them before they are complete (256 x 256 in a bench harness: 13 us in plain block order, 4 us
-  // so).
+  // them before they are complete (256 x 256 in a bench harness: 13 us in plain block order,
+  // 4 us in super-blocks).
   constexpr std::int64_t kSuper = 2 * kLanes;
   for (std::int64_t jb = 0; jb < c16; jb += kSuper)
     for (std::int64_t ib = 0; ib < r16; ib += kSuper)
