@@ -7,11 +7,36 @@
 namespace rlx::nn {
 namespace {
 
+// sum of x_i^2 in double over 32 partial sums (lane l takes i = l, l + 32, ...), added in a
+// fixed order at the end: the same bits on every run of a binary. One running sum (Eigen's
+// squaredNorm of a cast, which it does not vectorise) waits 4 cycles per element on the add
+// latency; this loop is independent across lanes, so GCC keeps 32 sums in 4 registers
+// (PPO 2 x 256: a quarter of its update was this loop). The order differs from one running
+// sum only in the rounding of a double, far below the float coefficient it feeds.
+template <typename Scalar>
+double sum_of_squares(const Scalar* x, Eigen::Index n) {
+  constexpr int kLanes = 32;
+  double acc[kLanes] = {};
+  Eigen::Index i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+    for (int l = 0; l < kLanes; ++l) {
+      const auto v = static_cast<double>(x[i + l]);
+      acc[l] += v * v;
+    }
+  for (int l = 0; i + l < n; ++l) {
+    const auto v = static_cast<double>(x[i + l]);
+    acc[l] += v * v;
+  }
+  double sum = 0.0;
+  for (const double a : acc) sum += a;
+  return sum;
+}
+
 template <typename Scalar>
 Scalar clip_many(std::initializer_list<Vector<Scalar>*> grads, Scalar max_norm) {
   if (!(max_norm > Scalar(0))) throw std::invalid_argument("clip_grad_norm: max_norm must be > 0");
   double sq = 0.0;
-  for (const Vector<Scalar>* g : grads) sq += g->template cast<double>().squaredNorm();
+  for (const Vector<Scalar>* g : grads) sq += sum_of_squares(g->data(), g->size());
   const double norm = std::sqrt(sq);
   const double coef = static_cast<double>(max_norm) / (norm + 1e-6);
   if (coef < 1.0)
@@ -22,7 +47,7 @@ Scalar clip_many(std::initializer_list<Vector<Scalar>*> grads, Scalar max_norm) 
 template <typename Scalar>
 Scalar clip_one(VectorRef<Scalar> grad, Scalar max_norm) {
   if (!(max_norm > Scalar(0))) throw std::invalid_argument("clip_grad_norm: max_norm must be > 0");
-  const double norm = std::sqrt(grad.template cast<double>().squaredNorm());
+  const double norm = std::sqrt(sum_of_squares(grad.data(), grad.size()));
   const double coef = static_cast<double>(max_norm) / (norm + 1e-6);
   if (coef < 1.0) grad *= static_cast<Scalar>(coef);
   return static_cast<Scalar>(norm);

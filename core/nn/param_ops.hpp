@@ -14,7 +14,7 @@ namespace rlx::nn {
 // torch.nn.utils.clip_grad_norm_: the global L2 norm over every given gradient; when it
 // exceeds max_norm all are scaled by max_norm / (norm + 1e-6). Returns the norm BEFORE
 // clipping (what SB3 and CleanRL log). max_norm must be positive. The squared norm is summed
-// in double.
+// in double, over 32 partial sums added in a fixed order (param_ops.cpp).
 float clip_grad_norm(VectorRef<float> grad, float max_norm);
 double clip_grad_norm(VectorRef<double> grad, double max_norm);
 // Several vectors clipped together (e.g. separate actor and critic networks that PyTorch
