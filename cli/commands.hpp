@@ -21,7 +21,7 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
 
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, const std::vector<unsigned long long>& seeds, bool resume,
-              bool force);
+              bool force, int env_threads);
 int run_eval(const std::string& checkpoint, const std::vector<std::string>& overrides, int episodes,
              unsigned long long seed, const std::string& out);
 
@@ -30,7 +30,8 @@ int run_export(const std::string& checkpoint, const std::string& format, const s
                const std::string& name);
 
 int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
-              const std::string& out, int jobs, bool resume, const std::string& shard);
+              const std::string& out, int jobs, bool resume, const std::string& shard,
+              int env_threads);
 int run_merge(const std::vector<std::string>& dirs, const std::string& out);
 
 int run_diff(const std::string& a, const std::string& b, double rtol, double atol,

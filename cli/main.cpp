@@ -19,6 +19,9 @@ struct Command {
 
 using Overrides = std::vector<std::string>;
 const char* const kSetHelp = "Override a scenario key, e.g. --set plant.dt=0.01 (repeatable)";
+const char* const kEnvThreadsHelp =
+    "Threads that step a trial's train.n_envs envs at once; the same results for any count. "
+    "Pays where an env step is slow (the MuJoCo crane: about 0.35 ms), not for ODE plants";
 
 Command add_list(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -83,6 +86,7 @@ Command add_train(CLI::App& app, Overrides& overrides) {
     std::string file, out = "runs";
     std::vector<unsigned long long> seeds;
     bool resume = false, force = false;
+    int env_threads = 1;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scenario", o->file, "Scenario YAML file")->required();
@@ -93,9 +97,13 @@ Command add_train(CLI::App& app, Overrides& overrides) {
                 "raised train.steps extends a finished run)");
   cmd->add_flag("--force", o->force,
                 "Delete the trials' existing directories in --out and start over");
+  cmd->add_option("--env-threads", o->env_threads, kEnvThreadsHelp)
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--set", overrides, kSetHelp);
   return {cmd, [o, &overrides] {
-            return rlx::cli::run_train(o->file, overrides, o->out, o->seeds, o->resume, o->force);
+            return rlx::cli::run_train(o->file, overrides, o->out, o->seeds, o->resume, o->force,
+                                       o->env_threads);
           }};
 }
 
@@ -106,7 +114,7 @@ Command add_sweep(CLI::App& app, Overrides& overrides) {
       "trial), table.csv and table.md (grouped by setting)");
   struct Opts {
     std::string file, out, shard;
-    int jobs = 0;
+    int jobs = 0, env_threads = 1;
     bool resume = false;
   };
   auto o = std::make_shared<Opts>();
@@ -123,11 +131,16 @@ Command add_sweep(CLI::App& app, Overrides& overrides) {
   cmd->add_option("--shard", o->shard,
                   "Run the K-th of N disjoint slices of the trials, K/N with 1 <= K <= N "
                   "(default: SLURM_ARRAY_TASK_ID/COUNT when set, else all)");
+  cmd->add_option("--env-threads", o->env_threads,
+                  std::string(kEnvThreadsHelp) + "; per trial, so --jobs x this threads in all")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--set", overrides,
                   "Override a key of the base scenario for every trial, "
                   "e.g. --set train.steps=2000 (repeatable)");
   return {cmd, [o, &overrides] {
-            return rlx::cli::run_sweep(o->file, overrides, o->out, o->jobs, o->resume, o->shard);
+            return rlx::cli::run_sweep(o->file, overrides, o->out, o->jobs, o->resume, o->shard,
+                                       o->env_threads);
           }};
 }
 

@@ -17,7 +17,7 @@
 namespace rlx::cli {
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, const std::vector<unsigned long long>& seeds, bool resume,
-              bool force) {
+              bool force, int env_threads) {
   // Bad input and outputs that cannot be written (disk full, --out a file) exit 2.
   return run_guarded("train", [&] {
     if (resume && force)
@@ -31,6 +31,7 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     opt.log = progress_enabled() ? &std::cerr : nullptr;
     opt.tty = ::isatty(STDERR_FILENO) != 0;
     opt.stop_requested = install_interrupt_handler();
+    opt.env_threads = env_threads;
     int failed = 0;
     std::vector<double> finals;
     for (std::size_t i = 0; i < s.train.seeds.size(); ++i) {

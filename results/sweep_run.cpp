@@ -234,9 +234,9 @@ bool run_pool(const Grid& g, const SweepManifest& m, const SweepOptions& opt, un
       const std::size_t trial = t.mine[k];
       const std::string dir = opt.out_dir + "/" + m.setting_dir(m.setting_of(trial));
       const std::size_t slot = progress.started();
-      std::optional<TrialResult> r =
-          run_sweep_trial(g, trial, dir, opt.stop_requested,
-                          [&progress, slot](double f) { progress.advance(slot, f); });
+      std::optional<TrialResult> r = run_sweep_trial(
+          g, trial, dir, opt.stop_requested,
+          [&progress, slot](double f) { progress.advance(slot, f); }, opt.env_threads);
       if (r) {
         write_trial_result(trial_result_path(dir, m.seed_of(trial)), *r, g.metrics);
       } else {

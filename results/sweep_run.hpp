@@ -20,6 +20,7 @@ struct SweepOptions {
   std::ostream* log = nullptr;           // progress line (stderr), or none
   bool tty = false;                      // overwrite one progress line
   const volatile int* stop_requested = nullptr;  // Ctrl-C: checkpoint running trials, stop
+  int env_threads = 1;                           // threads per trial for its envs
 };
 
 struct SweepSummary {

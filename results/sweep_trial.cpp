@@ -73,7 +73,8 @@ std::string trial_result_path(const std::string& setting_dir, std::uint64_t seed
 std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
                                            const std::string& setting_dir,
                                            const volatile int* stop_requested,
-                                           std::function<void(double)> on_progress) {
+                                           std::function<void(double)> on_progress,
+                                           int env_threads) {
   const GridSetting& setting = g.settings[trial / g.seeds.size()];
   const std::uint64_t seed = g.seeds[trial % g.seeds.size()];
   TrialResult r;
@@ -85,6 +86,7 @@ std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
     opt.resume = true;  // a checkpoint here is this trial's own (the sweep hash matched)
     opt.stop_requested = stop_requested;
     opt.on_progress = std::move(on_progress);
+    opt.env_threads = env_threads;
     const TrialOutcome t = train_trial(setting.scenario, seed, opt);
     if (t.status == "interrupted") return std::nullopt;
     std::ifstream in(t.dir + "/summary.json");

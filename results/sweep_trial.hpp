@@ -26,7 +26,8 @@ struct TrialResult {
 std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
                                            const std::string& setting_dir,
                                            const volatile int* stop_requested,
-                                           std::function<void(double)> on_progress = {});
+                                           std::function<void(double)> on_progress = {},
+                                           int env_threads = 1);
 
 // result.json beside the trial's files.
 std::string trial_result_path(const std::string& setting_dir, std::uint64_t seed);

@@ -424,6 +424,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   Rng init_rng(Rng::derive_seed(seed, 7));  // network initialisation
   auto learner = make_learner(s, *envs[0], s.train.n_envs, init_rng);
   Trainer trainer(std::move(envs), std::move(eval_env), *learner, s.train, seed);
+  trainer.set_env_threads(opt.env_threads);
 
   LearnerMetrics restored_last;  // the last update's metrics as the checkpoint recorded them
   if (opt.resume &&

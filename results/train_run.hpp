@@ -36,6 +36,8 @@ struct TrainOptions {
   // Called after every chunk of training with the fraction of the budget done (sweeps show
   // their running trials' progress with it); may be empty.
   std::function<void(double)> on_progress;
+  // Threads that step the trial's n_envs envs (`--env-threads`): changes no result.
+  int env_threads = 1;
 };
 
 struct TrialOutcome {

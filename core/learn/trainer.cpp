@@ -1,5 +1,6 @@
 #include "core/learn/trainer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -81,14 +82,16 @@ EvalRecord evaluate_greedy(Env& env, Learner& learner, int episodes, Rng& rng) {
   return rec;
 }
 
-void Trainer::count_clipped(const Env& env, const double* action) {
+long Trainer::count_clipped(const Env& env, const double* action) {
+  long clipped = 0;
   const auto& inputs = env.plant().info().inputs;
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     const bool normalized = env.config().normalize_actions && std::isfinite(inputs[k].lo) &&
                             std::isfinite(inputs[k].hi);
     const double lo = normalized ? -1.0 : inputs[k].lo, hi = normalized ? 1.0 : inputs[k].hi;
-    if (action[k] < lo || action[k] > hi) ++timings_.clipped_actions;
+    if (action[k] < lo || action[k] > hi) ++clipped;
   }
+  return clipped;
 }
 
 Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> eval_env,
@@ -110,7 +113,9 @@ Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> ev
   terminated_.assign(static_cast<std::size_t>(n), 0);
   truncated_.assign(static_cast<std::size_t>(n), 0);
   obs_buf_.resize(static_cast<std::size_t>(od));
-  act_buf_.resize(static_cast<std::size_t>(ad));
+  env_obs_.assign(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(od)));
+  env_act_.assign(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(ad)));
+  clipped_.assign(static_cast<std::size_t>(n), 0);
   ep_return_.assign(static_cast<std::size_t>(n), 0.0);
   ep_length_.assign(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
@@ -178,10 +183,40 @@ bool Trainer::meets_stop_rule(const EvalRecord& e) const {
   return v >= rule.at_least;
 }
 
+// One env's lockstep step. It writes only env i's slots (its buffers, column i of next_obs_,
+// entry i of the rewards and flags), so envs may step on several threads at once.
+void Trainer::step_env(int i) {
+  const auto si = static_cast<std::size_t>(i);
+  Env& env = *envs_[si];
+  std::vector<double>& obs = env_obs_[si];
+  StepResult r;
+  clipped_[si] = 0;
+  if (env.n_discrete_actions() > 0) {
+    r = env.step_discrete(static_cast<int>(actions_(0, i)), env_rngs_[si], obs.data());
+  } else {
+    std::vector<double>& act = env_act_[si];
+    for (std::size_t k = 0; k < act.size(); ++k) act[k] = actions_(static_cast<Eigen::Index>(k), i);
+    clipped_[si] = count_clipped(env, act.data());
+    r = env.step(act.data(), env_rngs_[si], obs.data());
+  }
+  for (std::size_t k = 0; k < obs.size(); ++k)
+    next_obs_(static_cast<Eigen::Index>(k), i) = static_cast<float>(obs[k]);
+  rewards_(i) = static_cast<float>(r.reward);
+  terminated_[si] = r.terminated;
+  truncated_[si] = r.truncated;
+  ep_return_[si] += r.reward;
+  ++ep_length_[si];
+}
+
+void Trainer::set_env_threads(int threads) {
+  const int t = std::min(threads, static_cast<int>(envs_.size()));
+  pool_ = t > 1 ? std::make_unique<WorkerPool>(t) : nullptr;
+}
+
 void Trainer::run_for(long max_steps, double max_wall_s) {
   const double started = now_seconds();
   const int n = static_cast<int>(envs_.size());
-  const int od = static_cast<int>(obs_.rows()), ad = static_cast<int>(actions_.rows());
+  const int od = static_cast<int>(obs_.rows());
   // Lockstep steps advance the counter by n; boundaries are crossed, not hit exactly, when
   // n does not divide them.
   const long stop = std::min(step_ + std::max(1L, max_steps), next_boundary());
@@ -192,25 +227,12 @@ void Trainer::run_for(long max_steps, double max_wall_s) {
     learner_.act(obs_, learner_rng_, actions_);
     check_finite_actions(actions_);
     const double t1 = now_seconds();
-    for (int i = 0; i < n; ++i) {
-      Env& env = *envs_[static_cast<std::size_t>(i)];
-      StepResult r;
-      if (env.n_discrete_actions() > 0) {
-        r = env.step_discrete(static_cast<int>(actions_(0, i)),
-                              env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
-      } else {
-        for (int k = 0; k < ad; ++k) act_buf_[static_cast<std::size_t>(k)] = actions_(k, i);
-        count_clipped(env, act_buf_.data());
-        r = env.step(act_buf_.data(), env_rngs_[static_cast<std::size_t>(i)], obs_buf_.data());
-      }
-      for (int k = 0; k < od; ++k)
-        next_obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
-      rewards_(i) = static_cast<float>(r.reward);
-      terminated_[static_cast<std::size_t>(i)] = r.terminated;
-      truncated_[static_cast<std::size_t>(i)] = r.truncated;
-      ep_return_[static_cast<std::size_t>(i)] += r.reward;
-      ++ep_length_[static_cast<std::size_t>(i)];
+    if (pool_) {
+      pool_->run(n, [this](int i) { step_env(i); });
+    } else {
+      for (int i = 0; i < n; ++i) step_env(i);
     }
+    for (const long c : clipped_) timings_.clipped_actions += c;
     const long before = step_;
     step_ += n;
     const double t2 = now_seconds();

@@ -15,6 +15,7 @@
 #include "core/env/env.hpp"
 #include "core/learn/learner.hpp"
 #include "core/learn/train_config.hpp"
+#include "core/learn/worker_pool.hpp"
 
 namespace rlx {
 
@@ -82,6 +83,11 @@ class Trainer {
   // learner output).
   void run_for(long max_steps, double max_wall_s = std::numeric_limits<double>::infinity());
 
+  // Steps the envs of one lockstep step on up to `threads` threads (`--env-threads`; at most
+  // one per env, 1 = serial). Each env owns its state, RNG stream and buffers, so every
+  // result is the same bits whatever the thread count.
+  void set_env_threads(int threads);
+
   bool finished() const {
     return step_ >= cfg_.steps || threshold_reached() ||
            (cfg_.episodes > 0 && static_cast<long>(episodes_.size()) >= cfg_.episodes);
@@ -111,7 +117,8 @@ class Trainer {
   void restore_wall(const std::vector<double>& episode_wall_s, double elapsed_s);
 
  private:
-  void count_clipped(const Env& env, const double* action);
+  static long count_clipped(const Env& env, const double* action);
+  void step_env(int i);
   void evaluate_now();
   bool meets_stop_rule(const EvalRecord& e) const;
   long next_boundary() const;
@@ -127,8 +134,11 @@ class Trainer {
   Eigen::MatrixXf obs_, next_obs_, actions_;
   Eigen::VectorXf rewards_;
   std::vector<std::uint8_t> terminated_, truncated_;
-  std::vector<double> obs_buf_;  // one env's observation in double
-  std::vector<double> act_buf_;
+  std::vector<double> obs_buf_;  // one env's observation in double (resets)
+  // step_env's per-env buffers: observation, action in double, clipped components
+  std::vector<std::vector<double>> env_obs_, env_act_;
+  std::vector<long> clipped_;
+  std::unique_ptr<WorkerPool> pool_;  // null: serial
   std::vector<double> ep_return_;
   std::vector<long> ep_length_;
 
