@@ -53,14 +53,19 @@ TEST_CASE("WorkerPool rethrows the lowest failing item after every item ran", "[
 
 namespace {
 
+TrialOutcome train_with(const test::TempDir& dir, const std::string& scenario,
+                        const std::vector<std::string>& sets, int threads) {
+  TrainOptions opt;
+  opt.out_dir = dir.str();
+  opt.env_threads = threads;
+  return train_trial(load_scenario(scenario_path(scenario), sets), 0, opt);
+}
+
 // The files of one trial trained with `threads` env threads.
 std::vector<std::string> trial_files(const std::string& scenario,
                                      const std::vector<std::string>& sets, int threads) {
   const test::TempDir dir("env_threads");
-  TrainOptions opt;
-  opt.out_dir = dir.str();
-  opt.env_threads = threads;
-  const TrialOutcome t = train_trial(load_scenario(scenario_path(scenario), sets), 0, opt);
+  const TrialOutcome t = train_with(dir, scenario, sets, threads);
   REQUIRE(t.status == "ok");
   return {read_file(t.dir + "/checkpoint.safetensors"), read_file(t.dir + "/episodes.csv"),
           read_file(t.dir + "/evals.csv")};
@@ -85,4 +90,18 @@ TEST_CASE("a trial's envs stepped on several threads give the serial trial's byt
     const auto serial = trial_files("crane/policy_a.yaml", sets, 1);
     CHECK(trial_files("crane/policy_a.yaml", sets, 3) == serial);
   }
+}
+
+TEST_CASE("a trial whose env fails on a worker thread fails as the serial trial does",
+          "[threads]") {
+  // -inf once |omega| > 2: the envs reach it at different steps
+  const std::vector<std::string> sets = {
+      "train.steps=4000", "train.n_envs=3", "learner.n_steps=64", "learner.batch_size=64",
+      "reward={term: expr, formula: 'abs(omega) > 2 ? log(abs(omega) - abs(omega)) : -1'}"};
+  const test::TempDir a("env_threads_fail1"), b("env_threads_fail3");
+  const TrialOutcome serial = train_with(a, "pendulum/gym_ppo.yaml", sets, 1);
+  const TrialOutcome threaded = train_with(b, "pendulum/gym_ppo.yaml", sets, 3);
+  CHECK_THAT(serial.status, Catch::StartsWith("failed: the reward is not finite"));
+  CHECK(threaded.status == serial.status);
+  CHECK(threaded.steps == serial.steps);
 }
