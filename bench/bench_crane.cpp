@@ -1,7 +1,9 @@
 // Microseconds per control step of the MuJoCo crane (scenarios/crane/policy_a.yaml, default
 // settings: 0.05 s control period = 25 physics steps of 2 ms) through the full env loop:
 // random set points (the crane moving, the log on its supports), and the scripted grasp
-// holding a lifted log (jaw, plate and log contacts every step).
+// holding a lifted log (jaw, plate and log contacts every step); and two envs stepped in
+// lockstep on one or two threads (`--env-threads`: the pool's cost and what a second core
+// buys; the figure is per lockstep step of both envs, wall time).
 // Run: build/bench_crane
 #include <benchmark/benchmark.h>
 
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "core/control/scripted_policy.hpp"
+#include "core/learn/worker_pool.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -66,6 +69,31 @@ void holding_log(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(holding_log)->Unit(benchmark::kMicrosecond);
+
+void two_envs(benchmark::State& state) {
+  const rlx::Scenario s = policy_a();
+  std::vector<std::unique_ptr<rlx::Env>> envs;
+  std::vector<rlx::Rng> rngs;
+  std::vector<std::vector<double>> obs, act;
+  for (int i = 0; i < 2; ++i) {
+    envs.push_back(rlx::make_env(s));
+    rngs.emplace_back(static_cast<std::uint64_t>(i));
+    obs.emplace_back(static_cast<std::size_t>(envs[0]->obs_dim()));
+    act.emplace_back(static_cast<std::size_t>(envs[0]->act_dim()), 0.0);
+    envs.back()->reset(rngs.back(), obs.back().data());
+  }
+  rlx::WorkerPool pool(static_cast<int>(state.range(0)));
+  const std::function<void(int)> step = [&](int i) {
+    const auto k = static_cast<std::size_t>(i);
+    for (double& v : act[k]) v = rngs[k].uniform(-1.0, 1.0);
+    if (envs[k]->step(act[k].data(), rngs[k], obs[k].data()).done())
+      envs[k]->reset(rngs[k], obs[k].data());
+  };
+  for (auto _ : state) pool.run(2, step);
+  state.SetItemsProcessed(2 * state.iterations());  // env steps
+}
+BENCHMARK(two_envs)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(
+    benchmark::kMicrosecond);
 
 }  // namespace
 
