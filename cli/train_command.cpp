@@ -32,6 +32,10 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     opt.tty = ::isatty(STDERR_FILENO) != 0;
     opt.stop_requested = install_interrupt_handler();
     opt.env_threads = env_threads;
+    if (env_threads > s.train.n_envs)
+      spdlog::warn("--env-threads {}: train.n_envs is {}, so {} thread(s) step its envs (raise "
+                   "train.n_envs to use more)",
+                   env_threads, s.train.n_envs, s.train.n_envs);
     int failed = 0;
     std::vector<double> finals;
     for (std::size_t i = 0; i < s.train.seeds.size(); ++i) {
