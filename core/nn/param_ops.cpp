@@ -11,8 +11,8 @@ namespace {
 // fixed order at the end: the same bits on every run of a binary. One running sum (Eigen's
 // squaredNorm of a cast, which it does not vectorise) waits 4 cycles per element on the add
 // latency; this loop is independent across lanes, so GCC keeps 32 sums in 4 registers
-// (the crane's PPO 2 x 256: a fifth of its update was this loop). The order differs from one running
-// sum only in the rounding of a double, far below the float coefficient it feeds.
+// (the crane's PPO 2 x 256: a fifth of its update was this loop). The order differs from one
+// running sum only in the rounding of a double, far below the float coefficient it feeds.
 template <typename Scalar>
 double sum_of_squares(const Scalar* x, Eigen::Index n) {
   constexpr int kLanes = 32;
