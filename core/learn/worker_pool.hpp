@@ -4,8 +4,9 @@
 // all are done. Which thread runs an item changes nothing it computes, so a job whose items
 // touch disjoint data gives the same bits on 1 thread or many.
 //
-// A condition variable wakes the workers (tens of microseconds): worth it when an item costs
-// far more, as a MuJoCo crane step (about 0.35 ms) does, not for an ODE plant's microsecond.
+// A condition variable wakes the workers (a no-op job on two threads measured 9 to 44 us):
+// worth it when an item costs far more, as a MuJoCo crane step (about 0.35 ms) does, not for
+// an ODE plant's microseconds.
 #include <condition_variable>
 #include <exception>
 #include <functional>
