@@ -480,3 +480,53 @@ TEST_CASE("an empty reward is zero", "[unit][rewards]") {
   stray.values = {{"scale", "1"}};
   CHECK(build_error(stray, v).key() == "reward.term");
 }
+
+// 001 section 4.3.3: each crane term against its equation, with Table 4.6's parameters; the
+// per-step maximum of (4.7) is 15.1 for policy A and 10.6 for B (brief crane.md, section 4).
+TEST_CASE("crane terms follow eqs. (4.8)-(4.11) and Table 4.6", "[unit][rewards][crane]") {
+  VarTable v;
+  for (const char* n :
+       {"delta", "q8", "t1", "t2", "t3", "l_z", "l_z0", "u1", "u2", "u3", "u4", "u7", "u8"})
+    v.add(n, 0.0);
+  set(v, "delta", 0.3);
+  set(v, "q8", 1.5);
+  CHECK(eval(node("crane_rc"), v) == Approx(0.1));
+  CHECK(eval(node("crane_rd"), v) == Approx(std::exp(-4.0 * 0.3)));  // (4.8)
+  CHECK(eval(node("crane_ro"), v) == Approx(1.5));                   // (4.9), close: 1 + q8/3
+  set(v, "delta", -0.7);                                             // |delta| is what counts
+  CHECK(eval(node("crane_rd"), v) == Approx(std::exp(-4.0 * 0.7)));
+  CHECK(eval(node("crane_ro"), v) == Approx(0.5));  // far: 1 - q8/3
+  set(v, "delta", 0.5);                             // |delta| >= epsilon is far
+  CHECK(eval(node("crane_ro"), v) == Approx(0.5));
+
+  // (4.10): contacts pay only when close; s_t weighs the upper plate (A 0, B 0.5)
+  set(v, "t1", 1);
+  set(v, "t2", 1);
+  set(v, "t3", 1);
+  CHECK(eval(node("crane_rt"), v) == 0.0);
+  set(v, "delta", 0.2);
+  CHECK(eval(node("crane_rt"), v) == Approx(2.0));
+  CHECK(eval(node("crane_rt", {{"s_t", "0.5"}}), v) == Approx(2.5));
+
+  // (4.11): w_l exp(-|u|) once the log is s_l = 0.1 m above its rest height
+  set(v, "l_z0", 0.45);
+  set(v, "l_z", 0.5);
+  set(v, "u1", 0.3);
+  set(v, "u4", -0.4);
+  CHECK(eval(node("crane_rl"), v) == 0.0);
+  set(v, "l_z", 0.6);
+  CHECK(eval(node("crane_rl"), v) == Approx(10.0 * std::exp(-0.5)));
+  CHECK(eval(node("crane_rl", {{"w_l", "5"}}), v) == Approx(5.0 * std::exp(-0.5)));
+
+  // The best step: aligned (|delta| = 0), jaws closed, all three parts touching, lifted, still.
+  set(v, "delta", 0.0);
+  set(v, "q8", 3.0);
+  set(v, "u1", 0.0);
+  set(v, "u4", 0.0);
+  const double common =
+      eval(node("crane_rc"), v) + eval(node("crane_rd"), v) + eval(node("crane_ro"), v);
+  CHECK(common + eval(node("crane_rt"), v) + eval(node("crane_rl"), v) == Approx(15.1));
+  CHECK(common + eval(node("crane_rt", {{"s_t", "0.5"}}), v) +
+            eval(node("crane_rl", {{"w_l", "5"}}), v) ==
+        Approx(10.6));
+}
