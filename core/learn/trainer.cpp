@@ -112,7 +112,6 @@ Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> ev
   rewards_.resize(n);
   terminated_.assign(static_cast<std::size_t>(n), 0);
   truncated_.assign(static_cast<std::size_t>(n), 0);
-  obs_buf_.resize(static_cast<std::size_t>(od));
   env_obs_.assign(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(od)));
   env_act_.assign(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(ad)));
   clipped_.assign(static_cast<std::size_t>(n), 0);
@@ -120,9 +119,10 @@ Trainer::Trainer(std::vector<std::unique_ptr<Env>> envs, std::unique_ptr<Env> ev
   ep_length_.assign(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
     env_rngs_.emplace_back(Rng::derive_seed(seed, kEnvStream + static_cast<std::uint64_t>(i)));
-    envs_[static_cast<std::size_t>(i)]->reset(env_rngs_.back(), obs_buf_.data());
+    std::vector<double>& first = env_obs_[static_cast<std::size_t>(i)];
+    envs_[static_cast<std::size_t>(i)]->reset(env_rngs_.back(), first.data());
     for (int k = 0; k < od; ++k)
-      obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+      obs_(k, i) = static_cast<float>(first[static_cast<std::size_t>(k)]);
   }
   start_time_ = now_seconds();
 }
@@ -257,9 +257,9 @@ void Trainer::run_for(long max_steps, double max_wall_s) {
         episodes_.push_back(rec);
         ep_return_[si] = 0;
         ep_length_[si] = 0;
-        envs_[si]->reset(env_rngs_[si], obs_buf_.data());
+        envs_[si]->reset(env_rngs_[si], env_obs_[si].data());
         for (int k = 0; k < od; ++k)
-          obs_(k, i) = static_cast<float>(obs_buf_[static_cast<std::size_t>(k)]);
+          obs_(k, i) = static_cast<float>(env_obs_[si][static_cast<std::size_t>(k)]);
       } else {
         obs_.col(i) = next_obs_.col(i);
       }

@@ -134,8 +134,8 @@ class Trainer {
   Eigen::MatrixXf obs_, next_obs_, actions_;
   Eigen::VectorXf rewards_;
   std::vector<std::uint8_t> terminated_, truncated_;
-  std::vector<double> obs_buf_;  // one env's observation in double (resets)
-  // step_env's per-env buffers: observation, action in double, clipped components
+  // Per-env buffers of step_env and the resets: observation, action in double, clipped
+  // components
   std::vector<std::vector<double>> env_obs_, env_act_;
   std::vector<long> clipped_;
   std::unique_ptr<WorkerPool> pool_;  // null: serial
