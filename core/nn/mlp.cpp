@@ -9,6 +9,7 @@
 
 #include "core/config_error.hpp"
 #include "core/nn/gemm.hpp"
+#include "core/nn/zero_rows.hpp"
 
 namespace rlx::nn {
 namespace {
@@ -55,6 +56,29 @@ void dense_forward(const Eigen::Map<const Matrix<Scalar>>& w,
   }
   out.colwise() += b;
   apply_activation<Scalar>(act, out);
+}
+
+// Backward skips the zero rows of a layer's delta (units inactive over the whole batch) when
+// that pays and keeps the bits (core/nn/zero_rows.hpp): a layer of at least 16 x 16, at
+// least 1/16 of the rows zero, `in` finite when dL/dW is formed (in != nullptr) and the
+// skipped rows of W finite when dL/din is. The kept rows go to packed_delta (live x n,
+// leading dimension live); returns live, or -1 when the products run on the full delta.
+std::int64_t pack_delta_rows(const float* delta, std::int64_t rows, std::int64_t n, std::int64_t ld,
+                             const float* w, std::int64_t cols, const float* in, std::int64_t in_ld,
+                             bool dinput, std::vector<std::uint16_t>& mask,
+                             std::vector<float>& packed_delta) {
+  constexpr std::int64_t kMinDim = 16, kMinSkippedShare = 16;
+  if (rows < kMinDim || cols < kMinDim || n < 1) return -1;
+  const auto words = static_cast<std::size_t>(row_mask_words(rows));
+  if (mask.size() < words) mask.resize(words);
+  const std::int64_t live = nonzero_rows(delta, rows, n, ld, mask.data());
+  if ((rows - live) * kMinSkippedShare < rows) return -1;
+  if (in != nullptr && !all_finite(in, cols, n, in_ld)) return -1;
+  if (dinput && !all_finite(w, rows, cols, rows, mask.data())) return -1;
+  const auto need = static_cast<std::size_t>(live * n);
+  if (packed_delta.size() < need) packed_delta.resize(need);
+  pack_rows(delta, rows, n, ld, mask.data(), packed_delta.data());
+  return live;
 }
 
 // The most weights and biases one network may have: 2.5e7 floats are 100 MB, and a learner
@@ -220,39 +244,65 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
     const Mat& in = l == 0 ? tape.input : tape.out[i - 1];
     Mat& dprev = l == 0 ? tape.dinput : tape.delta[i - 1];
     if constexpr (std::is_same_v<Scalar, float>) {
+      const bool dinput = l > 0 || want_dinput;
+      const float* w = params_.data() + w_off(l);
+      // live >= 0: the products below run on the nonzero rows of delta only, packed.
+      const std::int64_t live = pack_delta_rows(delta.data(), rows(l), tape.batch, rows(l), w,
+                                                cols(l), grad != nullptr ? in.data() : nullptr,
+                                                cols(l), dinput, tape.live_rows, tape.packed_delta);
       if (grad != nullptr) {
         // dL/dW += delta in^T: sum over the batch, B(p = sample, j = input) = in(j, p)
-        gemm({.m = rows(l),
-              .n = cols(l),
-              .k = tape.batch,
-              .a = delta.data(),
-              .lda = rows(l),
-              .b = in.data(),
-              .bsp = cols(l),
-              .bsj = 1,
-              .c = grad + w_off(l),
-              .ldc = rows(l)},
-             store ? GemmOut::kStore : GemmOut::kAdd);  // kStore: 0 + s, as kAdd on zeros
+        const auto out = store ? GemmOut::kStore : GemmOut::kAdd;  // kStore: 0 + s, as kAdd on 0
+        if (live < 0) {
+          gemm({.m = rows(l),
+                .n = cols(l),
+                .k = tape.batch,
+                .a = delta.data(),
+                .lda = rows(l),
+                .b = in.data(),
+                .bsp = cols(l),
+                .bsj = 1,
+                .c = grad + w_off(l),
+                .ldc = rows(l)},
+               out);
+        } else {  // the kept rows' sums, then spread out with zero rows between them
+          const auto need = static_cast<std::size_t>(live * cols(l));
+          if (tape.packed_grad.size() < need) tape.packed_grad.resize(need);
+          gemm({.m = live,
+                .n = cols(l),
+                .k = tape.batch,
+                .a = tape.packed_delta.data(),
+                .lda = live,
+                .b = in.data(),
+                .bsp = cols(l),
+                .bsj = 1,
+                .c = tape.packed_grad.data(),
+                .ldc = live},
+               GemmOut::kStore);
+          unpack_rows(tape.packed_grad.data(), rows(l), cols(l), tape.live_rows.data(),
+                      grad + w_off(l), rows(l), !store);
+        }
         Eigen::Map<Vec> db(grad + b_off(l), rows(l));
         if (store) db.setZero();
         db += delta.rowwise().sum();
       }
-      if (l == 0 && !want_dinput) break;
+      if (!dinput) break;
       dprev.resize(cols(l), tape.batch);
       // dL/dy_{l-1} = W^T delta, with W^T copied so that the kernel reads it by columns; a
       // ReLU below is applied in the same pass (zero where its output was not positive).
       Mat& wt = tape.wt[i];
       wt.resize(cols(l), rows(l));  // same shape every call: no allocation
-      transpose(params_.data() + w_off(l), rows(l), cols(l), rows(l), wt.data(), cols(l));
+      transpose(w, rows(l), cols(l), rows(l), wt.data(), cols(l));
+      if (live >= 0) keep_columns(wt.data(), cols(l), rows(l), cols(l), tape.live_rows.data());
       const bool gate = l > 0 && hidden_ == Activation::kRelu;
       gemm({.m = cols(l),
             .n = tape.batch,
-            .k = rows(l),
+            .k = live < 0 ? rows(l) : live,
             .a = wt.data(),
             .lda = cols(l),
-            .b = delta.data(),
+            .b = live < 0 ? delta.data() : tape.packed_delta.data(),
             .bsp = 1,
-            .bsj = rows(l),
+            .bsj = live < 0 ? rows(l) : live,
             .c = dprev.data(),
             .ldc = cols(l),
             .gate = gate ? tape.out[i - 1].data() : nullptr},
@@ -347,17 +397,22 @@ void Mlp<Scalar>::add_input_gradient(Tape& tape, const std::vector<Eigen::Index>
     Mat& dprev = l == 0 ? tape.dinput : tape.delta[i - 1];
     const bool gate = l > 0 && hidden_ == Activation::kRelu;
     if constexpr (std::is_same_v<Scalar, float>) {
+      const float* w = params_.data() + w_off(l);
+      const std::int64_t live =
+          pack_delta_rows(tape.delta[i].data(), rows(l), n, rows(l), w, cols(l), nullptr, 0, true,
+                          tape.live_rows, tape.packed_delta);
       Mat& wt = tape.wt[i];
       wt.resize(cols(l), rows(l));
-      transpose(params_.data() + w_off(l), rows(l), cols(l), rows(l), wt.data(), cols(l));
+      transpose(w, rows(l), cols(l), rows(l), wt.data(), cols(l));
+      if (live >= 0) keep_columns(wt.data(), cols(l), rows(l), cols(l), tape.live_rows.data());
       gemm({.m = m,
             .n = n,
-            .k = rows(l),
+            .k = live < 0 ? rows(l) : live,
             .a = wt.data() + r0,
             .lda = cols(l),
-            .b = tape.delta[i].data(),
+            .b = live < 0 ? tape.delta[i].data() : tape.packed_delta.data(),
             .bsp = 1,
-            .bsj = rows(l),
+            .bsj = live < 0 ? rows(l) : live,
             .c = dprev.data(),
             .ldc = dprev.rows(),
             .gate = gate ? tape.picked[i - 1].data() : nullptr},

@@ -17,6 +17,7 @@
 //   Tape: forward_train() keeps every layer's output for backward(), which accumulates
 //         dL/dparams into a gradient vector and returns dL/dx (for DDPG/TD3/SAC actor
 //         updates through a critic).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ class Mlp {
     std::vector<Mat> wt;      // W_l^T, backward's copy (float networks)
     std::vector<Mat> picked;  // add_input_gradient's copy of the outputs of its samples
     Mat dinput;
+    // Zero rows of a delta skipped in backward (core/nn/zero_rows.hpp): which rows are kept,
+    // those rows packed, and the packed dL/dW; grown to the largest layer, never shrunk.
+    std::vector<std::uint16_t> live_rows;
+    std::vector<Scalar> packed_delta, packed_grad;
     Eigen::Index batch = 0;  // 0 until forward_train() has run
   };
 
