@@ -107,6 +107,32 @@ TEST_CASE("zero_rows helpers match their element-by-element definitions", "[unit
   }
 }
 
+TEST_CASE("zero_rows helpers over more than 256 rows (two groups of mask words)", "[unit][nn]") {
+  Rng rng(4);
+  const Eigen::Index rows = 300, cols = 5;
+  Mf x = random_mf(rows, cols, rng);
+  const std::vector<Eigen::Index> zero = {0, 255, 256, 271, 299};
+  for (const auto r : zero) x.row(r).setZero();
+  std::vector<std::uint16_t> mask(static_cast<std::size_t>(row_mask_words(rows)));
+  CHECK(nonzero_rows(x.data(), rows, cols, rows, mask.data()) ==
+        rows - static_cast<Eigen::Index>(zero.size()));
+  for (Eigen::Index r = 0; r < rows; ++r)
+    CHECK(is_set(mask, r) == (std::find(zero.begin(), zero.end(), r) == zero.end()));
+  std::vector<float> packed(static_cast<std::size_t>(rows * cols));
+  pack_rows(x.data(), rows, cols, rows, mask.data(), packed.data());
+  Mf back = Mf::Constant(rows, cols, 1.0f);
+  unpack_rows(packed.data(), rows, cols, mask.data(), back.data(), rows, false);
+  CHECK(same_bits(back, x));
+  CHECK(all_finite(x.data(), rows, cols, rows, mask.data()));
+  x(271, 4) = std::numeric_limits<float>::infinity();  // a skipped row of the second group
+  CHECK_FALSE(all_finite(x.data(), rows, cols, rows, mask.data()));
+  CHECK_FALSE(all_finite(x.data(), rows, cols, rows));
+  x(271, 4) = 0.0f;
+  x(290, 1) = std::numeric_limits<float>::quiet_NaN();  // a kept row: only the full check sees it
+  CHECK(all_finite(x.data(), rows, cols, rows, mask.data()));
+  CHECK_FALSE(all_finite(x.data(), rows, cols, rows));
+}
+
 namespace {
 
 // A 6-40-48-2 ReLU network whose second layer has 7 units that no sample activates (their
