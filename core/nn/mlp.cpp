@@ -63,20 +63,26 @@ void dense_forward(const Eigen::Map<const Matrix<Scalar>>& w,
 // least 1/16 of the rows zero, `in` finite when dL/dW is formed (in != nullptr) and the
 // skipped rows of W finite when dL/din is. The kept rows go to packed_delta (live x n,
 // leading dimension live); returns live, or -1 when the products run on the full delta.
+// The buffers (packed_grad for dL/dW, when in != nullptr) are sized for every row of the
+// taped batch on the first call, whether or not it packs: how many rows are kept, and whether
+// a layer packs at all, vary from call to call, and buffers grown on demand would allocate
+// long after warm-up.
 std::int64_t pack_delta_rows(const float* delta, std::int64_t rows, std::int64_t n, std::int64_t ld,
-                             const float* w, std::int64_t cols, const float* in, std::int64_t in_ld,
+                             std::int64_t batch, const float* w, std::int64_t cols, const float* in,
                              bool dinput, std::vector<std::uint16_t>& mask,
-                             std::vector<float>& packed_delta) {
+                             std::vector<float>& packed_delta, std::vector<float>& packed_grad) {
   constexpr std::int64_t kMinDim = 16, kMinSkippedShare = 16;
   if (rows < kMinDim || cols < kMinDim || n < 1) return -1;
   const auto words = static_cast<std::size_t>(row_mask_words(rows));
   if (mask.size() < words) mask.resize(words);
+  if (packed_delta.size() < static_cast<std::size_t>(rows * batch))
+    packed_delta.resize(static_cast<std::size_t>(rows * batch));
+  if (in != nullptr && packed_grad.size() < static_cast<std::size_t>(rows * cols))
+    packed_grad.resize(static_cast<std::size_t>(rows * cols));
   const std::int64_t live = nonzero_rows(delta, rows, n, ld, mask.data());
   if ((rows - live) * kMinSkippedShare < rows) return -1;
-  if (in != nullptr && !all_finite(in, cols, n, in_ld)) return -1;
+  if (in != nullptr && !all_finite(in, cols, n, cols)) return -1;  // in: cols x n, packed
   if (dinput && !all_finite(w, rows, cols, rows, mask.data())) return -1;
-  const auto need = static_cast<std::size_t>(live * n);
-  if (packed_delta.size() < need) packed_delta.resize(need);
   pack_rows(delta, rows, n, ld, mask.data(), packed_delta.data());
   return live;
 }
@@ -247,9 +253,10 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
       const bool dinput = l > 0 || want_dinput;
       const float* w = params_.data() + w_off(l);
       // live >= 0: the products below run on the nonzero rows of delta only, packed.
-      const std::int64_t live = pack_delta_rows(delta.data(), rows(l), tape.batch, rows(l), w,
-                                                cols(l), grad != nullptr ? in.data() : nullptr,
-                                                cols(l), dinput, tape.live_rows, tape.packed_delta);
+      const std::int64_t live =
+          pack_delta_rows(delta.data(), rows(l), tape.batch, rows(l), tape.batch, w, cols(l),
+                          grad != nullptr ? in.data() : nullptr, dinput, tape.live_rows,
+                          tape.packed_delta, tape.packed_grad);
       if (grad != nullptr) {
         // dL/dW += delta in^T: sum over the batch, B(p = sample, j = input) = in(j, p)
         const auto out = store ? GemmOut::kStore : GemmOut::kAdd;  // kStore: 0 + s, as kAdd on 0
@@ -266,8 +273,6 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
                 .ldc = rows(l)},
                out);
         } else {  // the kept rows' sums, then spread out with zero rows between them
-          const auto need = static_cast<std::size_t>(live * cols(l));
-          if (tape.packed_grad.size() < need) tape.packed_grad.resize(need);
           gemm({.m = live,
                 .n = cols(l),
                 .k = tape.batch,
@@ -399,8 +404,8 @@ void Mlp<Scalar>::add_input_gradient(Tape& tape, const std::vector<Eigen::Index>
     if constexpr (std::is_same_v<Scalar, float>) {
       const float* w = params_.data() + w_off(l);
       const std::int64_t live =
-          pack_delta_rows(tape.delta[i].data(), rows(l), n, rows(l), w, cols(l), nullptr, 0, true,
-                          tape.live_rows, tape.packed_delta);
+          pack_delta_rows(tape.delta[i].data(), rows(l), n, rows(l), cap, w, cols(l), nullptr, true,
+                          tape.live_rows, tape.packed_delta, tape.packed_grad);
       Mat& wt = tape.wt[i];
       wt.resize(cols(l), rows(l));
       transpose(w, rows(l), cols(l), rows(l), wt.data(), cols(l));
