@@ -135,13 +135,15 @@ TEST_CASE("zero_rows helpers over more than 256 rows (two groups of mask words)"
 
 namespace {
 
-// A 6-40-48-2 ReLU network whose second layer has 7 units that no sample activates (their
-// biases are -1e3), so that backward skips 7 of the 48 delta rows of that layer.
+// A 6-130-140-2 ReLU network (Mlp skips zero rows in layers of at least 128 x 128) whose
+// second layer has 20 units that no sample activates (their biases are -1e3), so that
+// backward skips 20 of the 140 delta rows of that layer.
 struct DeadUnits {
-  Mlp<float> net{{6, 40, 48, 2}};
+  Mlp<float> net{{6, 130, 140, 2}};
   Mf x;
   Mf dy;
-  std::vector<Eigen::Index> dead = {0, 5, 17, 18, 19, 31, 47};
+  std::vector<Eigen::Index> dead = {0,  5,  17, 18, 19, 31,  47,  60,  61,  62,
+                                    63, 64, 77, 90, 99, 100, 101, 127, 128, 139};
   DeadUnits() {
     Rng rng(11);
     net.init(Init::kDefault, rng);
@@ -199,9 +201,19 @@ TEST_CASE("backward skips zero delta rows with the full products' bits", "[unit]
 
   SECTION("set_grad (dL/dW stored) and dL/din") {
     d.net.set_grad(tape, d.dy);
-    REQUIRE(!tape.packed_delta.empty());  // the rows were skipped
+    // The scan found the zero rows of delta (the 20 dead units and any the initialisation
+    // left inactive): over the 1/16 that packing needs.
+    REQUIRE(tape.live_rows.size() == 9);
+    int skipped = 0;
+    for (Eigen::Index r = 0; r < 140; ++r) {
+      const bool zero = (tape.delta[1].row(r).array() == 0.0f).all();
+      CHECK(is_set(tape.live_rows, r) == !zero);
+      skipped += zero ? 1 : 0;
+    }
+    for (const auto u : d.dead) CHECK(!is_set(tape.live_rows, u));
+    CHECK(skipped >= 20);
     const Mf dw = d.net.weight_grad(1);
-    CHECK(same_bits(dw, full_weight_grad(tape, Mf::Zero(48, 40), GemmOut::kStore)));
+    CHECK(same_bits(dw, full_weight_grad(tape, Mf::Zero(140, 130), GemmOut::kStore)));
     CHECK(same_bits(tape.delta[0], full_input_grad(d.net, tape)));
   }
 

@@ -59,8 +59,10 @@ void dense_forward(const Eigen::Map<const Matrix<Scalar>>& w,
 }
 
 // Backward skips the zero rows of a layer's delta (units inactive over the whole batch) when
-// that pays and keeps the bits (core/nn/zero_rows.hpp): a layer of at least 16 x 16, at
-// least 1/16 of the rows zero, `in` finite when dL/dW is formed (in != nullptr) and the
+// that pays and keeps the bits (core/nn/zero_rows.hpp): a layer of at least 128 x 128 (at
+// 64 x 64 the scans cost what the skipped rows save: the anchor's SAC and TD3 runs took the
+// same CPU time with and without, bench_learners' 64-64 updates 3-5 % longer), at least 1/16
+// of the rows zero, `in` finite when dL/dW is formed (in != nullptr) and the
 // skipped rows of W finite when dL/din is. The kept rows go to packed_delta (live x n,
 // leading dimension live); returns live, or -1 when the products run on the full delta.
 // The buffers (packed_grad for dL/dW, when in != nullptr) are sized for every row of the
@@ -71,7 +73,7 @@ std::int64_t pack_delta_rows(const float* delta, std::int64_t rows, std::int64_t
                              std::int64_t batch, const float* w, std::int64_t cols, const float* in,
                              bool dinput, std::vector<std::uint16_t>& mask,
                              std::vector<float>& packed_delta, std::vector<float>& packed_grad) {
-  constexpr std::int64_t kMinDim = 16, kMinSkippedShare = 16;
+  constexpr std::int64_t kMinDim = 128, kMinSkippedShare = 16;
   if (rows < kMinDim || cols < kMinDim || n < 1) return -1;
   const auto words = static_cast<std::size_t>(row_mask_words(rows));
   if (mask.size() < words) mask.resize(words);
