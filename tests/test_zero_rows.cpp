@@ -228,6 +228,23 @@ TEST_CASE("backward skips zero delta rows with the full products' bits", "[unit]
     CHECK(same_bits(tape.delta[0], full_input_grad(d.net, tape)));
   }
 
+  SECTION("backward: a sum that underflows to -0, added to a -0, stays -0 as in the full sum") {
+    // Products below the smallest subnormal round to a zero of their sign, so a kept row's sum
+    // can be -0; the full product adds it as C + s, which keeps C = -0.
+    d.net.weight(2).setConstant(1e-20f);
+    tape.out[0].setConstant(-1e-30f);  // the layer's input as the tape holds it (finite)
+    d.net.grad().setConstant(-0.0f);
+    const Mf before = d.net.weight_grad(1);
+    d.net.backward(tape, d.dy);
+    const Mf dw = d.net.weight_grad(1);
+    const Mf want = full_weight_grad(tape, before, GemmOut::kAdd);
+    REQUIRE((want.array() == 0.0f).all());
+    CHECK((want.array() == 0.0f &&
+           want.unaryExpr([](float v) { return std::signbit(v) ? 1.0f : 0.0f; }).array() == 1.0f)
+              .count() > 0);
+    CHECK(same_bits(dw, want));
+  }
+
   SECTION("add_input_gradient of some samples gives backward_input's bits") {
     const Mf dx = d.net.backward_input(tape, d.dy);
     const std::vector<Eigen::Index> picked = {1, 4, 5, 9, 20, 32};

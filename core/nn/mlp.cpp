@@ -275,6 +275,10 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
                 .ldc = rows(l)},
                out);
         } else {  // the kept rows' sums, then spread out with zero rows between them
+          // Stored: 0 + s, as the full product stores. Added: the raw sum s, formed as
+          // -0 + s (-0 is the exact identity of addition, where +0 turns an s of -0 into +0),
+          // so that the spread gives C + s as the full product does.
+          if (!store) std::fill_n(tape.packed_grad.data(), live * cols(l), -0.0f);
           gemm({.m = live,
                 .n = cols(l),
                 .k = tape.batch,
@@ -285,7 +289,7 @@ auto Mlp<Scalar>::backward_impl(Tape& tape, const ConstMatrixRef<Scalar>& dout, 
                 .bsj = 1,
                 .c = tape.packed_grad.data(),
                 .ldc = live},
-               GemmOut::kStore);
+               store ? GemmOut::kStore : GemmOut::kAdd);
           unpack_rows(tape.packed_grad.data(), rows(l), cols(l), tape.live_rows.data(),
                       grad + w_off(l), rows(l), !store);
         }

@@ -8,12 +8,19 @@
 //   dL/din = W^T delta      (its term of the sum over units is zero),
 // so Mlp::backward packs the other rows together and runs both products on them.
 //
-// Why the bits are unchanged: core/nn/gemm sums each entry as an FMA chain from +0, which is
-// never -0 (a round-to-nearest sum is -0 only when both addends are), and adding a term
-// x * (+-0) = +-0 to a sum that is not -0 leaves it as it was, provided x is finite. So
-// skipping the zero terms gives the same chains bit for bit, and a skipped row of dL/dW is the
-// +0 that the full product stores. The proviso is checked: packing is used only when `in`
-// and the skipped rows of W are finite (a NaN or an infinity must spread as it would).
+// Why the bits are unchanged (core/nn/gemm sums each entry as an FMA chain in order, then
+// stores 0 + s, or adds C + s):
+//  - dL/din skips terms x * (+-0) = +-0 of its chains. With x finite, adding such a term
+//    leaves a partial sum as it was unless that sum is a zero, and then it can only change
+//    its sign; later terms treat +0 and -0 alike except for that sign (an FMA whose exact
+//    result is nonzero, an underflow included, rounds the same from either). So the two
+//    chains end equal up to the sign of a zero sum, and the stored 0 + s is the same.
+//  - dL/dW skips whole rows: a kept row is the same chain, and a skipped one, a chain of
+//    exact zeros from +0, is +0, which is what the spread writes (or adds). Where dL/dW is
+//    added to, the kept sums are formed from -0 (the exact identity of addition) so that
+//    the spread adds the raw s; 0 + s would turn an s of -0 (an underflow) into +0.
+//  - x must be finite: 0 x inf and 0 x NaN are NaN. Packing is used only when `in` and the
+//    skipped rows of W are finite, so a NaN or an infinity spreads as it would.
 #include <cstdint>
 
 namespace rlx::nn {
