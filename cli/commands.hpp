@@ -21,7 +21,7 @@ int run_simulate(const std::string& file, const std::vector<std::string>& overri
 
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, const std::vector<unsigned long long>& seeds, bool resume,
-              bool force, int env_threads);
+              bool force, int env_threads, const std::string& tensorboard_dir);
 int run_eval(const std::string& checkpoint, const std::vector<std::string>& overrides, int episodes,
              unsigned long long seed, const std::string& out);
 
@@ -38,6 +38,8 @@ int run_diff(const std::string& a, const std::string& b, double rtol, double ato
              const std::vector<std::string>& keys, const std::vector<std::string>& include);
 
 // rlx plot curves | trajectory | table: write an SVG and/or PNG (by --out's extension).
+int run_plot_updates(const std::string& dir, const std::vector<std::string>& quantities,
+                     const std::string& out, const std::string& title);
 int run_plot_curves(const std::string& dir, const std::string& out, const std::string& title);
 // fit_curves.csv's loss against epoch for one recorded fit (fit < 0: each seed's last).
 int run_plot_fit(const std::string& dir, const std::string& loss, long fit, const std::string& out,

@@ -151,6 +151,10 @@ int run_list(const std::string& what, const std::string& name) {
     std::cout << "  follows: " << l.source << "\n";
     std::cout << "  actions: " << (l.continuous_actions ? "continuous" : "discrete")
               << (l.on_policy ? ", on-policy (train.n_envs > 1 allowed)" : ", off-policy") << "\n";
+    std::cout << "  updates.csv: every "
+              << (l.updates_every == 1 ? std::string("update")
+                                       : std::to_string(l.updates_every) + "th update")
+              << " unless train.updates_every is set\n";
     print_options("hyperparameters (learner.<name>)", l.params);
   }
   if (name.empty()) {

@@ -83,7 +83,7 @@ Command add_train(CLI::App& app, Overrides& overrides) {
   auto* cmd = app.add_subcommand(
       "train", "Train the scenario's learner, one trial per seed of train.seeds, in DIR/seed<k>/");
   struct Opts {
-    std::string file, out = "runs";
+    std::string file, out = "runs", tensorboard;
     std::vector<unsigned long long> seeds;
     bool resume = false, force = false;
     int env_threads = 1;
@@ -100,10 +100,13 @@ Command add_train(CLI::App& app, Overrides& overrides) {
   cmd->add_option("--env-threads", o->env_threads, kEnvThreadsHelp)
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--tensorboard", o->tensorboard,
+                  "Also write TensorBoard event files to DIR/seed<k>/: the learner's train/* "
+                  "quantities of updates.csv (SB3's tags), eval/* and rollout/ep_rew_mean");
   cmd->add_option("--set", overrides, kSetHelp);
   return {cmd, [o, &overrides] {
             return rlx::cli::run_train(o->file, overrides, o->out, o->seeds, o->resume, o->force,
-                                       o->env_threads);
+                                       o->env_threads, o->tensorboard);
           }};
 }
 
@@ -234,7 +237,7 @@ Command add_plot(CLI::App& app) {
   struct Opts {
     std::string dir, table, metric, scenario, out, title, loss = "val_loss";
     long fit = -1;
-    std::vector<std::string> files, labels, vars;
+    std::vector<std::string> files, labels, vars, quantities;
   };
   auto o = std::make_shared<Opts>();
   const char* const out_help = "Image to write: .svg or .png, or a name without extension for both";
@@ -260,6 +263,18 @@ Command add_plot(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   fit->add_option("--out", o->out, out_help)->required();
   fit->add_option("--title", o->title, "Figure title (default: the directory, loss and fit)");
+  auto* updates = cmd->add_subcommand(
+      "updates",
+      "The learner's own quantities per update (updates.csv: losses, entropy, std, KL, clip "
+      "fraction, gradient norm, ...) against steps: one panel per quantity, one line per seed");
+  updates->add_option("dir", o->dir, "A train run (DIR/seed<k>/) or a sweep (DIR/trials/)")
+      ->required();
+  updates
+      ->add_option("--quantity", o->quantities,
+                   "Columns to draw, comma-separated (default: all but update and n_updates)")
+      ->delimiter(',');
+  updates->add_option("--out", o->out, out_help)->required();
+  updates->add_option("--title", o->title, "Figure title (default: the directory name)");
   auto* trajectory = cmd->add_subcommand(
       "trajectory", "States and inputs of trajectory CSVs against time, one panel per variable");
   trajectory->add_option("files", o->files, "Trajectory CSVs (rlx simulate --out), overlaid")
@@ -280,8 +295,10 @@ Command add_plot(CLI::App& app) {
   table->add_option("--metric", o->metric, "Metric, e.g. eval.mean_return")->required();
   table->add_option("--out", o->out, out_help)->required();
   table->add_option("--title", o->title, "Figure title (default: the metric)");
-  return {cmd, [o, curves, fit, trajectory] {
+  return {cmd, [o, curves, fit, updates, trajectory] {
             if (curves->parsed()) return rlx::cli::run_plot_curves(o->dir, o->out, o->title);
+            if (updates->parsed())
+              return rlx::cli::run_plot_updates(o->dir, o->quantities, o->out, o->title);
             if (fit->parsed())
               return rlx::cli::run_plot_fit(o->dir, o->loss, o->fit, o->out, o->title);
             if (trajectory->parsed())

@@ -9,6 +9,7 @@
 #include "results/plot_output.hpp"
 #include "results/table_plot.hpp"
 #include "results/trajectory_plot.hpp"
+#include "results/update_plot.hpp"
 
 namespace rlx::cli {
 namespace {
@@ -34,6 +35,16 @@ int run_plot_curves(const std::string& dir, const std::string& out, const std::s
     if (named.filename().empty()) named = named.parent_path();  // "runs/x/"
     return learning_curve_figure(read_learning_curves(dir),
                                  title.empty() ? named.filename().string() : title);
+  });
+}
+
+int run_plot_updates(const std::string& dir, const std::vector<std::string>& quantities,
+                     const std::string& out, const std::string& title) {
+  return plot(out, [&] {
+    std::filesystem::path named = std::filesystem::absolute(dir).lexically_normal();
+    if (named.filename().empty()) named = named.parent_path();
+    return update_figure(dir, quantities,
+                         title.empty() ? named.filename().string() + ": learner updates" : title);
   });
 }
 

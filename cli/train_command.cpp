@@ -17,7 +17,7 @@
 namespace rlx::cli {
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, const std::vector<unsigned long long>& seeds, bool resume,
-              bool force, int env_threads) {
+              bool force, int env_threads, const std::string& tensorboard_dir) {
   // Bad input and outputs that cannot be written (disk full, --out a file) exit 2.
   return run_guarded("train", [&] {
     if (resume && force)
@@ -32,6 +32,7 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     opt.tty = ::isatty(STDERR_FILENO) != 0;
     opt.stop_requested = install_interrupt_handler();
     opt.env_threads = env_threads;
+    opt.tensorboard_dir = tensorboard_dir;
     if (env_threads > s.train.n_envs)
       spdlog::warn("--env-threads {}: train.n_envs is {}, so {} thread(s) step its envs (raise "
                    "train.n_envs to use more)",

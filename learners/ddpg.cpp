@@ -31,6 +31,7 @@ LearnerSpec ddpg_spec() {
   s.source = "Lillicrap et al. 2016 (arXiv:1509.02971); Stable-Baselines3 DDPG defaults";
   s.continuous_actions = true;
   s.on_policy = false;
+  s.updates_every = 100;  // an update at (nearly) every env step
   // SB3 DDPG defaults; 003 Table 5 would be actor_learning_rate 1e-4, critic_learning_rate
   // 3e-4, batch_size 128, tau 0.001, actor_hidden [64, 64, 64], critic_hidden [32, 32, 32],
   // critic_loss mae, noise_type ornstein_uhlenbeck with noise_sigma 0.2.

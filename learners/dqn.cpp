@@ -247,6 +247,7 @@ LearnerSpec dqn_spec() {
       "Stable-Baselines3 DQN defaults";
   s.continuous_actions = false;
   s.on_policy = false;
+  s.updates_every = 100;  // an update at (nearly) every env step
   s.params = dqn_schema().describe();
   s.make = &make_dqn;
   return s;

@@ -72,7 +72,7 @@ bool Ppo::minibatch_step(const int* idx, int n, Sums& sums) {
   // loss = pg + ent_coef * (-entropy) + vf_coef * vf; entropy = sum log_std + const.
   ac.zero_grad();
   ac.backward_minibatch(dlogp_.head(n), dvalue_.head(n), -static_cast<float>(cfg_.ent_coef));
-  ac.clip_grad_norm(static_cast<float>(cfg_.max_grad_norm));
+  sums.grad_norm += ac.clip_grad_norm(static_cast<float>(cfg_.max_grad_norm));  // before clipping
   adam_.step(ac);
   sums.pg += pg;
   sums.vf += vf;
@@ -115,6 +115,9 @@ bool Ppo::update(Rng& rng, LearnerMetrics& metrics) {
   metrics.set("clip_fraction", sums.clipfrac / nm);
   metrics.set("explained_variance", var_r > 0 ? 1.0 - var_d / var_r : 0.0);
   metrics.set("std", std::exp(ac.log_std.mean()));
+  metrics.set("grad_norm", sums.grad_norm / nm);  // mean over the minibatches, before clipping
+  metrics.set("learning_rate", cfg_.learning_rate);
+  metrics.set("clip_range", cfg_.clip_range);
   metrics.set("n_updates", static_cast<double>(n_updates_));
   return true;
 }

@@ -40,7 +40,7 @@ class Ppo final : public ActorCriticLearner {
 
  private:
   struct Sums {
-    double pg = 0, vf = 0, kl = 0, clipfrac = 0;
+    double pg = 0, vf = 0, kl = 0, clipfrac = 0, grad_norm = 0;
     long minibatches = 0;
   };
   bool minibatch_step(const int* idx, int n, Sums& sums);

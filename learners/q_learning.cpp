@@ -73,6 +73,7 @@ LearnerSpec q_learning_spec() {
   s.source = "Watkins 1989; Sutton & Barto 2018 sec. 6.5 eq. (6.8)";
   s.continuous_actions = false;
   s.on_policy = false;
+  s.updates_every = 100;  // an update at (nearly) every env step
   s.params = q_learning_schema().describe();
   s.make = &make_q_learning;
   return s;

@@ -31,6 +31,10 @@ struct LearnerSpec {
   std::string source;              // paper / reference implementation followed
   bool continuous_actions = true;  // false: needs a discrete action set
   bool on_policy = false;          // true: may use n_envs > 1
+  // updates.csv records every updates_every-th update unless train.updates_every says
+  // otherwise: 1 for learners that update once per rollout or episode, 100 for those that
+  // update at (nearly) every env step, so a 1e6-step run writes about 1e4 rows.
+  int updates_every = 1;
   std::vector<OptionInfo> params;  // the learner's Schema::describe()
   LearnerFactory make = nullptr;
 };

@@ -212,6 +212,7 @@ class SacLearner final : public Learner {
     metrics.set("actor_loss", s.actor / n);
     metrics.set("ent_coef", s.alpha / n);
     if (entropy_.auto_alpha) metrics.set("ent_coef_loss", s.alpha_loss / n);
+    metrics.set("q_mean", s.q / n);
     metrics.set("n_updates", static_cast<double>(sched_.n_updates));
     return true;
   }
@@ -236,7 +237,7 @@ class SacLearner final : public Learner {
 
  private:
   struct Sums {
-    double critic = 0, actor = 0, alpha = 0, alpha_loss = 0;
+    double critic = 0, actor = 0, alpha = 0, alpha_loss = 0, q = 0;
   };
 
   void train_step(Rng& rng, Sums& sums) {
@@ -275,6 +276,7 @@ class SacLearner final : public Learner {
     offp::concat_rows(batch_.obs, batch_.actions, sa_);
     for (int i = 0; i < 2; ++i) {
       const Mat& q = critics_[i].forward_train(sa_, tape_critic_[i]);
+      if (i == 0) sums.q += q.mean();  // Q1 of the replayed (s, a): a diagnostic only
       sums.critic += 0.5 * nn::mse_loss(q, target_q_, loss_grad_);
       loss_grad_ *= 0.5f;
       critics_[i].set_grad(tape_critic_[i], loss_grad_);
@@ -392,6 +394,7 @@ LearnerSpec sac_spec() {
   s.source = "Haarnoja et al. 2018 (arXiv:1812.05905); Stable-Baselines3 SAC defaults";
   s.continuous_actions = true;
   s.on_policy = false;
+  s.updates_every = 100;  // an update at (nearly) every env step
   s.params = sac_schema().describe();
   s.make = &make_sac;
   return s;

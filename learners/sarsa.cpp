@@ -114,6 +114,7 @@ LearnerSpec sarsa_spec() {
   s.source = "Rummery & Niranjan 1994; Sutton & Barto 2018 sec. 6.4 eq. (6.7)";
   s.continuous_actions = false;
   s.on_policy = true;  // any number of lockstep envs: the planned a' is kept per env
+  s.updates_every = 100;  // an update at (nearly) every env step
   s.params = sarsa_schema().describe();
   s.make = &make_sarsa;
   return s;

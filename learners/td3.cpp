@@ -94,11 +94,13 @@ class DeterministicActorCritic final : public Learner {
     if (sched_.pending == 0) return false;
     const auto steps = sched_.pending;
     double critic_loss = 0.0, actor_loss = 0.0;
+    q_sum_ = 0.0;
     long actor_steps = 0;
     for (std::int64_t k = 0; k < steps; ++k) train_step(rng, critic_loss, actor_loss, actor_steps);
     sched_.pending = 0;
     metrics.set("critic_loss", critic_loss / static_cast<double>(steps));
     if (actor_steps > 0) metrics.set("actor_loss", actor_loss / static_cast<double>(actor_steps));
+    metrics.set("q_mean", q_sum_ / static_cast<double>(steps));
     metrics.set("n_updates", static_cast<double>(sched_.n_updates));
     return true;
   }
@@ -121,6 +123,8 @@ class DeterministicActorCritic final : public Learner {
   std::string name() const override { return name_; }
 
  private:
+  double q_sum_ = 0.0;  // sum of mean Q1 over this update's gradient steps (not state)
+
   void train_step(Rng& rng, double& critic_loss, double& actor_loss, long& actor_steps) {
     const auto& c = cfg_.ac.common;
     const int B = c.batch_size;
@@ -149,6 +153,7 @@ class DeterministicActorCritic final : public Learner {
     double loss = 0.0;
     for (std::size_t i = 0; i < critics_.size(); ++i) {
       const Mat& q = critics_[i].forward_train(sa_, tape_critic_[i]);
+      if (i == 0) q_sum_ += q.mean();  // Q1 of the replayed (s, a): a diagnostic only
       loss += nn::compute_loss(cfg_.ac.critic_loss, q, target_q_, loss_grad_);
       critics_[i].set_grad(tape_critic_[i], loss_grad_);
       critic_opts_[i].step(critics_[i].params(), critics_[i].grad());
@@ -250,6 +255,7 @@ LearnerSpec td3_spec() {
   s.source = "Fujimoto et al. 2018 (arXiv:1802.09477); Stable-Baselines3 TD3 defaults";
   s.continuous_actions = true;
   s.on_policy = false;
+  s.updates_every = 100;  // an update at (nearly) every env step
   s.params = td3_schema().describe();
   s.make = &make_td3;
   return s;

@@ -274,6 +274,7 @@ LearnerSpec td_rbf_spec() {
   s.source = "Doya 2000, Neural Computation 12(1) (seed 000 slides 6-7, 12)";
   s.continuous_actions = true;
   s.on_policy = true;  // learns online from the current policy; n_envs > 1 shares the weights
+  s.updates_every = 100;  // an update at (nearly) every env step
   s.params = td_rbf_schema().describe();
   s.make = &make_td_rbf;
   return s;

@@ -20,6 +20,7 @@
 #include "results/progress_line.hpp"
 #include "results/run_log.hpp"
 #include "results/trial_marker.hpp"
+#include "results/update_outputs.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/yaml_diff.hpp"
 
@@ -162,6 +163,7 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
       {"steps", trainer.step()},
       {"budget", s.train.steps},
       {"episodes", trainer.episodes().size()},
+      {"updates", trainer.updates_done()},
       {"successful_episodes", successful},
       {"wall_s", trainer.wall_seconds()},
       {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())},
@@ -191,6 +193,7 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
   write_file_atomic(dir + "/episodes.csv", episodes_csv(trainer.episodes(), has_success));
   write_file_atomic(dir + "/timing.csv", timing_csv(trainer.episodes()));
   write_file_atomic(dir + "/evals.csv", evals_csv(trainer.evals()));
+  write_file_atomic(dir + "/updates.csv", updates_csv(trainer.update_log()));
   if (const FitCurves* curves = learner.fit_curves())
     write_file_atomic(dir + "/fit_curves.csv", fit_curves_csv(*curves));
 }
@@ -425,6 +428,8 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   auto learner = make_learner(s, *envs[0], s.train.n_envs, init_rng);
   Trainer trainer(std::move(envs), std::move(eval_env), *learner, s.train, seed);
   trainer.set_env_threads(opt.env_threads);
+  trainer.set_updates_every(s.train.updates_every > 0 ? s.train.updates_every
+                                                      : find_learner(s.learner.type).updates_every);
 
   LearnerMetrics restored_last;  // the last update's metrics as the checkpoint recorded them
   if (opt.resume &&
@@ -438,6 +443,11 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   const auto log = open_run_log(out.dir);
   log_start(*log, s, trainer, seed, ckpt_path);
   std::size_t evals_logged = trainer.evals().size();
+  std::unique_ptr<TensorBoardFeed> tensorboard;
+  if (!opt.tensorboard_dir.empty()) {
+    tensorboard = std::make_unique<TensorBoardFeed>(trial_dir(opt.tensorboard_dir, seed), trainer);
+    log->info("TensorBoard events: {}", tensorboard->path());
+  }
 
   ProgressLine progress(opt.log, opt.tty);
   const long chunk = std::max(1L, std::min(s.train.steps / 100, 20000L));
@@ -462,6 +472,7 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
       last_logged_decile = decile;
       log_evals(*log, trainer, evals_logged);
       evals_logged = trainer.evals().size();
+      if (tensorboard) tensorboard->write_new(trainer);
       if (opt.on_progress)
         opt.on_progress(static_cast<double>(trainer.step()) / static_cast<double>(s.train.steps));
       const bool stop = (opt.stop_requested && *opt.stop_requested) ||
@@ -486,6 +497,17 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
     progress.message(fmt::format("seed {}: {}", seed, out.status));
   }
   log_evals(*log, trainer, evals_logged);
+  if (tensorboard) tensorboard->write_new(trainer);
+  if (trainer.updates_done() == 0 && out.status == "ok") {
+    // PPO with fewer steps than one rollout trains nothing: say so instead of a silent run.
+    const std::string why = fmt::format(
+        "seed {}: the learner made no update in {} steps, so the policy is its initialisation "
+        "(an on-policy learner updates once per rollout of learner.n_steps x train.n_envs "
+        "steps; an off-policy one after learner.learning_starts): raise train.steps",
+        seed, trainer.step());
+    log->warn("{}", why);
+    progress.message("warning: " + why);
+  }
   // A failed trial's state is mid-update: its last good checkpoint stays the resume point.
   const bool failed = out.status.rfind("failed", 0) == 0;
   write_outputs(s, out.dir, trainer, *learner, seed, out.status, scenario_yaml, last_update(),

@@ -3,6 +3,8 @@
 //   episodes.csv  episode, steps, return, length, success       (deterministic)
 //   evals.csv     steps, mean_return, std_return, success_rate, mean_length (deterministic)
 //   timing.csv    episode, steps, wall_s                        (wall clock: not deterministic)
+//   updates.csv   steps, update, the learner's own quantities per recorded update
+//                 (train.updates_every; deterministic)
 //   summary.json  final and best evaluation, steps/s, status
 //   config.yaml   the fully resolved scenario
 //   checkpoint.safetensors  weights, optimiser and loop state, scenario in the metadata
@@ -38,6 +40,9 @@ struct TrainOptions {
   std::function<void(double)> on_progress;
   // Threads that step the trial's n_envs envs (`--env-threads`): changes no result.
   int env_threads = 1;
+  // `--tensorboard DIR`: the update series, evaluations and training returns also go to
+  // TensorBoard event files in DIR/seed<k>/ ("" = none).
+  std::string tensorboard_dir;
 };
 
 struct TrialOutcome {

@@ -102,7 +102,7 @@ void read_stop_rule(Reader& r, const Entry& e, StopRule& rule) {
 void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
   for (const auto& e : r.entries(section.value, section.path,
                                  {"steps", "episodes", "seeds", "n_envs", "eval",
-                                  "checkpoint_every", "stop_when", "keep_best"})) {
+                                  "checkpoint_every", "stop_when", "keep_best", "updates_every"})) {
     if (e.key == "steps") tc.steps = read_count(r, e, 1);
     if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
     if (e.key == "n_envs") {
@@ -113,6 +113,7 @@ void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
     }
     if (e.key == "checkpoint_every") tc.checkpoint_every = read_count(r, e, 0);
     if (e.key == "keep_best") tc.keep_best = r.boolean(e.value, e.path);
+    if (e.key == "updates_every") tc.updates_every = r.integer(e.value, e.path, 0);
     if (e.key == "seeds") {
       tc.seeds.clear();
       if (e.value.IsSequence()) {

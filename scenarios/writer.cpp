@@ -247,6 +247,7 @@ void train(YAML::Emitter& out, const TrainConfig& t) {
     out << YAML::EndMap;
   }
   if (t.keep_best) out << YAML::Key << "keep_best" << YAML::Value << true;  // only when set
+  if (t.updates_every > 0) out << YAML::Key << "updates_every" << YAML::Value << t.updates_every;
   out << YAML::EndMap;
 }
 

@@ -8,7 +8,9 @@
 //  (c) a trial interrupted part way (the CLI's Ctrl-C path, at TrainOptions::stop_after_step) and
 //      continued with --resume ends with the same bytes as an uninterrupted one;
 //  (d) a checkpoint loaded into a freshly built learner (other initial weights) acts, greedy
-//      and exploratory, exactly as the learner that saved it, and saves the same bytes.
+//      and exploratory, exactly as the learner that saved it, and saves the same bytes;
+//  (e) updates.csv holds the learner's own quantities for at least one update (and (b), (c)
+//      hold it to the same bytes across runs and across --resume).
 // Every learner gets the same small setup, chosen only from what its spec declares: option
 // names found in spec.params get small values (kSmallOptions), the plant follows
 // spec.continuous_actions and n_envs spec.on_policy. A learner this setup cannot train (a new
@@ -128,7 +130,7 @@ Scenario conformance_scenario(const LearnerSpec& spec) {
   return load_scenario_text(text, "conformance-" + spec.name + ".yaml");
 }
 
-const std::vector<std::string> kDeterministicFiles = {"episodes.csv", "evals.csv",
+const std::vector<std::string> kDeterministicFiles = {"episodes.csv", "evals.csv", "updates.csv",
                                                       "checkpoint.safetensors", "config.yaml"};
 
 // "" when equal; else where they first differ: the line of a text file, the tensor (or
@@ -276,6 +278,11 @@ long check_learner(const LearnerSpec& spec, const fs::path& root) {
   check_same_files(a.dir, b.dir);
   CHECK(data_rows(a.dir + "/evals.csv") == kEvals);
   CHECK(data_rows(a.dir + "/episodes.csv") >= 1);
+  // (e) the learner's insides as a series: steps, update, then at least one quantity.
+  CHECK(data_rows(a.dir + "/updates.csv") >= 1);
+  const std::string updates = test::read_file(a.dir + "/updates.csv");
+  const std::string header = updates.substr(0, updates.find('\n'));
+  CHECK_THAT(header, Catch::StartsWith("steps,update,"));
 
   // (c) interrupted past kStopAt (mid-episode, mid-rollout), resumed, same bytes.
   const TrialOutcome c = trial(s, root / "c", false, kStopAt);

@@ -43,6 +43,9 @@ struct TrainConfig {
   // Keep the best agent (002 keeps the agent of its best evaluation): after each train.eval
   // whose mean return beats every earlier one, checkpoint_best.safetensors is rewritten.
   bool keep_best = false;
+  // updates.csv holds every updates_every-th update of the learner (the first always);
+  // 0 = the learner's default (`rlx list learners NAME`: 1, or 100 for per-step learners).
+  int updates_every = 0;
 
   bool operator==(const TrainConfig&) const = default;
 };

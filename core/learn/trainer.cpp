@@ -213,6 +213,11 @@ void Trainer::set_env_threads(int threads) {
   pool_ = t > 1 ? std::make_unique<WorkerPool>(t) : nullptr;
 }
 
+void Trainer::set_updates_every(int every) {
+  if (every < 1) throw std::invalid_argument("updates_every must be at least 1");
+  updates_every_ = every;
+}
+
 void Trainer::run_for(long max_steps, double max_wall_s) {
   const double started = now_seconds();
   const int n = static_cast<int>(envs_.size());
@@ -238,7 +243,11 @@ void Trainer::run_for(long max_steps, double max_wall_s) {
     const double t2 = now_seconds();
     learner_.observe(batch);
     LearnerMetrics m;
-    if (learner_.update(learner_rng_, m)) last_metrics_ = std::move(m);
+    if (learner_.update(learner_rng_, m)) {
+      ++updates_done_;
+      if ((updates_done_ - 1) % updates_every_ == 0) update_log_.add(step_, updates_done_, m);
+      last_metrics_ = std::move(m);
+    }
     const double t3 = now_seconds();
     timings_.act_s += t1 - t0;
     timings_.env_s += t2 - t1;
@@ -277,6 +286,8 @@ void Trainer::run_for(long max_steps, double max_wall_s) {
 void Trainer::save(TensorStore& out) const {
   out.put_int("trainer.step", step_);
   out.put_int("trainer.evals_done", evals_done_);
+  out.put_int("trainer.updates_done", updates_done_);
+  update_log_.save(out, "trainer.updates");
   auto put_rng = [&](const std::string& name, const Rng& rng) {
     const Rng::State st = rng.state();
     std::int64_t w[5];
@@ -310,10 +321,14 @@ void Trainer::save(TensorStore& out) const {
 void Trainer::load(const TensorStore& in) {
   step_ = in.get_int("trainer.step");
   evals_done_ = in.get_int("trainer.evals_done");
+  // Checkpoints written before the update log existed have neither: no recorded update.
+  updates_done_ = in.has("trainer.updates_done") ? in.get_int("trainer.updates_done") : 0;
+  update_log_.load(in, "trainer.updates");
   // Counts read from the file are checked before anything is sized or indexed by them.
-  if (step_ < 0 || evals_done_ < 0)
-    throw std::runtime_error("trainer.step " + std::to_string(step_) + " or trainer.evals_done " +
-                             std::to_string(evals_done_) + " is negative");
+  if (step_ < 0 || evals_done_ < 0 || updates_done_ < 0)
+    throw std::runtime_error("trainer.step " + std::to_string(step_) + ", trainer.evals_done " +
+                             std::to_string(evals_done_) + " or trainer.updates_done " +
+                             std::to_string(updates_done_) + " is negative");
   auto get_rng = [&](const std::string& name, Rng& rng) {
     std::int64_t w[5];
     in.get_i64(name + ".words", w, 5);

@@ -15,6 +15,7 @@
 #include "core/env/env.hpp"
 #include "core/learn/learner.hpp"
 #include "core/learn/train_config.hpp"
+#include "core/learn/update_log.hpp"
 #include "core/learn/worker_pool.hpp"
 
 namespace rlx {
@@ -88,6 +89,10 @@ class Trainer {
   // result is the same bits whatever the thread count.
   void set_env_threads(int threads);
 
+  // Records every `every`-th update in update_log() (the first always; 1 = every update).
+  // The learner's spec gives the default when train.updates_every is 0.
+  void set_updates_every(int every);
+
   bool finished() const {
     return step_ >= cfg_.steps || threshold_reached() ||
            (cfg_.episodes > 0 && static_cast<long>(episodes_.size()) >= cfg_.episodes);
@@ -105,6 +110,9 @@ class Trainer {
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
   const std::vector<EvalRecord>& evals() const { return evals_; }
   const LearnerMetrics& last_metrics() const { return last_metrics_; }
+  // Updates the learner has made in this trial (all sessions), and the recorded ones.
+  long updates_done() const { return updates_done_; }
+  const UpdateLog& update_log() const { return update_log_; }
   double wall_seconds() const;
   const TrainerTimings& timings() const { return timings_; }
 
@@ -147,6 +155,9 @@ class Trainer {
   std::vector<EpisodeRecord> episodes_;
   std::vector<EvalRecord> evals_;
   LearnerMetrics last_metrics_;
+  long updates_done_ = 0;
+  int updates_every_ = 1;
+  UpdateLog update_log_;
   TrainerTimings timings_;
   long threshold_step_ = -1;  // the step of the evaluation that met train.stop_when
   bool at_new_best_ = false;
