@@ -75,7 +75,8 @@ TEST_CASE("report.html opens in headless Chromium with every plot decoded and ev
   for (auto it = std::sregex_iterator(html.begin(), html.end(), img_re);
        it != std::sregex_iterator(); ++it)
     img_ids.push_back((*it)[1]);
-  REQUIRE(img_ids == std::vector<std::string>{"plot-curves", "plot-trajectories-sim"});
+  REQUIRE(img_ids ==
+          std::vector<std::string>{"plot-curves", "plot-updates", "plot-trajectories-sim"});
   std::size_t tables = 0;
   for (std::size_t at = 0; (at = html.find("<table class=\"data\"", at)) != std::string::npos; ++at)
     ++tables;
@@ -95,9 +96,10 @@ TEST_CASE("report.html opens in headless Chromium with every plot decoded and ev
   // PLplot figures are 960 px wide; heights: one panel of 420 + 40, three of 300 + 40.
   CHECK_THAT(report, Catch::Contains("plot-curves=960x460"));
   CHECK_THAT(report, Catch::Contains("plot-trajectories-sim=960x940"));
+  CHECK_THAT(report, Catch::Contains("plot-updates=960x"));  // 260 px per learner quantity
   CHECK_THAT(report, Catch::Contains("tables=" + std::to_string(tables)));
-  for (const char* id : {"id=\"results\"", "id=\"curves\"", "id=\"simulate-sim\"", "id=\"scenario\"",
-                         "id=\"seeds\"", "id=\"details-seed1\""})
+  for (const char* id : {"id=\"results\"", "id=\"curves\"", "id=\"updates\"", "id=\"simulate-sim\"",
+                         "id=\"scenario\"", "id=\"seeds\"", "id=\"details-seed1\""})
     CHECK_THAT(dom, Catch::Contains(id));
 
   REQUIRE(chromium(dir, "--screenshot=" + (dir / "shot.png").string(), page, dir / "log.txt") == 0);

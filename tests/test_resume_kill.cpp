@@ -72,8 +72,8 @@ nlohmann::json summary_of(const std::string& path) {
 
 // A train run's deterministic files equal those of `ref`.
 void check_train_equal(const std::string& dir, const std::string& ref) {
-  for (const char* f :
-       {"episodes.csv", "evals.csv", "checkpoint.safetensors", "complete.json", "config.yaml"}) {
+  for (const char* f : {"episodes.csv", "evals.csv", "updates.csv", "checkpoint.safetensors",
+                        "complete.json", "config.yaml"}) {
     INFO(dir << "/seed0/" << f);
     CHECK(read_file(dir + "/seed0/" + f) == read_file(ref + "/seed0/" + f));
   }
@@ -133,8 +133,8 @@ TEST_CASE("rlx train killed after any commit point resumes byte-identical",
     check_train_equal(dir, ref);
     fs::remove_all(dir);
   }
-  // config.yaml, 3 commits of 5 files, the marker.
-  CHECK(n == 18);
+  // config.yaml, 3 commits of 6 files, the marker.
+  CHECK(n == 21);
 }
 
 TEST_CASE("rlx sweep killed after any commit point resumes byte-identical",
@@ -158,9 +158,9 @@ TEST_CASE("rlx sweep killed after any commit point resumes byte-identical",
     check_sweep_equal(dir, ref);
     fs::remove_all(dir);
   }
-  // sweep.json; per trial config.yaml, 2 commits of 5 files, the marker, result.json; the
+  // sweep.json; per trial config.yaml, 2 commits of 6 files, the marker, result.json; the
   // four tables.
-  CHECK(n == 1 + 2 * 13 + 4 + 1);
+  CHECK(n == 1 + 2 * 15 + 4 + 1);
 }
 
 TEST_CASE("the three kills of issue 16 resume into the uninterrupted results",
@@ -239,7 +239,7 @@ TEST_CASE("a full disk during train is exit 2, the last checkpoint intact; --res
   REQUIRE(run_rlx("train " + kQ + kTinyTrain + " --out " + ref, out) == 0);
   // The bytes of config.yaml and the first commit: the disk fills during the second.
   const std::string probe = tmp.str() + "/probe";
-  REQUIRE(run_env(kill_after(6), "train " + kQ + kTinyTrain + " --out " + probe).killed);
+  REQUIRE(run_env(kill_after(7), "train " + kQ + kTinyTrain + " --out " + probe).killed);
   std::uintmax_t bytes = 0;
   for (const auto& e : fs::directory_iterator(probe + "/seed0"))
     if (e.path().filename() != "run.log") bytes += e.file_size();
