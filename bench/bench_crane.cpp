@@ -4,9 +4,11 @@
 // holding a lifted log (jaw, plate and log contacts every step); and two envs stepped in
 // lockstep on one or two threads (`--env-threads`: the pool's cost and what a second core
 // buys; the figure is per lockstep step of both envs, wall time).
-// Run: build/bench_crane
+// Run: build/bench_crane (RLX_CRANE_SET: overrides, below)
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,7 +23,14 @@
 
 namespace {
 
-rlx::Scenario policy_a(const std::vector<std::string>& sets = {}) {
+// Extra --set overrides from the environment, space separated, e.g.
+// RLX_CRANE_SET="plant.params.physics_dt=0.002 plant.params.rolling_resistance=0" (to time the
+// settings before issue 29 against the defaults in one build).
+rlx::Scenario policy_a(std::vector<std::string> sets = {}) {
+  if (const char* e = std::getenv("RLX_CRANE_SET")) {
+    std::istringstream in(e);
+    for (std::string w; in >> w;) sets.push_back(w);
+  }
   return rlx::load_scenario(std::string(RLX_SOURCE_DIR) + "/scenarios/crane/policy_a.yaml", sets);
 }
 

@@ -1,5 +1,6 @@
 #include "plants/crane.hpp"
 
+#include <fmt/format.h>
 #include <mujoco/mujoco.h>
 #include <spdlog/spdlog.h>
 
@@ -60,6 +61,23 @@ const Schema<CraneParams>& Crane::schema() {
           .boolean("q1_from_log", &P::q1_from_log,
                    "true: the initial q1 (env.init.q1) is the offset rand() of Table 4.4 and the "
                    "crane starts at q1 = pi/2 - l_theta0 + q1, over the log; false: q1 as given")
+          .boolean("start_over_log", &P::start_over_log,
+                   "ours, not the thesis's: true: the episode starts with the wrist over the "
+                   "log's centre (radius l_r0) and the lowest jaw tine start_clearance above the "
+                   "log's top, q2, q3 and the hanging q5 solved from Table 4.2 (env.init's q2, q3, "
+                   "q5 are then replaced; q1, q4, q6, q7, q8 as given); false: Table 4.4's joints "
+                   "as given (the grapple 1.1-1.4 m above the target point)")
+          .number("start_clearance", &P::start_clearance, "m",
+                  "ours: gap between the lowest jaw tine (jaws at q8 = 1, hanging) and the log's "
+                  "top at the start (start_over_log)",
+                  0.0, 2.0)
+          .number("limit_margin", &P::limit_margin, "rad or m",
+                  "ours: MuJoCo's joint stops and the servo reference ranges of q1-q4 lie this "
+                  "far beyond Table 4.1, so the arm can be driven past its range and the "
+                  "scenarios' termination at range + 0.01 fires; 0: the references stop at the "
+                  "range and the termination (almost) never fires. The jaws (open and closed are "
+                  "their working ends) and the passive q5, q6 keep Table 4.1's stops",
+                  0.0, 0.5)
           .number("physics_dt", &P::physics_dt, "s",
                   "MuJoCo time step (not in the thesis); the control period is split into "
                   "round(dt / physics_dt) steps",
@@ -144,6 +162,13 @@ const Schema<CraneParams>& Crane::schema() {
           .number("support_spacing", &P::support_spacing, "m",
                   "distance between the support bars along the log (not in the thesis)", 0.1, 10)
           .number("friction", &P::friction, "-", "sliding friction of every contact", 0.0, 5.0)
+          .number("rolling_resistance", &P::rolling_resistance, "-",
+                  "ours: rolling resistance coefficient of the log on the ground and the support "
+                  "bars (MuJoCo condim-6 rolling friction: a torque up to rolling_resistance x "
+                  "d/2 x the normal force opposes rolling, as soil, bark and branch stubs do; "
+                  "0.25 stops a log pushed at 1 m/s across its axis within 0.3 m, whatever its "
+                  "diameter; 0: sliding friction only, the log rolls on for ever)",
+                  0.0, 2.0)
           .number("contact_timeconst", &P::contact_timeconst, "s",
                   "contact softness (MuJoCo solref time constant; at least 2 physics_dt)", 1e-4,
                   1.0)
@@ -352,6 +377,7 @@ void Crane::load(Workspace& w, const double* x) const {
     m->geom_size[3 * log_geom_] = r;
     m->geom_size[3 * log_geom_ + 1] = 0.5 * len - r;
     m->geom_rbound[log_geom_] = 0.5 * len;
+    m->geom_friction[3 * log_geom_ + 2] = p_.rolling_resistance * r;  // MuJoCo's unit: m
     m->body_mass[log_body_] = mass;
     const double across = mass * (3.0 * r * r + len * len) / 12.0, along = 0.5 * mass * r * r;
     m->body_inertia[3 * log_body_] = across;  // the log lies along its local y
@@ -439,9 +465,22 @@ void Crane::complete_state(double* x) const {
   x[kQ8b] = x[7];
   x[kDq1 + 8] = x[kDq1 + 3];
   x[kDq1 + 9] = x[kDq1 + 7];
+  const double rest = (p_.supports ? p_.support_height : 0.0) + 0.5 * x[kD];
+  if (p_.start_over_log) {
+    std::array<double, 8> q;
+    for (std::size_t k = 0; k < 8; ++k) q[k] = x[k];
+    const double tip_z = rest + 0.5 * x[kD] + p_.start_clearance + p_.jaw_radius - p_.base_height;
+    if (!crane::solve_start(x[kLr0], tip_z, q))
+      throw ConfigError("plant.params.start_over_log",
+                        fmt::format("no pose of q2, q3 puts the grapple over a log at l_r0 = {} m "
+                                    "(d = {} m, start_clearance {} m)",
+                                    x[kLr0], x[kD], p_.start_clearance));
+    x[1] = q[1];
+    x[2] = q[2];
+    x[4] = q[4];
+  }
   const int joint_of_ref[6] = {0, 1, 2, 3, 6, 7};
   for (int k = 0; k < 6; ++k) x[kRef + k] = x[joint_of_ref[k]];
-  const double rest = (p_.supports ? p_.support_height : 0.0) + 0.5 * x[kD];
   x[kLogPos] = x[kLr0] * std::sin(x[kLtheta0]);
   x[kLogPos + 1] = x[kLr0] * std::cos(x[kLtheta0]);
   x[kLogPos + 2] = rest;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -114,6 +115,11 @@ std::string mjcf(const CraneParams& p) {
   Link l[12];
   for (int i = 0; i < 12; ++i) l[i] = link(rows[static_cast<std::size_t>(i)]);
   const double a = p.armature;
+  // The stops and the servo reference ranges of the arm joints q1-q4: Table 4.1 widened by
+  // limit_margin. The jaws' (open and closed are their working end positions) and the passive
+  // q5, q6's stay at Table 4.1.
+  auto lo = [&p](int k) { return kLower[static_cast<std::size_t>(k)] - p.limit_margin; };
+  auto hi = [&p](int k) { return kUpper[static_cast<std::size_t>(k)] + p.limit_margin; };
   std::string x;
   auto add = [&x](const std::string& s) { x += s + "\n"; };
 
@@ -126,31 +132,40 @@ std::string mjcf(const CraneParams& p) {
       R"(<default><geom friction="{:.17g} 0.005 0.0001" solref="{:.17g} 1"/></default>)",
       p.friction, p.contact_timeconst));
   add("<worldbody>");
-  add(fmt::format(R"(<geom name="ground" type="plane" size="0 0 1" {}/>)", kWorld));
+  // The ground and the supports resist the log's rolling: condim 6 on them (a contact's condim
+  // and each friction coefficient are the larger of its two geoms', so only contacts with the
+  // world get it) and the rolling coefficient on the log, rolling_resistance x d/2, set per
+  // diameter in plants/crane.cpp. rolling_resistance = 0 keeps MuJoCo's default condim 3
+  // (sliding friction only, the model before issue 29).
+  const std::string world_friction =
+      p.rolling_resistance > 0 ? fmt::format(R"(condim="6" friction="{:.17g} 0.005 0")", p.friction)
+                               : std::string();
+  add(fmt::format(R"(<geom name="ground" type="plane" size="0 0 1" {} {}/>)", world_friction,
+                  kWorld));
   add(fmt::format(R"(<body name="f0" pos="0 0 {:.17g}">)", p.base_height));
 
   // Frame 1: slewing column (its collision would only touch the fixed base).
   add(body_open("f1", l[0]));
-  add(joint("q1", "hinge", l[0], kLower[0], kUpper[0], 0, a));
+  add(joint("q1", "hinge", l[0], lo(0), hi(0), 0, a));
   add(rod_inertial(p.m_column, l[0].parent_origin, Vec::Zero(), 0.25));
   add(capsule("column", l[0].parent_origin, Vec::Zero(), 0.2, kVisual));
   // Frame 2: boom.
   add(body_open("f2", l[1]));
-  add(joint("q2", "hinge", l[1], kLower[1], kUpper[1], 0, a));
+  add(joint("q2", "hinge", l[1], lo(1), hi(1), 0, a));
   add(rod_inertial(p.m_boom, l[1].parent_origin, Vec::Zero(), 0.15));
   add(capsule("boom", l[1].parent_origin, Vec::Zero(), 0.15, kCrane));
   // Frame 3: arm (the knuckle of the second boom).
   add(body_open("f3", l[2]));
-  add(joint("q3", "hinge", l[2], kLower[2], kUpper[2], 0, a));
+  add(joint("q3", "hinge", l[2], lo(2), hi(2), 0, a));
   add(rod_inertial(p.m_arm, l[2].parent_origin, Vec::Zero(), 0.15));
   add(capsule("arm", l[2].parent_origin, Vec::Zero(), 0.15, kCrane));
   // Frames 4 and 5: the two telescope stages, each extended by q4 (rows 4 and 5).
   add(body_open("f4", l[3]));
-  add(joint("q4", "slide", l[3], kLower[3], kUpper[3], 0, a));
+  add(joint("q4", "slide", l[3], lo(3), hi(3), 0, a));
   add(rod_inertial(p.m_tele, l[3].parent_origin, Vec::Zero(), 0.12));
   add(capsule("tele1", l[3].parent_origin, Vec::Zero(), 0.12, kCrane));
   add(body_open("f5", l[4]));
-  add(joint("q4b", "slide", l[4], kLower[3], kUpper[3], 0, a));
+  add(joint("q4b", "slide", l[4], lo(3), hi(3), 0, a));
   {
     const Vec back = l[4].parent_origin - 1.5 * l[4].joint_axis;
     add(rod_inertial(p.m_tele, back, Vec::Zero(), 0.09));
@@ -224,8 +239,8 @@ std::string mjcf(const CraneParams& p) {
   if (p.supports)
     for (int k = 1; k <= 2; ++k)
       add(fmt::format(
-          R"(<body name="support{}" mocap="true" pos="0 0 0"><geom name="support{}" type="box" size="0.5 0.06 0.1" {}/></body>)",
-          k, k, kWorld));
+          R"(<body name="support{}" mocap="true" pos="0 0 0"><geom name="support{}" type="box" size="0.5 0.06 0.1" {} {}/></body>)",
+          k, k, world_friction, kWorld));
   add("</worldbody>");
   add("<equality>");
   add(R"(<joint joint1="q4b" joint2="q4" polycoef="0 1 0 0 0" solref="0.01 1"/>)");
@@ -241,15 +256,63 @@ std::string mjcf(const CraneParams& p) {
         R"(<general name="{}" joint="{}" dyntype="integrator" gainprm="{:.17g}" biastype="affine" biasprm="0 {:.17g} {:.17g}" forcelimited="true" forcerange="{:.17g} {:.17g}"{}/>)",
         name, j, kp, -kp, -kv, -f, f, act));
   };
-  servo("u1", "q1", p.kp_slew, p.kv_slew, p.f_slew, kLower[0], kUpper[0]);
-  servo("u2", "q2", p.kp_boom, p.kv_boom, p.f_boom, kLower[1], kUpper[1]);
-  servo("u3", "q3", p.kp_arm, p.kv_arm, p.f_arm, kLower[2], kUpper[2]);
-  servo("u4", "q4", p.kp_tele, p.kv_tele, p.f_tele, kLower[3], kUpper[3]);
+  servo("u1", "q1", p.kp_slew, p.kv_slew, p.f_slew, lo(0), hi(0));
+  servo("u2", "q2", p.kp_boom, p.kv_boom, p.f_boom, lo(1), hi(1));
+  servo("u3", "q3", p.kp_arm, p.kv_arm, p.f_arm, lo(2), hi(2));
+  servo("u4", "q4", p.kp_tele, p.kv_tele, p.f_tele, lo(3), hi(3));
   servo("u7", "q7", p.kp_rot, p.kv_rot, p.f_rot, kLower[6], kUpper[6]);
   servo("u8", "jaw1", p.kp_jaw, p.kv_jaw, p.f_jaw, jlo, jhi);
   add("</actuator>");
   add("</mujoco>");
   return x;
+}
+
+bool solve_start(double radius, double tip_z, std::array<double, 8>& q) {
+  // The residuals at (q2, q3, q5): wrist radius, lowest jaw tip height, z8's horizontal
+  // component along the wrist's radial direction (zero when the grapple hangs).
+  auto residual = [&](const Eigen::Vector3d& v) {
+    std::array<double, 8> qq = q;
+    qq[1] = v[0];
+    qq[2] = v[1];
+    qq[4] = v[2];
+    const auto rows = dh_table(qq);
+    Eigen::Isometry3d h = Eigen::Isometry3d::Identity();
+    for (std::size_t i = 0; i < 8; ++i) h = h * dh(rows[i]);
+    const Eigen::Isometry3d tip1 = h * dh(rows[8]) * dh(rows[9]);
+    const Eigen::Isometry3d tip2 = h * dh(rows[10]) * dh(rows[11]);
+    const Vec w = h.translation();
+    const double rw = std::hypot(w.x(), w.y());
+    const Vec er = rw > 0 ? Vec(w.x() / rw, w.y() / rw, 0.0) : Vec(0, 1, 0);
+    return Eigen::Vector3d(rw - radius,
+                           std::min(tip1.translation().z(), tip2.translation().z()) - tip_z,
+                           h.linear().col(2).dot(er));
+  };
+  Eigen::Vector3d v(q[1], q[2], q[4]);
+  for (int it = 0; it < 50; ++it) {
+    const Eigen::Vector3d f = residual(v);
+    if (f.cwiseAbs().maxCoeff() < 1e-10) {
+      if (v[0] < kLower[1] || v[0] > kUpper[1] || v[1] < kLower[2] || v[1] > kUpper[2] ||
+          v[2] < kLower[4] || v[2] > kUpper[4])
+        return false;
+      q[1] = v[0];
+      q[2] = v[1];
+      q[4] = v[2];
+      return true;
+    }
+    Eigen::Matrix3d j;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e[c] = 1e-6;
+      j.col(c) = (residual(v + e) - residual(v - e)) / 2e-6;
+    }
+    Eigen::Vector3d step = j.fullPivLu().solve(f);
+    // Damped: at most 0.3 rad per iteration, so the solve stays on the branch it started on.
+    const double big = step.cwiseAbs().maxCoeff();
+    if (big > 0.3) step *= 0.3 / big;
+    v -= step;
+    if (!v.allFinite()) return false;
+  }
+  return false;
 }
 
 }  // namespace rlx::crane

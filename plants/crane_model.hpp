@@ -14,6 +14,15 @@ struct CraneParams {
   double base_height = 1.5;  // F0 above the ground [m]
   // Table 4.4: q1 = pi/2 - l_theta + rand(); true: the episode's q1 is that offset rand().
   bool q1_from_log = true;
+  // Ours, not the thesis's (docs/plants.md): true: complete_state solves q2, q3 and the
+  // hanging q5 so the wrist is over the log's centre (radius l_r0) with the lowest jaw tine
+  // start_clearance above the log's top (q1, q4, q6, q7, q8 as Table 4.4).
+  bool start_over_log = true;
+  double start_clearance = 0.1;  // [m]
+  // Ours: MuJoCo's joint stops and the servo reference ranges of the arm joints q1-q4 lie
+  // limit_margin beyond Table 4.1 (rad or m), so they can be driven past their range and the
+  // scenarios' joint-limit termination (range + 0.01) can fire. The jaws keep [0, 3].
+  double limit_margin = 0.05;
   double physics_dt = 0.002;  // MuJoCo time step [s]
   bool implicit = false;      // MuJoCo integrator: implicit (true) or Euler (docs/plants.md)
   // Speed set-point ranges (the input bounds) [rad/s or m/s].
@@ -42,7 +51,11 @@ struct CraneParams {
   double support_height = 0.2;   // top of the support bars above the ground [m]
   double support_spacing = 2.4;  // distance between the two bars along the log [m]
   // Contact.
-  double friction = 0.8;            // sliding friction, grapple / log / supports / ground
+  double friction = 0.8;  // sliding friction, grapple / log / supports / ground
+  // Ours: rolling resistance coefficient of the log on the ground and the supports (MuJoCo
+  // condim-6 rolling friction: a torque up to rolling_resistance x (d/2) x normal force
+  // opposes rolling) [-].
+  double rolling_resistance = 0.25;
   double contact_timeconst = 0.02;  // MuJoCo solref time constant [s]
   double contact_tol = 0.005;       // distance under which a part counts as touching the log [m]
 };
@@ -69,6 +82,13 @@ inline constexpr std::array<double, 8> kUpper = {3.71, 1.56, 4.6, 4.47, 1.57, 2.
 // body) and, with supports, two mocap support bars; the log's size is the default diameter
 // (plants/crane.cpp resizes it per episode).
 std::string mjcf(const CraneParams& p);
+
+// The start over the log (CraneParams::start_over_log): q2, q3 and q5 of q (the others kept) so
+// that, by Table 4.2, frame 8 is at horizontal distance `radius` from F0's axis, the lowest jaw
+// tip (frames 10, 12 at the jaw pose q8 = 1, the lowest) is at height `tip_z` in F0 and z8 hangs
+// vertically. Newton's method from Table 4.4's values; false if it does not converge or leaves
+// Table 4.1's ranges (q is then unchanged).
+bool solve_start(double radius, double tip_z, std::array<double, 8>& q);
 
 }  // namespace crane
 }  // namespace rlx

@@ -1,11 +1,14 @@
 // The MuJoCo crane (plants/crane*) against Table 4.2 computed independently, its joint
 // ranges, the hanging grapple, random actions, determinism and checkpoint / resume.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <vector>
 
+#include "core/config_error.hpp"
 #include "core/env/env.hpp"
 #include "core/random/distribution.hpp"
 #include "core/random/rng.hpp"
@@ -97,6 +100,7 @@ TEST_CASE("crane: the MJCF chain equals Table 4.2 at the Table 4.4 pose (frames 
           "[unit][crane]") {
   rlx::CraneParams absolute;
   absolute.q1_from_log = false;
+  absolute.start_over_log = false;  // Table 4.4's joints as given
   const Crane crane(absolute);
   for (double q1 : {kPi / 2, kPi / 2 - 0.26, 0.3}) {
     std::array<double, 8> q = kInitial;
@@ -116,7 +120,9 @@ TEST_CASE("crane: the MJCF chain equals Table 4.2 at the Table 4.4 pose (frames 
     }
   }
   // The brief's hand check: the wrist at (0, 6.587, 0.691) m in F0.
-  const Crane over_log;
+  rlx::CraneParams table44;
+  table44.start_over_log = false;
+  const Crane over_log(table44);
   const auto f = over_log.frames(initial_state(over_log).data());
   CHECK(f[7].translation().x() == Approx(0.0).margin(1e-3));
   CHECK(f[7].translation().y() == Approx(6.587).margin(1e-3));
@@ -127,6 +133,7 @@ TEST_CASE("crane: the telescope extends 2 q4 and the jaws open and close with q8
           "[unit][crane]") {
   rlx::CraneParams absolute;
   absolute.q1_from_log = false;  // complete_state is called again below
+  absolute.start_over_log = false;
   const Crane crane(absolute);
   auto x = initial_state(crane);
   x[0] = kPi / 2;
@@ -153,7 +160,9 @@ TEST_CASE("crane: the telescope extends 2 q4 and the jaws open and close with q8
 }
 
 TEST_CASE("crane: the passive joints hang the grapple vertically at rest", "[unit][crane]") {
-  const Crane crane;
+  rlx::CraneParams table44;
+  table44.start_over_log = false;  // Table 4.4's q2, q3, q5
+  const Crane crane(table44);
   auto ws = crane.make_workspace();
   auto x = initial_state(crane, 0.5, 6.0, 0.4);  // the log away from the grapple
   // Start the passive joints off their hanging angles; damping brings them back.
@@ -194,9 +203,11 @@ TEST_CASE(
     for (std::size_t k = 0; k < 8; ++k) {
       if (k == 6) continue;
       INFO("q" << k + 1 << " step " << s);
-      // Actuated joints: their servo references stop at the range. The passive q5, q6 swing
-      // into MuJoCo's soft stops under these jerky set points (measured overshoot < 0.03).
-      const double tol = k == 4 || k == 5 ? 0.05 : 0.02;
+      // Actuated joints: their servo references stop at the range (q1-q4: limit_margin beyond
+      // it, as MuJoCo's stops). The passive q5, q6 swing into the soft stops under these jerky set
+      // points (measured overshoot < 0.03).
+      const double tol =
+          (k < 4 ? rlx::CraneParams{}.limit_margin : 0.0) + (k == 4 || k == 5 ? 0.05 : 0.02);
       REQUIRE(x[k] >= info.states[k].lo - tol);
       REQUIRE(x[k] <= info.states[k].hi + tol);
     }
@@ -255,4 +266,142 @@ TEST_CASE("crane: same seed, same trajectory; checkpoint mid-episode resumes exa
   const std::size_t per = tail.size() / 60;
   REQUIRE(a.size() == 120 * per);
   CHECK(std::memcmp(a.data() + 60 * per, tail.data(), tail.size() * sizeof(double)) == 0);
+}
+
+namespace {
+
+// Steps the plant with zero set points for `seconds`; returns the log's largest speed over
+// the last second.
+double settle(const Crane& crane, std::vector<double>& x, double seconds) {
+  auto ws = crane.make_workspace();
+  std::vector<double> next(x.size());
+  const double u[6] = {0, 0, 0, 0, 0, 0};
+  const int steps = static_cast<int>(std::lround(seconds / 0.05));
+  double vmax = 0;
+  for (int s = 0; s < steps; ++s) {
+    crane.discrete_step_with(ws.get(), x.data(), u, 0.05, next.data());
+    x = next;
+    if (s >= steps - 20)
+      vmax = std::max(vmax, std::hypot(x[Crane::kLogVel], x[Crane::kLogVel + 1]));
+  }
+  return vmax;
+}
+
+// The log (d, l_phi0 = 0: along +y) rolling across its axis (+x) at v, as a push leaves it.
+void push_log(std::vector<double>& x, double d, double v) {
+  x[Crane::kLogVel] = v;
+  x[Crane::kLogVel + 4] = v / (0.5 * d);  // rolling without slip: the angular velocity about y
+}
+
+}  // namespace
+
+TEST_CASE("crane: a log pushed at 1 m/s on the ground stops within 0.5 m (rolling resistance)",
+          "[unit][crane]") {
+  rlx::CraneParams p;
+  p.supports = false;
+  p.start_over_log = false;  // the grapple 1.3 m up: clear of the rolling log
+  for (double d : {0.2, 0.5, 0.8}) {
+    INFO("d = " << d);
+    const Crane crane(p);
+    auto x = initial_state(crane, d, 6.0, 0.0, 0.0);
+    const double x0 = x[Crane::kLogPos];
+    push_log(x, d, 1.0);
+    const double v_end = settle(crane, x, 6.0);
+    const double travelled = x[Crane::kLogPos] - x0;
+    std::printf("crane stop distance, ground, d = %.1f: %.3f m (speed at the end %.2g m/s)\n", d,
+                travelled, v_end);
+    CHECK(travelled > 0.05);
+    CHECK(travelled < 0.5);
+    CHECK(v_end < 0.01);
+    CHECK(x[Crane::kLogPos + 2] == Approx(0.5 * d).margin(0.01));  // on the ground
+  }
+  // Without it (rolling_resistance = 0, the model before issue 29) the log rolls on.
+  p.rolling_resistance = 0;
+  const Crane free_rolling(p);
+  auto x = initial_state(free_rolling, 0.5, 6.0, 0.0, 0.0);
+  const double x0 = x[Crane::kLogPos];
+  push_log(x, 0.5, 1.0);
+  settle(free_rolling, x, 3.0);
+  CHECK(x[Crane::kLogPos] - x0 > 2.5);
+}
+
+TEST_CASE(
+    "crane: a log rests on the supports after a small push, and a knocked-off one lies "
+    "beside them",
+    "[unit][crane]") {
+  rlx::CraneParams p;
+  p.start_over_log = false;
+  const Crane crane(p);
+  for (double d : {0.3, 0.6}) {
+    INFO("d = " << d);
+    // A nudge: it rolls a little along the bars' tops and stays on them.
+    auto x = initial_state(crane, d, 6.0, 0.0, 0.0);
+    const double x0 = x[Crane::kLogPos];
+    push_log(x, d, 0.5);
+    CHECK(settle(crane, x, 5.0) < 0.01);
+    CHECK(x[Crane::kLogPos + 2] == Approx(p.support_height + 0.5 * d).margin(0.01));
+    CHECK(std::abs(x[Crane::kLogPos] - x0) < 0.45);  // the bars reach 0.5 m either side
+    // Knocked off: 1.5 m/s across the bars; it falls off their end and stops near them.
+    x = initial_state(crane, d, 6.0, 0.0, 0.0);
+    push_log(x, d, 1.5);
+    const double v_end = settle(crane, x, 8.0);
+    const double off = x[Crane::kLogPos] - x0;
+    std::printf(
+        "crane knocked off the supports, d = %.1f: rests %.3f m from their centre line "
+        "(%.3f m beyond the bars' end)\n",
+        d, off, off - 0.5);
+    CHECK(v_end < 0.01);
+    CHECK(x[Crane::kLogPos + 2] == Approx(0.5 * d).margin(0.02));  // on the ground
+    CHECK(off > 0.5);
+    CHECK(off - 0.5 < 1.2);
+  }
+}
+
+TEST_CASE("crane: the start puts the grapple over the log, jaw tips start_clearance above it",
+          "[unit][crane]") {
+  for (bool supports : {true, false}) {
+    rlx::CraneParams p;
+    p.supports = supports;
+    const Crane crane(p);
+    rlx::Rng rng(11);
+    for (int e = 0; e < 40; ++e) {
+      const double d = rng.uniform(0.2, 0.8), lr = rng.uniform(5, 7),
+                   lth = rng.uniform(-0.26, 0.26);
+      auto x = initial_state(crane, d, lr, lth, rng.uniform(-1.5, 1.5));
+      INFO("supports " << supports << " d " << d << " l_r " << lr << " l_theta " << lth);
+      const auto f = crane.frames(x.data());
+      const double top = (supports ? p.support_height : 0.0) + d;
+      const double tips =
+          std::min(f[9].translation().z(), f[11].translation().z()) + p.base_height - p.jaw_radius;
+      CHECK(tips - top == Approx(p.start_clearance).margin(1e-6));
+      // Over the log: the wrist at the log's radius and azimuth (q1 offset 0 here).
+      const Eigen::Vector3d w = f[7].translation();
+      CHECK(std::hypot(w.x(), w.y()) == Approx(lr).margin(1e-6));
+      CHECK(std::atan2(w.x(), w.y()) == Approx(lth).margin(1e-3));
+      CHECK(f[7].linear()(2, 2) < -std::cos(0.1 * kPi / 180));  // hanging
+      for (int k : {1, 2, 4}) {                                 // solved inside Table 4.1
+        CHECK(x[static_cast<std::size_t>(k)] >= rlx::crane::kLower[static_cast<std::size_t>(k)]);
+        CHECK(x[static_cast<std::size_t>(k)] <= rlx::crane::kUpper[static_cast<std::size_t>(k)]);
+      }
+      CHECK(x[3] == 0.25);  // Table 4.4's q4, q6, q7, q8 kept
+      CHECK(x[5] == Approx(kPi / 2));
+      // At rest: the solved pose is an equilibrium (the passive joints hang, the servos hold).
+      const auto x0 = x;
+      settle(crane, x, 1.0);
+      CHECK(std::abs(x[4] - x0[4]) < 0.01);
+      CHECK(std::abs(x[1] - x0[1]) < 0.01);
+      CHECK(std::abs(x[Crane::kLogPos + 2] - x0[Crane::kLogPos + 2]) < 0.005);
+    }
+  }
+  // A log out of reach is a ConfigError naming the key.
+  const Crane crane;
+  std::vector<double> x(Crane::kNumStates, 0.0);
+  x[Crane::kD] = 0.5;
+  x[Crane::kLr0] = 30.0;
+  try {
+    crane.complete_state(x.data());
+    FAIL("no error");
+  } catch (const rlx::ConfigError& e) {
+    CHECK(e.key() == "plant.params.start_over_log");
+  }
 }

@@ -52,6 +52,7 @@ GraspPolicy::GraspPolicy(Env& env, bool close_early) : close_early_(close_early)
 void GraspPolicy::act(const Env& env, Rng&, double* u) {
   if (env.steps() == 0) {
     phase_ = Phase::approach;
+    risen_ = false;
     dwell_ = 0;
     timer_ = 0;
   }
@@ -61,9 +62,12 @@ void GraspPolicy::act(const Env& env, Rng&, double* u) {
   const double e_r = rl - rg;
   const double e_h = std::hypot(*lx_ - *gx_, *ly_ - *gy_);
   const double e_phi = fold_half(*lphi_ - *gphi_);
-  // Wrist height targets: hovering with the open jaw tips 0.15 m above the log's top (open
-  // tips hang about 0.75 m below the wrist), and grasping with the upper plate on the log.
-  const double hover = lz + 0.5 * d + 0.9;
+  // Wrist height targets: hovering with the open jaw tips 0.3 m above the log's top (open
+  // tips hang about 0.75 m below the wrist, their hooks 0.8 m), and grasping with the upper
+  // plate on the log. The episode starts with the closed tines 0.1 m above the log's top
+  // (plant.params.start_over_log), so the approach first rises to the hover height and only
+  // then slews and opens: a grapple swinging as the crane moves would knock the log.
+  const double hover = lz + 0.5 * d + 1.05;
   // The jaw tips hang 0.857 cos(psi) below the wrist (psi = jaw_ratio (1 - q8), Table 4.2's
   // jaw length): the wrist stays high enough to keep them 5 cm off the ground, and comes down
   // onto the log as closing jaws swing their tips up.
@@ -74,7 +78,8 @@ void GraspPolicy::act(const Env& env, Rng&, double* u) {
   ++timer_;
   switch (phase_) {
     case Phase::approach: {
-      jaw = close_early_ ? 1.0 : -1.0;
+      if (!risen_ && *gz_ > hover - 0.05) risen_ = true;
+      jaw = close_early_ ? 1.0 : (risen_ ? -1.0 : 0.0);
       const bool ready = e_h < 0.04 && std::abs(e_phi) < 0.03 && std::abs(*gz_ - hover) < 0.1 &&
                          (close_early_ || *q8_ < 0.05);
       dwell_ = ready ? dwell_ + 1 : 0;
@@ -111,8 +116,9 @@ void GraspPolicy::act(const Env& env, Rng&, double* u) {
   u[3] = 1.0 * e_r / 1.8;
   u[4] = u1 - 2.0 * e_phi;
   u[5] = jaw * umax_[5];
-  // Lifting: only the boom moves (chasing the held log's centre would drag it around).
-  if (phase_ == Phase::lift) u[0] = u[3] = u[4] = 0.0;
+  // Lifting: only the boom moves (chasing the held log's centre would drag it around); rising
+  // to the hover height at the start, too.
+  if (phase_ == Phase::lift || (phase_ == Phase::approach && !risen_)) u[0] = u[3] = u[4] = 0.0;
   for (int k = 0; k < 5; ++k) u[k] = std::clamp(u[k], -umax_[k], umax_[k]);
 }
 

@@ -11,7 +11,10 @@ env:
   max_steps: 1000   # section 4.3.2
   init:
     # Table 4.3 (the log) and Table 4.4 (the joints; q1 is the +-10 deg offset rand(), the
-    # plant adds pi/2 - l_theta0: plant.params.q1_from_log).
+    # plant adds pi/2 - l_theta0: plant.params.q1_from_log). Ours: plant.params.start_over_log
+    # (default true) replaces q2, q3, q5 by the pose that puts the wrist over the log with the
+    # jaw tines 0.1 m above its top, the thesis's "above the log in close proximity"
+    # (docs/plants.md); false: the values below as given.
     d: uniform(0.2, 0.8)
     l_r0: uniform(5, 7)
     l_theta0: uniform(-0.26, 0.26)
@@ -39,8 +42,10 @@ env:
   # Table 4.5: 8 joints, the log's 4D pose, the relative 4D pose.
   observe: [q1, q2, q3, q4, q5, q6, q7, q8, l_r, l_theta, l_z, l_phi,
             delta_x, delta_y, delta_z, delta_phi]
-  # Section 4.3.2: a joint beyond its Table 4.1 range (by more than 0.01: MuJoCo's stops are
-  # soft; the servo references stop at the range), or the log more than 8 m from the grapple.
+  # Section 4.3.2: a joint beyond its Table 4.1 range by more than 0.01, or the log more than
+  # 8 m from the grapple. The arm's servo references and stops (q1-q4) lie
+  # plant.params.limit_margin (0.05) past the range, so driving a joint into its limit ends the
+  # episode; the jaws and the passive q5, q6 end it only by overshooting MuJoCo's soft stops.
   terminate_if:
     - q1 < -3.72 || q1 > 3.72 || q2 < -1.21 || q2 > 1.57 || q3 < -0.92 || q3 > 4.61
     - q4 < -0.01 || q4 > 4.48 || q5 < -1.58 || q5 > 1.58 || q6 < -0.8 || q6 > 2.37
