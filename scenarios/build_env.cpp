@@ -1,24 +1,35 @@
 #include "scenarios/build_env.hpp"
 
 #include "core/config_error.hpp"
+#include "plants/ode_plant.hpp"
 #include "plants/registry.hpp"
 
 namespace rlx {
 
 std::unique_ptr<Plant> make_plant(const PlantConfig& cfg) {
+  if (cfg.type == OdePlant::kType) {
+    if (!cfg.ode) throw ConfigError("plant.type", "type ode without its states and derivatives");
+    return std::make_unique<OdePlant>(*cfg.ode, cfg.params);
+  }
   return find_plant(cfg.type).make(cfg.params);
 }
 
+PlantInfo plant_info(const PlantConfig& cfg) {
+  if (cfg.type == OdePlant::kType) return make_plant(cfg)->info();
+  return find_plant(cfg.type).info();
+}
+
 IntegratorConfig resolved_integrator(const PlantConfig& cfg) {
-  const PlantInfo& info = find_plant(cfg.type).info();
   IntegratorConfig ic = cfg.integrator;
+  if (!ic.method.empty() && ic.substeps != 0) return ic;  // loaded scenarios: always
+  const PlantInfo info = plant_info(cfg);
   if (ic.method.empty()) ic.method = info.default_integrator;
   if (ic.substeps == 0) ic.substeps = info.default_substeps;
   return ic;
 }
 
 double resolved_dt(const PlantConfig& cfg) {
-  return cfg.dt > 0 ? cfg.dt : find_plant(cfg.type).info().default_dt;
+  return cfg.dt > 0 ? cfg.dt : plant_info(cfg).default_dt;
 }
 
 std::unique_ptr<Env> make_env(const Scenario& s) {

@@ -13,6 +13,9 @@ namespace rlx {
 // The plant with the scenario's parameter overrides applied.
 std::unique_ptr<Plant> make_plant(const PlantConfig& cfg);
 
+// The plant's description (the registry's, or an ode plant's as written in the scenario).
+PlantInfo plant_info(const PlantConfig& cfg);
+
 // Integrator config with the plant's defaults filled in (method, substeps).
 IntegratorConfig resolved_integrator(const PlantConfig& cfg);
 double resolved_dt(const PlantConfig& cfg);

@@ -6,21 +6,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/config/schema.hpp"
 #include "core/config_error.hpp"
+#include "plants/ode_plant.hpp"
 
 namespace rlx::scenario_detail {
 
 namespace {
 
+std::vector<std::string> plant_type_names() {
+  std::vector<std::string> names;
+  for (const auto& p : plant_registry()) names.push_back(p.info().name);
+  names.push_back(OdePlant::kType);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 const PlantInfo& read_plant_type(Reader& r, const Entry& e) {
   const std::string type = r.text(e.value, e.path);
-  std::vector<std::string> names;
-  for (const auto& p : plant_registry()) {
+  std::vector<std::string> names = plant_type_names();
+  for (const auto& p : plant_registry())
     if (p.info().name == type) return p.info();
-    names.push_back(p.info().name);
-  }
   r.fail_unknown(e.value, e.path, "unknown plant", type, names);
 }
 
@@ -68,21 +76,176 @@ void read_integrator(Reader& r, const Entry& e, const PlantInfo& info, Integrato
   }
 }
 
+// --- type: ode -------------------------------------------------------------------------
+
+// Where each key the plant may name in a ConfigError was written.
+using NodeMap = std::map<std::string, YAML::Node>;
+
+bool is_inf_text(const std::string& t) {
+  return t == "inf" || t == ".inf" || t == "+inf" || t == "+.inf" || t == "-inf" || t == "-.inf";
+}
+
+// [lo, hi] as two texts (numbers, inf, or formulas over the parameters, evaluated when the
+// plant is built).
+void read_range_texts(Reader& r, const Entry& e, std::string& lo, std::string& hi) {
+  const auto xs = r.elements(e.value, e.path);
+  if (xs.size() != 2)
+    r.fail(e.value, e.path, "is " + describe(e.value),
+           "[lo, hi], e.g. [-10, 10] or [-u_max, u_max]");
+  lo = trim(r.text(xs[0], index_path(e.path, 0)));
+  hi = trim(r.text(xs[1], index_path(e.path, 1)));
+}
+
+// A state or input: {name, unit, doc, range, default}, or just its name.
+OdeQuantitySpec read_quantity(Reader& r, const YAML::Node& n, const std::string& path,
+                              NodeMap& nodes) {
+  OdeQuantitySpec q;
+  if (n.IsScalar()) {
+    q.name = trim(n.Scalar());
+    nodes[path + ".name"] = n;
+    return q;
+  }
+  if (!n.IsMap())
+    r.fail(n, path, "is " + describe(n),
+           "{name: x, unit: m, range: [lo, hi], doc: ..., default: 0}");
+  const auto es = r.entries(n, path, {"name", "unit", "doc", "range", "default"});
+  if (!find_entry(es, "name"))
+    r.fail(n, path, "missing required key 'name'", "{name: x, unit: m, ...}");
+  for (const auto& e : es) {
+    nodes[e.path] = e.value;
+    if (e.key == "name") q.name = trim(r.text(e.value, e.path));
+    if (e.key == "unit") q.unit = r.text(e.value, e.path);
+    if (e.key == "doc") q.doc = r.text(e.value, e.path);
+    if (e.key == "range") read_range_texts(r, e, q.lo, q.hi);
+    if (e.key == "default") q.initial = r.number(e.value, e.path);
+  }
+  return q;
+}
+
+double read_bound(Reader& r, const YAML::Node& n, const std::string& path) {
+  const std::string t = n.IsScalar() ? trim(n.Scalar()) : "";
+  if (is_inf_text(t)) return t[0] == '-' ? -kInf : kInf;
+  return r.number(n, path);
+}
+
+// name: value, or name: {value, unit, doc, range}.
+OdeParamSpec read_param(Reader& r, const Entry& pe, NodeMap& nodes) {
+  OdeParamSpec p;
+  p.name = pe.key;
+  nodes[pe.path] = pe.value;
+  if (!pe.value.IsMap()) {
+    p.value = r.number(pe.value, pe.path);
+    return p;
+  }
+  const auto es = r.entries(pe.value, pe.path, {"value", "unit", "doc", "range"});
+  if (!find_entry(es, "value"))
+    r.fail(pe.value, pe.path, "missing required key 'value'", "{value: 0.3553, unit: kg, ...}");
+  for (const auto& e : es) {
+    if (e.key == "value") {
+      p.value = r.number(e.value, e.path);
+      nodes[pe.path] = e.value;
+    }
+    if (e.key == "unit") p.unit = r.text(e.value, e.path);
+    if (e.key == "doc") p.doc = r.text(e.value, e.path);
+    if (e.key == "range") {
+      const auto xs = r.elements(e.value, e.path);
+      if (xs.size() != 2) r.fail(e.value, e.path, "is " + describe(e.value), "[lo, hi]");
+      p.lo = read_bound(r, xs[0], index_path(e.path, 0));
+      p.hi = read_bound(r, xs[1], index_path(e.path, 1));
+    }
+  }
+  return p;
+}
+
+// name: formula, or (outputs) name: {formula, unit, doc}.
+OdeFormulaSpec read_formula_entry(Reader& r, const Entry& e, bool documented, NodeMap& nodes) {
+  OdeFormulaSpec f;
+  f.name = e.key;
+  nodes[e.path] = e.value;
+  if (!documented || !e.value.IsMap()) {
+    f.formula = r.formula(e.value, e.path);
+    return f;
+  }
+  const auto es = r.entries(e.value, e.path, {"formula", "unit", "doc"});
+  const Entry* fe = find_entry(es, "formula");
+  if (!fe) r.fail(e.value, e.path, "missing required key 'formula'", "{formula: ..., unit: ...}");
+  for (const auto& x : es) {
+    if (x.key == "formula") {
+      f.formula = r.formula(x.value, x.path);
+      nodes[e.path] = x.value;
+    }
+    if (x.key == "unit") f.unit = r.text(x.value, x.path);
+    if (x.key == "doc") f.doc = r.text(x.value, x.path);
+  }
+  return f;
+}
+
+PlantInfo read_ode_plant(Reader& r, const std::vector<Entry>& es, const Entry& section,
+                         PlantConfig& pc) {
+  OdePlantSpec spec;
+  NodeMap nodes;
+  for (const auto& e : es) {
+    nodes[e.path] = e.value;
+    if (e.key == "summary") spec.summary = r.text(e.value, e.path);
+    if (e.key == "states" || e.key == "inputs") {
+      auto& list = e.key == "states" ? spec.states : spec.inputs;
+      const auto xs = r.elements(e.value, e.path);
+      for (std::size_t i = 0; i < xs.size(); ++i)
+        list.push_back(read_quantity(r, xs[i], index_path(e.path, i), nodes));
+    }
+    if (e.key == "params")
+      for (const auto& pe : r.named_entries(e.value, e.path))
+        spec.params.push_back(read_param(r, pe, nodes));
+    if (e.key == "derivatives")
+      for (const auto& de : r.named_entries(e.value, e.path))
+        spec.derivatives.push_back(read_formula_entry(r, de, false, nodes));
+    if (e.key == "outputs")
+      for (const auto& oe : r.named_entries(e.value, e.path))
+        spec.outputs.push_back(read_formula_entry(r, oe, true, nodes));
+  }
+  try {
+    const OdePlant plant(spec);
+    pc.params = plant.param_values();
+    pc.ode = spec;
+    return plant.info();
+  } catch (const ConfigError& err) {
+    // The key at fault, or its nearest parent that was written.
+    std::string k = err.key();
+    while (!k.empty()) {
+      if (const auto it = nodes.find(k); it != nodes.end())
+        r.fail(it->second, err.key(), err.what());
+      const auto cut = k.find_last_of(".[");
+      if (cut == std::string::npos) break;
+      k.resize(cut);
+    }
+    r.fail(section.value, err.key(), err.what());
+  }
+}
+
 }  // namespace
 
-const PlantInfo& read_plant(Reader& r, const Entry& section, PlantConfig& pc) {
-  const auto es = r.entries(section.value, section.path, {"type", "params", "integrator", "dt"});
-  const Entry* type = find_entry(es, "type");
-  if (!type) {
-    std::vector<std::string> names;
-    for (const auto& p : plant_registry()) names.push_back(p.info().name);
+PlantInfo read_plant(Reader& r, const Entry& section, PlantConfig& pc) {
+  const auto written = r.named_entries(section.value, section.path);
+  const Entry* type = find_entry(written, "type");
+  if (!type)
     r.fail(section.value.IsMap() ? section.value : section.key_node, section.path,
-           "missing required key 'type'", "type: one of " + join_names(names));
+           "missing required key 'type'", "type: one of " + join_names(plant_type_names()));
+  const bool ode = r.text(type->value, type->path) == OdePlant::kType;
+  std::vector<std::string> keys = {"type", "params", "integrator", "dt"};
+  if (ode)
+    for (const char* k : {"summary", "states", "inputs", "derivatives", "outputs"})
+      keys.push_back(k);
+  const auto es = r.entries(section.value, section.path, keys);
+  PlantInfo info;
+  if (ode) {
+    pc.type = OdePlant::kType;
+    info = read_ode_plant(r, es, section, pc);
+  } else {
+    info = read_plant_type(r, *type);
+    pc.type = info.name;
+    const Entry* params = find_entry(es, "params");
+    pc.params = read_plant_params(r, params, find_plant(info.name));  // defaults when absent
   }
-  const PlantInfo& info = read_plant_type(r, *type);
-  pc.type = info.name;
-  const Entry* params = find_entry(es, "params");
-  pc.params = read_plant_params(r, params, find_plant(info.name));  // defaults when absent
   for (const auto& e : es) {
     if (e.key == "integrator") read_integrator(r, e, info, pc.integrator);
     if (e.key == "dt") pc.dt = r.number_in(e.value, e.path, 0.0, kInf, true);

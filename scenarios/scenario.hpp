@@ -2,6 +2,7 @@
 // Typed configuration of one scenario file. Only scenarios/ reads YAML; everything else
 // receives these plain structs (docs/architecture.md, principle 3: one struct per component).
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,6 +15,7 @@
 #include "core/learn/train_config.hpp"
 #include "core/sim/integrator.hpp"
 #include "learners/registry.hpp"
+#include "plants/ode_plant.hpp"
 #include "rewards/registry.hpp"
 
 namespace rlx {
@@ -25,6 +27,9 @@ struct PlantConfig {
   OptionValues params;
   IntegratorConfig integrator;
   double dt = 0.0;  // control period [s]; 0 = the plant's default
+  // type "ode": the plant written in the scenario (params above are its parameter values,
+  // which override the spec's). Empty for the registry's plants.
+  std::optional<OdePlantSpec> ode;
 
   bool operator==(const PlantConfig&) const = default;
 };

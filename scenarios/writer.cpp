@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+
 #include "plants/registry.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -58,10 +60,7 @@ void named(YAML::Emitter& out, const Pairs& pairs, F value) {
   out << YAML::EndMap;
 }
 
-void plant(YAML::Emitter& out, const PlantConfig& p) {
-  const PlantInfo* info = find_info(p.type);
-  out << YAML::BeginMap;
-  out << YAML::Key << "type" << YAML::Value << p.type;
+void plant_params(YAML::Emitter& out, const PlantConfig& p, const PlantInfo* info) {
   out << YAML::Key << "params" << YAML::Value;
   if (p.params.empty()) out << YAML::Flow;
   out << YAML::BeginMap;
@@ -80,6 +79,75 @@ void plant(YAML::Emitter& out, const PlantConfig& p) {
     }
   }
   out << YAML::EndMap;
+}
+
+// A state or input of an ode plant, in flow style.
+void ode_quantity(YAML::Emitter& out, const OdeQuantitySpec& q) {
+  out << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << q.name;
+  out << YAML::Key << "unit" << YAML::Value << q.unit;
+  out << YAML::Key << "range" << YAML::Value << YAML::Flow << YAML::BeginSeq << q.lo << q.hi
+      << YAML::EndSeq;
+  out << YAML::Key << "default" << YAML::Value << num(q.initial);
+  out << YAML::Key << "doc" << YAML::Value << q.doc;
+  out << YAML::EndMap;
+}
+
+std::string bound(double v) { return std::isinf(v) ? (v < 0 ? "-inf" : "inf") : num(v); }
+
+// The ode plant as written: the parameters' values are the resolved ones (p.params).
+void ode_plant(YAML::Emitter& out, const PlantConfig& p) {
+  const OdePlantSpec& spec = *p.ode;
+  out << YAML::Key << "summary" << YAML::Value << spec.summary;
+  for (const auto* list : {&spec.states, &spec.inputs}) {
+    out << YAML::Key << (list == &spec.states ? "states" : "inputs") << YAML::Value;
+    if (list->empty()) out << YAML::Flow;
+    out << YAML::BeginSeq;
+    for (const auto& q : *list) ode_quantity(out, q);
+    out << YAML::EndSeq;
+  }
+  out << YAML::Key << "params" << YAML::Value;
+  if (spec.params.empty()) out << YAML::Flow;
+  out << YAML::BeginMap;
+  for (const auto& param : spec.params) {
+    std::string value = num(param.value);
+    for (const auto& [name, text] : p.params)
+      if (name == param.name) value = text;
+    out << YAML::Key << param.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "value" << YAML::Value << value;
+    out << YAML::Key << "unit" << YAML::Value << param.unit;
+    out << YAML::Key << "range" << YAML::Value << YAML::Flow << YAML::BeginSeq << bound(param.lo)
+        << bound(param.hi) << YAML::EndSeq;
+    out << YAML::Key << "doc" << YAML::Value << param.doc;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  // Formulas in block style: a comma inside max(a, b) would split a flow mapping.
+  out << YAML::Key << "derivatives" << YAML::Value << YAML::BeginMap;
+  for (const auto& d : spec.derivatives) out << YAML::Key << d.name << YAML::Value << d.formula;
+  out << YAML::EndMap;
+  out << YAML::Key << "outputs" << YAML::Value;
+  if (spec.outputs.empty()) out << YAML::Flow;
+  out << YAML::BeginMap;
+  for (const auto& y : spec.outputs) {
+    out << YAML::Key << y.name << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "formula" << YAML::Value << y.formula;
+    out << YAML::Key << "unit" << YAML::Value << y.unit;
+    out << YAML::Key << "doc" << YAML::Value << y.doc;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
+void plant(YAML::Emitter& out, const PlantConfig& p) {
+  const PlantInfo* info = find_info(p.type);
+  out << YAML::BeginMap;
+  out << YAML::Key << "type" << YAML::Value << p.type;
+  if (p.ode) {
+    ode_plant(out, p);
+  } else {
+    plant_params(out, p, info);
+  }
   const IntegratorConfig& ic = p.integrator;
   out << YAML::Key << "integrator" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "method" << YAML::Value << ic.method;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/config/names.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/yaml_reader.hpp"
 
@@ -104,6 +105,36 @@ void assign(YAML::Node node, const std::vector<Segment>& segs, std::size_t i,
   }
 }
 
+// --set plant.params.m=2 on a plant written in the scenario (type: ode): the value of the
+// parameter it declares, keeping the long form's unit, doc and range; a name it does not
+// declare is an error, as for the registry's plants. True when it handled the override.
+bool assign_ode_param(YAML::Node root, const std::vector<Segment>& segs, const YAML::Node& value,
+                      const std::string& key) {
+  if (segs.size() != 3 || segs[0].is_index || segs[1].is_index || segs[2].is_index) return false;
+  if (segs[0].key != "plant" || segs[1].key != "params" || !root.IsMap()) return false;
+  const YAML::Node& view = root;
+  const YAML::Node plant = view["plant"];
+  if (!plant.IsMap() || !plant["type"] || !plant["type"].IsScalar() ||
+      plant["type"].Scalar() != "ode")
+    return false;
+  YAML::Node params = root["plant"]["params"];
+  std::vector<std::string> names;
+  if (params.IsMap())
+    for (auto it = params.begin(); it != params.end(); ++it) names.push_back(it->first.Scalar());
+  if (!contains(names, segs[2].key))
+    bad(key,
+        "the ode plant declares no parameter '" + segs[2].key + "'" +
+            did_you_mean(segs[2].key, names),
+        names.empty() ? "a parameter declared under plant.params" : "one of " + join_names(names));
+  YAML::Node param = params[segs[2].key];
+  if (param.IsMap() && value.IsScalar()) {
+    param["value"] = value;
+  } else {
+    params[segs[2].key] = value;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::string> apply_overrides(YAML::Node root,
@@ -126,6 +157,10 @@ std::vector<std::string> apply_overrides(YAML::Node root,
     } catch (const YAML::ParserException& e) {
       bad(key, "value '" + ov.substr(eq + 1) + "' is not valid YAML (" + e.msg + ")",
           "a YAML value: 0.01, text, [1, 2] or {a: 1}");
+    }
+    if (assign_ode_param(root, segs, value, key)) {
+      paths.push_back(canonical(segs, segs.size()));
+      continue;
     }
     assign(root, segs, 0, value, key);
     paths.push_back(canonical(segs, segs.size()));

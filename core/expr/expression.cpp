@@ -20,13 +20,23 @@ double wrap_angle(double a) {
 double clip3(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 double square(double v) { return v * v; }
 
-std::unique_ptr<mu::Parser> make_parser(const std::string& text, VarTable& vars) {
+bool is_constant(const std::string& name, const Constants& constants) {
+  return std::any_of(constants.begin(), constants.end(),
+                     [&](const auto& c) { return c.first == name; });
+}
+
+std::unique_ptr<mu::Parser> make_parser(const std::string& text, VarTable& vars,
+                                        const Constants& constants) {
   auto p = std::make_unique<mu::Parser>();
   p->DefineConst("pi", M_PI);
+  const std::vector<std::string> ids = identifiers_in(text);
+  for (const auto& [name, value] : constants)
+    if (vars.find(name) < 0 && std::find(ids.begin(), ids.end(), name) != ids.end())
+      p->DefineConst(name, value);
   p->DefineFun("wrap", wrap_angle);
   p->DefineFun("clip", clip3);
   p->DefineFun("sq", square);
-  for (const auto& name : identifiers_in(text)) {
+  for (const auto& name : ids) {
     const int slot = vars.find(name);
     if (slot >= 0) p->DefineVar(name, vars.address(slot));
   }
@@ -39,13 +49,14 @@ std::unique_ptr<mu::Parser> make_parser(const std::string& text, VarTable& vars)
   } catch (const mu::Parser::exception_type& e) {
     std::string msg = "in formula '" + text + "': " + e.GetMsg();
     const std::string token = e.GetToken();
-    if (!token.empty() && vars.find(token) < 0 &&
+    if (!token.empty() && vars.find(token) < 0 && !is_constant(token, constants) &&
         std::isalpha(static_cast<unsigned char>(token[0]))) {
-      const std::string near = nearest_name(token, vars.names());
+      std::vector<std::string> known = vars.names();
+      for (const auto& c : constants) known.push_back(c.first);
+      const std::string near = nearest_name(token, known);
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
       msg += "; known names: ";
-      for (std::size_t i = 0; i < vars.names().size(); ++i)
-        msg += (i ? ", " : "") + vars.names()[i];
+      for (std::size_t i = 0; i < known.size(); ++i) msg += (i ? ", " : "") + known[i];
     }
     throw ExpressionError(msg);
   }
@@ -67,23 +78,24 @@ std::vector<std::string> identifiers_in(const std::string& text) {
   return out;
 }
 
-Expression::Expression(const std::string& text, VarTable& vars)
-    : text_(text), parser_(make_parser(text, vars)) {}
+Expression::Expression(const std::string& text, VarTable& vars, const Constants& constants)
+    : text_(text), parser_(make_parser(text, vars, constants)) {}
 Expression::~Expression() = default;
 Expression::Expression(Expression&&) noexcept = default;
 Expression& Expression::operator=(Expression&&) noexcept = default;
 double Expression::eval() const { return parser_->Eval(); }
 
-ExpressionList::ExpressionList(const std::vector<std::string>& texts, VarTable& vars)
+ExpressionList::ExpressionList(const std::vector<std::string>& texts, VarTable& vars,
+                               const Constants& constants)
     : n_(static_cast<int>(texts.size())) {
   if (texts.empty()) return;
   std::string joined;
   for (std::size_t i = 0; i < texts.size(); ++i) {
     // Each formula on its own first, so an error names the one at fault.
-    Expression single(texts[i], vars);
+    Expression single(texts[i], vars, constants);
     joined += (i ? ", " : "") + texts[i];
   }
-  parser_ = make_parser(joined, vars);
+  parser_ = make_parser(joined, vars, constants);
 }
 ExpressionList::ExpressionList() = default;
 ExpressionList::~ExpressionList() = default;

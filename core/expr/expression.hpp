@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config/names.hpp"  // nearest_name, for the callers of this header
@@ -29,9 +30,13 @@ class ExpressionError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Named values fixed when a formula is parsed (a plant's parameters): muParser folds them
+// into the bytecode, so `g*m*a*sin(theta)` costs one multiplication per evaluation.
+using Constants = std::vector<std::pair<std::string, double>>;
+
 class Expression {
  public:
-  Expression(const std::string& text, VarTable& vars);
+  Expression(const std::string& text, VarTable& vars, const Constants& constants = {});
   ~Expression();
   Expression(Expression&&) noexcept;
   Expression& operator=(Expression&&) noexcept;
@@ -48,7 +53,8 @@ class Expression {
 class ExpressionList {
  public:
   ExpressionList();
-  ExpressionList(const std::vector<std::string>& texts, VarTable& vars);
+  ExpressionList(const std::vector<std::string>& texts, VarTable& vars,
+                 const Constants& constants = {});
   ~ExpressionList();
   ExpressionList(ExpressionList&&) noexcept;
   ExpressionList& operator=(ExpressionList&&) noexcept;
