@@ -265,3 +265,48 @@ TEST_CASE("one ode plant evaluated from two threads at once gives the serial res
   CHECK(par_a == serial_a);
   CHECK(par_b == serial_b);
 }
+
+TEST_CASE("the ode MEUR lateral model matches the built-in meur_lateral", "[ode][physics]") {
+  const rlx::Scenario s = rlx::load_scenario(own_plant("meur_lateral_ode.yaml"));
+  const auto ode = rlx::make_plant(s.plant);
+  const rlx::MeurLateral builtin;
+  REQUIRE(ode->info().inputs[0].hi == builtin.info().inputs[0].hi);
+  const Eigen::Vector4d q(100, 1, 1e-4, 0.01);
+  const Eigen::MatrixXd Q = q.asDiagonal().toDenseMatrix(), R = Eigen::MatrixXd::Identity(1, 1);
+  auto gain = [&](const rlx::Plant& p) {
+    return rlx::lqr_gain(
+        rlx::discretize_zoh(rlx::linearize(p, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(1)),
+                            0.1),
+        Q, R);
+  };
+  const Eigen::MatrixXd Ko = gain(*ode), Kb = gain(builtin);
+  INFO("K ode " << Ko << " built-in " << Kb);
+  CHECK((Ko - Kb).cwiseAbs().maxCoeff() <= 1e-6);
+  // The body is open-loop unstable, so both run under the built-in's LQR gain (a stable closed
+  // loop keeps the comparison well conditioned), excited by a 2 N m sine (the cart-pole test above
+  // exercises clipping).
+  for (const char* method : {"rk4", "dp45", "cvode"}) {
+    rlx::IntegratorConfig ic;
+    ic.method = method;
+    ic.substeps = 1;
+    auto io = rlx::make_integrator(ic, ode->info());
+    auto ib = rlx::make_integrator(ic, builtin.info());
+    std::vector<double> xo = {0.1, 0.0, 0.0, 0.0}, xb = xo;
+    double worst = 0.0, peak = 0.0;
+    for (int k = 0; k < 500; ++k) {
+      auto input = [&](const std::vector<double>& x) {
+        return -(Kb * Eigen::Map<const Eigen::VectorXd>(x.data(), 4))(0) + 2.0 * std::sin(0.3 * k);
+      };
+      const double uo = input(xo), ub = input(xb);
+      io->advance(*ode, 0.1 * k, 0.1, &uo, xo.data());
+      ib->advance(builtin, 0.1 * k, 0.1, &ub, xb.data());
+      // The wheel angle phi_rw integrates the wheel's rate and grows to hundreds of rad, so
+      // the difference is taken relative to the magnitude past 1.
+      for (int i = 0; i < 4; ++i)
+        worst = std::max(worst, std::abs(xo[i] - xb[i]) / std::max(1.0, std::abs(xb[i])));
+      peak = std::max(peak, std::abs(xb[2]));
+    }
+    INFO(method << ": max |dx| / max(1, |x|) = " << worst << ", max |phi_rw| = " << peak);
+    CHECK(worst <= 1e-9);
+  }
+}
