@@ -310,3 +310,21 @@ TEST_CASE("the ode MEUR lateral model matches the built-in meur_lateral", "[ode]
     CHECK(worst <= 1e-9);
   }
 }
+
+TEST_CASE("an ode plant trains, and its checkpoint reloads the same plant", "[ode][cli]") {
+  rlx::test::TempDir dir("ode_train");
+  const std::string args = "train " + own_plant("cartpole_ode.yaml") +
+                           " --set 'learner={type: sac, hidden: [8, 8]}' --set train.steps=400"
+                           " --set plant.params.m=0.4 --out " +
+                           dir.str();
+  std::string out;
+  REQUIRE(rlx::test::run_rlx(args, out) == 0);
+  const rlx::Scenario written = rlx::load_scenario(dir.str() + "/seed0/config.yaml");
+  const rlx::Scenario asked =
+      rlx::load_scenario(own_plant("cartpole_ode.yaml"), {"plant.params.m=0.4"});
+  CHECK(written.plant == asked.plant);
+  // eval rebuilds the env from the scenario stored in the checkpoint.
+  CHECK(rlx::test::run_rlx("eval " + dir.str() + "/seed0/checkpoint.safetensors --episodes 1",
+                           out) == 0);
+  CHECK_THAT(out, Catch::Contains("cartpole-ode-balance (sac after 400 steps)"));
+}
