@@ -438,16 +438,16 @@ TrialOutcome train_trial(const Scenario& scenario, std::uint64_t seed, const Tra
   auto last_update = [&]() -> const LearnerMetrics& {
     return trainer.last_metrics().values.empty() ? restored_last : trainer.last_metrics();
   };
+  // Before the trial's own files: an unwritable --tensorboard leaves nothing behind.
+  std::unique_ptr<TensorBoardFeed> tensorboard;
+  if (!opt.tensorboard_dir.empty())
+    tensorboard = std::make_unique<TensorBoardFeed>(trial_dir(opt.tensorboard_dir, seed), trainer);
   create_directory(out.dir);
   write_file_atomic(out.dir + "/config.yaml", scenario_yaml);
   const auto log = open_run_log(out.dir);
   log_start(*log, s, trainer, seed, ckpt_path);
   std::size_t evals_logged = trainer.evals().size();
-  std::unique_ptr<TensorBoardFeed> tensorboard;
-  if (!opt.tensorboard_dir.empty()) {
-    tensorboard = std::make_unique<TensorBoardFeed>(trial_dir(opt.tensorboard_dir, seed), trainer);
-    log->info("TensorBoard events: {}", tensorboard->path());
-  }
+  if (tensorboard) log->info("TensorBoard events: {}", tensorboard->path());
 
   ProgressLine progress(opt.log, opt.tty);
   const long chunk = std::max(1L, std::min(s.train.steps / 100, 20000L));

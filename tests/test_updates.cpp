@@ -260,6 +260,17 @@ TEST_CASE("tensorboard: CRC-32C of the check string, and the event file decodes"
   const CsvTable ev = read_csv_file(tmp.str() + "/run/seed0/evals.csv");
   CHECK(seen.at({"eval/mean_reward", 256}) == static_cast<float>(std::stod(ev.rows[1][1])));
   CHECK(seen.count({"rollout/ep_rew_mean", 256}) == 1);  // episodes of 100 steps ended by then
+
+  // An unwritable --tensorboard is bad input: exit 2, and no trial directory is left.
+  const std::string yaml = std::string("name: tiny-ppo\n") + test::kTinyPendulumYaml +
+                           "learner: {type: ppo, n_steps: 32}\ntrain: {steps: 64}\n";
+  test::write_text(tmp.str() + "/tiny.yaml", yaml);
+  std::string out;
+  CHECK(test::run_rlx("train " + tmp.str() + "/tiny.yaml --out " + tmp.str() +
+                          "/bad --tensorboard /proc/rlx_no_such_dir",
+                      out) == 2);
+  CHECK_THAT(out, Catch::Contains("/proc/rlx_no_such_dir"));
+  CHECK_FALSE(fs::exists(tmp / "bad" / "seed0"));
 }
 
 TEST_CASE("rlx plot updates: one panel per quantity, one line per seed", "[unit][updates][plot]") {
