@@ -10,6 +10,8 @@
 #include "learners/registry.hpp"
 #include "plants/registry.hpp"
 #include "rewards/registry.hpp"
+#include "scenarios/build_env.hpp"
+#include "scenarios/scenario.hpp"
 
 namespace rlx::cli {
 namespace {
@@ -108,8 +110,22 @@ int run_list(const std::string& what, const std::string& name) {
     const auto& reg = plant_registry();
     if (name.empty()) {
       for (const auto& e : reg) print_plant(e.info(), false);
-      std::cout << "\n`rlx list plants NAME` shows states, inputs, parameters and equations.\n";
+      std::cout << fmt::format("{:<18} {}\n", "ode",
+                               "a plant written in the scenario: states, inputs, parameters and "
+                               "derivatives as formulas (docs/extending.md)");
+      std::cout << "\n`rlx list plants NAME` shows states, inputs, parameters and equations;\n"
+                   "`rlx list plants SCENARIO.yaml` those of the scenario's plant (an ode plant "
+                   "too).\n";
       return 0;
+    }
+    if (name.size() > 5 && (name.ends_with(".yaml") || name.ends_with(".yml"))) {
+      try {
+        print_plant(plant_info(load_scenario(name).plant), true);
+        return 0;
+      } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+        return 2;
+      }
     }
     for (const auto& e : reg)
       if (e.info().name == name) {

@@ -7,6 +7,7 @@
 #include "core/sim/plant.hpp"
 #include "plants/registry.hpp"
 #include "results/csv_column.hpp"
+#include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace rlx {
@@ -35,7 +36,7 @@ UnitTable read_units_csv(const std::string& path) {
 
 UnitTable scenario_units(const std::string& scenario_file) {
   const Scenario s = load_scenario(scenario_file);
-  const PlantInfo& info = find_plant(s.plant.type).info();
+  const PlantInfo info = plant_info(s.plant);  // a registered plant or an ode plant's own
   UnitTable units{{"t", "s"}};
   for (const auto& q : info.states) units[q.name] = q.unit;
   for (const auto& q : info.inputs) units[q.name] = q.unit;

@@ -11,6 +11,7 @@
 #include "plants/cartpole.hpp"
 #include "plants/meur_lateral.hpp"
 #include "plants/ode_plant.hpp"
+#include "results/trajectory_plot.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"
@@ -327,4 +328,25 @@ TEST_CASE("an ode plant trains, and its checkpoint reloads the same plant", "[od
   CHECK(rlx::test::run_rlx("eval " + dir.str() + "/seed0/checkpoint.safetensors --episodes 1",
                            out) == 0);
   CHECK_THAT(out, Catch::Contains("cartpole-ode-balance (sac after 400 steps)"));
+}
+
+TEST_CASE("rlx plot trajectory --scenario takes an ode plant's units", "[ode][plot]") {
+  const rlx::UnitTable units =
+      rlx::scenario_units(std::string(RLX_SOURCE_DIR) + "/scenarios/own_plant/cartpole_ode.yaml");
+  CHECK(units.at("t") == "s");
+  CHECK(units.at("theta") == "rad");
+  CHECK(units.at("u") == "m/s^2");
+}
+
+TEST_CASE("rlx list plants SCENARIO.yaml documents the scenario's ode plant", "[ode][cli]") {
+  std::string out;
+  CHECK(rlx::test::run_rlx("list plants " + std::string(RLX_SOURCE_DIR) +
+                               "/scenarios/own_plant/cartpole_ode.yaml",
+                           out) == 0);
+  CHECK_THAT(out, Catch::Contains("u          [m/s^2] [-10, 10] cart acceleration") &&
+                      Catch::Contains("energy") && Catch::Contains("default 0.3553"));
+  CHECK(rlx::test::run_rlx("list plants", out) == 0);
+  CHECK_THAT(out, Catch::Contains("ode ") && Catch::Contains("docs/extending.md"));
+  CHECK(rlx::test::run_rlx("list plants /no/such/scenario.yaml", out) == 2);
+  CHECK_THAT(out, Catch::Contains("/no/such/scenario.yaml"));
 }
