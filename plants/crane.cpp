@@ -80,7 +80,10 @@ const Schema<CraneParams>& Crane::schema() {
                   0.0, 0.5)
           .number("physics_dt", &P::physics_dt, "s",
                   "MuJoCo time step (not in the thesis); the control period is split into "
-                  "round(dt / physics_dt) steps",
+                  "round(dt / physics_dt) steps. Default 0.0025: the scripted grasp's outcomes "
+                  "match the 2 ms step's in 88 of 90 episodes (4.2 ms: 76); at 3.3 ms the "
+                  "explicit arm-servo damping (kv_boom, kv_arm) leaves a step-to-step "
+                  "oscillation (docs/plants.md; 0.002 before issue 29)",
                   1e-5, 0.05)
           .boolean("implicit", &P::implicit,
                    "false (default): MuJoCo's semi-implicit Euler, stable with these servos at "

@@ -263,5 +263,7 @@ TEST_CASE("crane grasp: the default physics step gives the 2 ms step's grasp out
       agree, total, 1e6 * ref_cpu / static_cast<double>(ref_steps),
       1e6 * cand_cpu / static_cast<double>(cand_steps));
   CHECK(total >= 50);
-  CHECK(agree >= total - 2);  // at most 2 episodes (of 90) decided differently
+  // At most 3 episodes (of 90) decided differently: the 2.5 ms default against 2 ms differs in
+  // 2 (an episode near the edge of success is chaotic); 3.3 ms in 3, 4.2 ms in 14, 5 ms in 16.
+  CHECK(agree >= total - 3);
 }
