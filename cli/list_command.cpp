@@ -38,7 +38,7 @@ void print_plant(const PlantInfo& p, bool full) {
   print_quantities("states", p.states);
   print_quantities("inputs", p.inputs);
   if (!p.outputs.empty()) print_quantities("outputs (computed from the state)", p.outputs);
-  print_options("params (plant.params.<name>)", p.params);
+  if (!p.params.empty()) print_options("params (plant.params.<name>)", p.params);
   std::cout << fmt::format(
       "  default: integrator {}{}, dt {} s\n", p.default_integrator,
       p.default_substeps > 1 ? fmt::format(" ({} substeps)", p.default_substeps) : std::string(),
@@ -113,9 +113,12 @@ int run_list(const std::string& what, const std::string& name) {
       std::cout << fmt::format("{:<18} {}\n", "ode",
                                "a plant written in the scenario: states, inputs, parameters and "
                                "derivatives as formulas (docs/extending.md)");
+      std::cout << fmt::format("{:<18} {}\n", "mujoco",
+                               "any MuJoCo model file (MJCF): joints as states, actuators as "
+                               "inputs, sensors as outputs (docs/extending.md)");
       std::cout << "\n`rlx list plants NAME` shows states, inputs, parameters and equations;\n"
-                   "`rlx list plants SCENARIO.yaml` those of the scenario's plant (an ode plant "
-                   "too).\n";
+                   "`rlx list plants SCENARIO.yaml` those of the scenario's plant (an ode or "
+                   "mujoco plant too).\n";
       return 0;
     }
     if (name.size() > 5 && (name.ends_with(".yaml") || name.ends_with(".yml"))) {

@@ -1,6 +1,7 @@
 #include "scenarios/build_env.hpp"
 
 #include "core/config_error.hpp"
+#include "plants/mujoco_plant.hpp"
 #include "plants/ode_plant.hpp"
 #include "plants/registry.hpp"
 
@@ -11,11 +12,15 @@ std::unique_ptr<Plant> make_plant(const PlantConfig& cfg) {
     if (!cfg.ode) throw ConfigError("plant.type", "type ode without its states and derivatives");
     return std::make_unique<OdePlant>(*cfg.ode, cfg.params);
   }
+  if (cfg.type == MujocoPlant::kType) {
+    if (!cfg.mujoco) throw ConfigError("plant.type", "type mujoco without its model file");
+    return std::make_unique<MujocoPlant>(*cfg.mujoco);
+  }
   return find_plant(cfg.type).make(cfg.params);
 }
 
 PlantInfo plant_info(const PlantConfig& cfg) {
-  if (cfg.type == OdePlant::kType) return make_plant(cfg)->info();
+  if (cfg.type == OdePlant::kType || cfg.type == MujocoPlant::kType) return make_plant(cfg)->info();
   return find_plant(cfg.type).info();
 }
 

@@ -13,7 +13,8 @@ namespace rlx {
 // The plant with the scenario's parameter overrides applied.
 std::unique_ptr<Plant> make_plant(const PlantConfig& cfg);
 
-// The plant's description (the registry's, or an ode plant's as written in the scenario).
+// The plant's description (the registry's, an ode plant's as written in the scenario, or a
+// mujoco plant's from its model file).
 PlantInfo plant_info(const PlantConfig& cfg);
 
 // Integrator config with the plant's defaults filled in (method, substeps).

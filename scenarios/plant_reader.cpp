@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "core/config/schema.hpp"
 #include "core/config_error.hpp"
+#include "plants/mujoco_plant.hpp"
 #include "plants/ode_plant.hpp"
 
 namespace rlx::scenario_detail {
@@ -20,6 +22,7 @@ std::vector<std::string> plant_type_names() {
   std::vector<std::string> names;
   for (const auto& p : plant_registry()) names.push_back(p.info().name);
   names.push_back(OdePlant::kType);
+  names.push_back(MujocoPlant::kType);
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -222,6 +225,47 @@ PlantInfo read_ode_plant(Reader& r, const std::vector<Entry>& es, const Entry& s
   }
 }
 
+// --- type: mujoco ----------------------------------------------------------------------
+
+// model: the MJCF file, relative to the scenario file (or absolute); bodies: names whose
+// positions become outputs. The path is stored absolute and normalised, so the resolved
+// config (config.yaml beside a checkpoint) reloads the same file from any directory.
+PlantInfo read_mujoco_plant(Reader& r, const std::vector<Entry>& es, const Entry& section,
+                            PlantConfig& pc) {
+  MujocoPlantSpec spec;
+  NodeMap nodes;
+  const Entry* model = find_entry(es, "model");
+  if (!model)
+    r.fail(section.value, section.path, "missing required key 'model'",
+           "model: FILE.xml (an MJCF file, relative to the scenario file)");
+  for (const auto& e : es) {
+    if (e.key == "model") {
+      const std::string text = trim(r.text(e.value, e.path));
+      if (text.empty()) r.fail(e.value, e.path, "is empty", "model: FILE.xml");
+      namespace fs = std::filesystem;
+      fs::path p(text);
+      if (p.is_relative()) p = fs::path(r.file()).parent_path() / p;
+      spec.model = fs::absolute(p).lexically_normal().string();
+      nodes["plant.model"] = e.value;
+    }
+    if (e.key == "bodies") {
+      const auto xs = r.elements(e.value, e.path);
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        spec.bodies.push_back(trim(r.text(xs[i], index_path(e.path, i))));
+        nodes[index_path(e.path, i)] = xs[i];
+      }
+    }
+  }
+  try {
+    const MujocoPlant plant(spec);
+    pc.mujoco = spec;
+    return plant.info();
+  } catch (const ConfigError& err) {
+    const auto it = nodes.find(err.key());
+    r.fail(it != nodes.end() ? it->second : section.value, err.key(), err.what());
+  }
+}
+
 }  // namespace
 
 PlantInfo read_plant(Reader& r, const Entry& section, PlantConfig& pc) {
@@ -231,15 +275,20 @@ PlantInfo read_plant(Reader& r, const Entry& section, PlantConfig& pc) {
     r.fail(section.value.IsMap() ? section.value : section.key_node, section.path,
            "missing required key 'type'", "type: one of " + join_names(plant_type_names()));
   const bool ode = r.text(type->value, type->path) == OdePlant::kType;
+  const bool mujoco = r.text(type->value, type->path) == MujocoPlant::kType;
   std::vector<std::string> keys = {"type", "params", "integrator", "dt"};
   if (ode)
     for (const char* k : {"summary", "states", "inputs", "derivatives", "outputs"})
       keys.push_back(k);
+  if (mujoco) keys = {"type", "model", "bodies", "integrator", "dt"};  // no parameters
   const auto es = r.entries(section.value, section.path, keys);
   PlantInfo info;
   if (ode) {
     pc.type = OdePlant::kType;
     info = read_ode_plant(r, es, section, pc);
+  } else if (mujoco) {
+    pc.type = MujocoPlant::kType;
+    info = read_mujoco_plant(r, es, section, pc);
   } else {
     info = read_plant_type(r, *type);
     pc.type = info.name;

@@ -15,6 +15,7 @@
 #include "core/learn/train_config.hpp"
 #include "core/sim/integrator.hpp"
 #include "learners/registry.hpp"
+#include "plants/mujoco_plant.hpp"
 #include "plants/ode_plant.hpp"
 #include "rewards/registry.hpp"
 
@@ -30,6 +31,9 @@ struct PlantConfig {
   // type "ode": the plant written in the scenario (params above are its parameter values,
   // which override the spec's). Empty for the registry's plants.
   std::optional<OdePlantSpec> ode;
+  // type "mujoco": the MJCF file (absolute: the resolved config reloads it from anywhere) and
+  // the bodies whose positions are outputs. Empty for other plants.
+  std::optional<MujocoPlantSpec> mujoco;
 
   bool operator==(const PlantConfig&) const = default;
 };

@@ -145,6 +145,10 @@ void plant(YAML::Emitter& out, const PlantConfig& p) {
   out << YAML::Key << "type" << YAML::Value << p.type;
   if (p.ode) {
     ode_plant(out, p);
+  } else if (p.mujoco) {
+    out << YAML::Key << "model" << YAML::Value << p.mujoco->model;
+    out << YAML::Key << "bodies" << YAML::Value;
+    texts(out, p.mujoco->bodies);
   } else {
     plant_params(out, p, info);
   }
