@@ -292,3 +292,80 @@ TEST_CASE("a bad MuJoCo model is reported with MuJoCo's message and the file, ex
     CHECK(!std::filesystem::exists(dir.str() + "/out"));
   }
 }
+
+namespace {
+
+// The last row of a trial's evals.csv: steps, mean_return, std_return, success_rate,
+// mean_length.
+std::vector<double> last_eval(const std::string& trial_dir) {
+  const std::string text = rlx::test::read_file(trial_dir + "/evals.csv");
+  const auto end = text.find_last_not_of('\n');
+  const std::string line = text.substr(text.rfind('\n', end) + 1, end - text.rfind('\n', end));
+  std::vector<double> v;
+  std::size_t pos = 0;
+  while (pos <= line.size()) {
+    const auto comma = std::min(line.find(',', pos), line.size());
+    v.push_back(std::stod(line.substr(pos, comma - pos)));
+    pos = comma + 1;
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("SAC trained on the MJCF cart-pole balances every evaluation episode",
+          "[mujoco_plant][slow]") {
+  // docs/extending.md: seeds 0, 1, 2 reach 442, 464 and 460 of 500 at 60k steps (47-50 s each on
+  // the 2-core EPYC), every
+  // evaluation episode running the full 500 steps.
+  const rlx::test::TempDir dir("mujoco_sac");
+  rlx::TrainOptions opt;
+  opt.out_dir = dir.str();
+  const rlx::TrialOutcome t = rlx::train_trial(
+      rlx::load_scenario(own_plant("cartpole_mujoco.yaml"),
+                         {"learner={type: sac, hidden: [64, 64]}", "train.steps=60000",
+                          "train.eval={every: 10000, episodes: 10}"}),
+      0, opt);
+  REQUIRE(t.status == "ok");
+  const auto e = last_eval(t.dir);
+  REQUIRE(e.size() == 5);
+  CHECK(e[0] == 60000);
+  CHECK(e[4] == 500);  // mean episode length: no episode fell or left the track
+  CHECK(e[1] >= 400);  // the 001 target for this task
+}
+
+TEST_CASE("the Furuta ode pendulum conserves its energy without friction and input",
+          "[mujoco_plant][furuta]") {
+  // A check of the hand-derived equations of scenarios/own_plant/furuta_ode.yaml: their
+  // `energy` output (T + V of the same Lagrangian) stays constant along a large swing.
+  const rlx::Scenario s =
+      rlx::load_scenario(own_plant("furuta_ode.yaml"), {"plant.params.Dr=0", "plant.params.Dp=0"});
+  const auto plant = rlx::make_plant(s.plant);
+  rlx::IntegratorConfig ic;
+  ic.method = "dp45";
+  ic.rtol = 1e-11;
+  ic.atol = 1e-12;
+  auto integ = rlx::make_integrator(ic, plant->info());
+  std::vector<double> x = {0.0, 2.5, 4.0, -3.0}, y(1);
+  plant->outputs(nullptr, x.data(), y.data());
+  const double e0 = y[0];
+  double drift = 0.0, swing = 0.0;
+  const double u = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    integ->advance(*plant, 0.01 * k, 0.01, &u, x.data());
+    plant->outputs(nullptr, x.data(), y.data());
+    drift = std::max(drift, std::abs(y[0] - e0));
+    swing = std::max(swing, std::abs(x[1]));
+  }
+  INFO("energy " << e0 << " J, drift " << drift << " J, max |alpha| " << swing);
+  CHECK(swing > 3.0);                  // it swings through the bottom
+  CHECK(drift < 1e-8 * std::abs(e0));  // measured 4.2e-13 J of 9.3e-3 J
+  // and with friction it loses energy
+  const rlx::Scenario f = rlx::load_scenario(own_plant("furuta_ode.yaml"));
+  const auto damped = rlx::make_plant(f.plant);
+  auto integ2 = rlx::make_integrator(ic, damped->info());
+  std::vector<double> xd = {0.0, 2.5, 4.0, -3.0};
+  for (int k = 0; k < 300; ++k) integ2->advance(*damped, 0.01 * k, 0.01, &u, xd.data());
+  damped->outputs(nullptr, xd.data(), y.data());
+  CHECK(y[0] < e0 - 1e-4);
+}
