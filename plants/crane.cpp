@@ -80,16 +80,25 @@ const Schema<CraneParams>& Crane::schema() {
                   0.0, 0.5)
           .number("physics_dt", &P::physics_dt, "s",
                   "MuJoCo time step (not in the thesis); the control period is split into "
-                  "round(dt / physics_dt) steps. Default 0.0025: the scripted grasp's outcomes "
-                  "match the 2 ms step's in 88 of 90 episodes (4.2 ms: 76); at 3.3 ms the "
-                  "explicit arm-servo damping (kv_boom, kv_arm) leaves a step-to-step "
-                  "oscillation (docs/plants.md; 0.002 before issue 29)",
+                  "round(dt / physics_dt) steps. Default 0.00625 with servo_damping_in_joint: the "
+                  "scripted grasp's outcomes match those of the 2 ms step with the damping in "
+                  "the actuators (the model before issue 29) in 89 of 90 episodes (8.3 ms: 85, "
+                  "10 ms: 84; docs/plants.md)",
                   1e-5, 0.05)
           .boolean("implicit", &P::implicit,
                    "false (default): MuJoCo's semi-implicit Euler, stable with these servos at "
                    "the 2 ms step and half the cost; true: MuJoCo 2.2's implicit integrator, "
                    "which differentiates every velocity-dependent force including Coriolis "
                    "(docs/plants.md; crane figures before 2026-12-23 used it)")
+          .boolean("servo_damping_in_joint", &P::servo_damping_in_joint,
+                   "true (default): each servo's velocity term kv dq is the joint's damping, which "
+                   "MuJoCo's "
+                   "Euler step integrates implicitly, so the step may exceed the ~3 ms at which "
+                   "the explicit kv of the boom servo oscillates; it then also acts while the "
+                   "motor is at its force limit (ours, docs/plants.md)")
+          .boolean("elliptic_cone", &P::elliptic_cone,
+                   "true: MuJoCo's elliptic friction cones (fewer constraint rows with the "
+                   "condim-6 rolling contacts); false: pyramidal cones, as before issue 29")
           .number("u1_max", &P::u1_max, "rad/s",
                   "slewing speed set-point range +-u1_max (not in the thesis)", 1e-6, 10)
           .number("u2_max", &P::u2_max, "rad/s", "boom speed set-point range", 1e-6, 10)
@@ -241,9 +250,11 @@ const PlantInfo& Crane::static_info() {
     i.states.push_back({"d", "m",
                         "log diameter, constant in an episode (0: log_diameter); Table 4.3's range",
                         0.2, 0.8});
-    i.states.push_back({"l_r0", "m", "initial log distance from F0 (Table 4.3)"});
-    i.states.push_back({"l_theta0", "rad", "initial log polar angle, from +y (Table 4.3)"});
-    i.states.push_back({"l_phi0", "rad", "initial log yaw (Table 4.3)"});
+    // Table 4.3's initial ranges (start_over_log needs a log within the crane's reach).
+    i.states.push_back({"l_r0", "m", "initial log distance from F0 (Table 4.3)", 5.0, 7.0});
+    i.states.push_back(
+        {"l_theta0", "rad", "initial log polar angle, from +y (Table 4.3)", -0.26, 0.26});
+    i.states.push_back({"l_phi0", "rad", "initial log yaw (Table 4.3)", -kPi / 2, kPi / 2});
     i.inputs = {
         {"u1", "rad/s", "slewing speed set point", -0.3, 0.3},
         {"u2", "rad/s", "boom speed set point", -0.3, 0.3},
@@ -473,7 +484,19 @@ void Crane::complete_state(double* x) const {
     std::array<double, 8> q;
     for (std::size_t k = 0; k < 8; ++k) q[k] = x[k];
     const double tip_z = rest + 0.5 * x[kD] + p_.start_clearance + p_.jaw_radius - p_.base_height;
-    if (!crane::solve_start(x[kLr0], tip_z, q))
+    bool solved = crane::solve_start(x[kLr0], tip_z, q);
+    if (!solved) {
+      // A telescope or tilt far from Table 4.4's (q4 = 0.25 m, q6 = pi/2) can put the log out
+      // of reach of q2, q3 alone: the start then takes Table 4.4's q4 and q6 as well.
+      q[3] = 0.25;
+      q[5] = kPi / 2;
+      solved = crane::solve_start(x[kLr0], tip_z, q);
+      if (solved) {
+        x[3] = x[kQ4b] = q[3];
+        x[5] = q[5];
+      }
+    }
+    if (!solved)
       throw ConfigError("plant.params.start_over_log",
                         fmt::format("no pose of q2, q3 puts the grapple over a log at l_r0 = {} m "
                                     "(d = {} m, start_clearance {} m)",

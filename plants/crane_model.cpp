@@ -125,8 +125,8 @@ std::string mjcf(const CraneParams& p) {
 
   add(R"(<mujoco model="crane">)");
   add(R"(<compiler angle="radian" autolimits="true" inertiafromgeom="false"/>)");
-  add(fmt::format(R"(<option timestep="{:.17g}" integrator="{}" cone="pyramidal"/>)", p.physics_dt,
-                  p.implicit ? "implicit" : "Euler"));
+  add(fmt::format(R"(<option timestep="{:.17g}" integrator="{}" cone="{}"/>)", p.physics_dt,
+                  p.implicit ? "implicit" : "Euler", p.elliptic_cone ? "elliptic" : "pyramidal"));
   add(R"(<size nconmax="200" njmax="1200"/>)");
   add(fmt::format(
       R"(<default><geom friction="{:.17g} 0.005 0.0001" solref="{:.17g} 1"/></default>)",
@@ -144,24 +144,28 @@ std::string mjcf(const CraneParams& p) {
                   kWorld));
   add(fmt::format(R"(<body name="f0" pos="0 0 {:.17g}">)", p.base_height));
 
+  // servo_damping_in_joint: the servo's velocity term kv dq as the joint's damping, which
+  // MuJoCo's Euler integrator treats implicitly (an explicit kv of 1e6 on the boom is stable
+  // only below about 3 ms), instead of the actuator's bias, which is explicit.
+  const auto jd = [&p](double kv) { return p.servo_damping_in_joint ? kv : 0.0; };
   // Frame 1: slewing column (its collision would only touch the fixed base).
   add(body_open("f1", l[0]));
-  add(joint("q1", "hinge", l[0], lo(0), hi(0), 0, a));
+  add(joint("q1", "hinge", l[0], lo(0), hi(0), jd(p.kv_slew), a));
   add(rod_inertial(p.m_column, l[0].parent_origin, Vec::Zero(), 0.25));
   add(capsule("column", l[0].parent_origin, Vec::Zero(), 0.2, kVisual));
   // Frame 2: boom.
   add(body_open("f2", l[1]));
-  add(joint("q2", "hinge", l[1], lo(1), hi(1), 0, a));
+  add(joint("q2", "hinge", l[1], lo(1), hi(1), jd(p.kv_boom), a));
   add(rod_inertial(p.m_boom, l[1].parent_origin, Vec::Zero(), 0.15));
   add(capsule("boom", l[1].parent_origin, Vec::Zero(), 0.15, kCrane));
   // Frame 3: arm (the knuckle of the second boom).
   add(body_open("f3", l[2]));
-  add(joint("q3", "hinge", l[2], lo(2), hi(2), 0, a));
+  add(joint("q3", "hinge", l[2], lo(2), hi(2), jd(p.kv_arm), a));
   add(rod_inertial(p.m_arm, l[2].parent_origin, Vec::Zero(), 0.15));
   add(capsule("arm", l[2].parent_origin, Vec::Zero(), 0.15, kCrane));
   // Frames 4 and 5: the two telescope stages, each extended by q4 (rows 4 and 5).
   add(body_open("f4", l[3]));
-  add(joint("q4", "slide", l[3], lo(3), hi(3), 0, a));
+  add(joint("q4", "slide", l[3], lo(3), hi(3), jd(p.kv_tele), a));
   add(rod_inertial(p.m_tele, l[3].parent_origin, Vec::Zero(), 0.12));
   add(capsule("tele1", l[3].parent_origin, Vec::Zero(), 0.12, kCrane));
   add(body_open("f5", l[4]));
@@ -182,7 +186,7 @@ std::string mjcf(const CraneParams& p) {
   // Frame 8: rotator (q7) carrying the grapple body and its upper plate; z8 points down the
   // hanging grapple, the jaws open along y8, a grasped log lies along x8.
   add(body_open("f8", l[7]));
-  add(joint("q7", "hinge", l[7], kLower[6], kUpper[6], 0, a));
+  add(joint("q7", "hinge", l[7], kLower[6], kUpper[6], jd(p.kv_rot), a));
   add(rod_inertial(0.5 * p.m_link, l[7].parent_origin, Vec::Zero(), 0.06));
   add(capsule("link8", l[7].parent_origin, Vec::Zero(), 0.06, kCrane));
   add(fmt::format(
@@ -199,7 +203,8 @@ std::string mjcf(const CraneParams& p) {
                  const char* body_name, const char* joint_name, double w1, double w2) {
     add(body_open(fixed_name, fixed));
     add(body_open(body_name, hinge));
-    add(joint(joint_name, "hinge", hinge, jlo, jhi, 0, 0.1 * a));
+    // Jaw 1 carries the servo; jaw 2 follows it through the equality constraint.
+    add(joint(joint_name, "hinge", hinge, jlo, jhi, k == 1 ? jd(p.kv_jaw) : 0.0, 0.1 * a));
     add(rod_inertial(p.m_jaw, hinge.parent_origin, Vec::Zero(), 0.1));
     // A curved tong: out to a knee bulging 0.2 m outward (-y of the jaw frame) at half
     // length, back in to the tip (frame 10 / 12) and a short hook inward (+y), so a closed
@@ -254,7 +259,7 @@ std::string mjcf(const CraneParams& p) {
                    : std::string();
     add(fmt::format(
         R"(<general name="{}" joint="{}" dyntype="integrator" gainprm="{:.17g}" biastype="affine" biasprm="0 {:.17g} {:.17g}" forcelimited="true" forcerange="{:.17g} {:.17g}"{}/>)",
-        name, j, kp, -kp, -kv, -f, f, act));
+        name, j, kp, -kp, p.servo_damping_in_joint ? 0.0 : -kv, -f, f, act));
   };
   servo("u1", "q1", p.kp_slew, p.kv_slew, p.f_slew, lo(0), hi(0));
   servo("u2", "q2", p.kp_boom, p.kv_boom, p.f_boom, lo(1), hi(1));
@@ -287,7 +292,8 @@ bool solve_start(double radius, double tip_z, std::array<double, 8>& q) {
                            std::min(tip1.translation().z(), tip2.translation().z()) - tip_z,
                            h.linear().col(2).dot(er));
   };
-  Eigen::Vector3d v(q[1], q[2], q[4]);
+  // From Table 4.4's q2, q3, q5 (whatever q holds), so the solve always takes that branch.
+  Eigen::Vector3d v(0.31, 0.79, 0.47);
   for (int it = 0; it < 50; ++it) {
     const Eigen::Vector3d f = residual(v);
     if (f.cwiseAbs().maxCoeff() < 1e-10) {

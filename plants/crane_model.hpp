@@ -23,11 +23,16 @@ struct CraneParams {
   // limit_margin beyond Table 4.1 (rad or m), so they can be driven past their range and the
   // scenarios' joint-limit termination (range + 0.01) can fire. The jaws keep [0, 3].
   double limit_margin = 0.05;
-  // MuJoCo time step [s]: 20 steps per 0.05 s control period (issue 29: the largest step whose
-  // scripted-grasp outcomes match the 2 ms step's and that is numerically clean, docs/plants.md;
-  // 0.002 before).
-  double physics_dt = 0.0025;
+  // MuJoCo time step [s]: 8 steps per 0.05 s control period (issue 29: with the servo damping
+  // in the joints, the largest step whose scripted-grasp outcomes match the 2 ms step's of the
+  // model before, docs/plants.md; 0.002 before, then 0.0025).
+  double physics_dt = 0.00625;
   bool implicit = false;  // MuJoCo integrator: implicit (true) or Euler (docs/plants.md)
+  // Ours: the servos' velocity term kv dq acts as joint damping (implicit in MuJoCo's Euler
+  // step) instead of inside the force-limited actuator (explicit); docs/plants.md.
+  bool servo_damping_in_joint = true;
+  // Ours: MuJoCo's elliptic friction cones (true) or pyramidal ones (false, before issue 29).
+  bool elliptic_cone = false;
   // Speed set-point ranges (the input bounds) [rad/s or m/s].
   double u1_max = 0.3, u2_max = 0.3, u3_max = 0.3, u4_max = 0.3, u7_max = 1.0, u8_max = 1.0;
   // Velocity servos: the reference q_ref integrates the set point (q_ref' = u, kept inside the

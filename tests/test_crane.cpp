@@ -205,9 +205,11 @@ TEST_CASE(
       INFO("q" << k + 1 << " step " << s);
       // Actuated joints: their servo references stop at the range (q1-q4: limit_margin beyond
       // it, as MuJoCo's stops). The passive q5, q6 swing into the soft stops under these jerky set
-      // points (measured overshoot < 0.03).
+      // points: MuJoCo stiffens no constraint beyond a time constant of 2 physics_dt, so at the
+      // 6.25 ms step the stops (solreflimit 0.005) act with 0.0125 s (measured overshoot 0.056;
+      // 2.5 ms: < 0.03).
       const double tol =
-          (k < 4 ? rlx::CraneParams{}.limit_margin : 0.0) + (k == 4 || k == 5 ? 0.05 : 0.02);
+          (k < 4 ? rlx::CraneParams{}.limit_margin : 0.0) + (k == 4 || k == 5 ? 0.1 : 0.02);
       REQUIRE(x[k] >= info.states[k].lo - tol);
       REQUIRE(x[k] <= info.states[k].hi + tol);
     }

@@ -214,7 +214,9 @@ std::vector<std::string> split_words(const char* text) {
 // by default the shipped settings.
 TEST_CASE("crane grasp: the default physics step gives the 2 ms step's grasp outcomes",
           "[slow][crane]") {
-  const std::vector<std::string> reference = {"plant.params.physics_dt=0.002"};
+  // The model before issue 29's step change: 2 ms, the servo damping in the actuators.
+  const std::vector<std::string> reference = {"plant.params.physics_dt=0.002",
+                                              "plant.params.servo_damping_in_joint=false"};
   std::vector<std::string> candidate = split_words(std::getenv("RLX_CRANE_CANDIDATE"));
   struct Row {
     std::string name;
@@ -263,7 +265,9 @@ TEST_CASE("crane grasp: the default physics step gives the 2 ms step's grasp out
       agree, total, 1e6 * ref_cpu / static_cast<double>(ref_steps),
       1e6 * cand_cpu / static_cast<double>(cand_steps));
   CHECK(total >= 50);
-  // At most 3 episodes (of 90) decided differently: the 2.5 ms default against 2 ms differs in
-  // 2 (an episode near the edge of success is chaotic); 3.3 ms in 3, 4.2 ms in 14, 5 ms in 16.
+  // At most 3 episodes (of 90) decided differently: the 6.25 ms default (servo damping in the
+  // joints) differs in 1 (an episode near the edge of success is chaotic); with the damping in
+  // the joints 5 ms in 4, 8.3 ms in 5, 10 ms in 6; with it in the actuators 2.5 ms in 2,
+  // 3.3 ms in 3, 4.2 ms in 14, 5 ms in 16.
   CHECK(agree >= total - 3);
 }
