@@ -21,7 +21,7 @@ using Overrides = std::vector<std::string>;
 const char* const kSetHelp = "Override a scenario key, e.g. --set plant.dt=0.01 (repeatable)";
 const char* const kEnvThreadsHelp =
     "Threads that step a trial's train.n_envs envs at once; the same results for any count. "
-    "Pays where an env step is slow (the MuJoCo crane: about 0.35 ms), not for ODE plants";
+    "Pays where an env step is slow (the MuJoCo crane: about 0.13 ms), not for ODE plants";
 
 Command add_list(CLI::App& app) {
   auto* cmd = app.add_subcommand(
