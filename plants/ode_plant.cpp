@@ -111,7 +111,10 @@ OdePlant::OdePlant(const OdePlantSpec& spec, const OptionValues& values) : spec_
       throw ConfigError("plant.params." + p.name,
                         fmt::format("value {} is outside its range [{}, {}]", p.value, p.lo, p.hi));
   }
-  for (const auto& [name, text] : values) {
+  for (const auto& entry : values) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const std::string& name = entry.first;
+    const std::string& text = entry.second;
     auto it = std::find_if(spec_.params.begin(), spec_.params.end(),
                            [&](const OdeParamSpec& p) { return p.name == name; });
     if (it == spec_.params.end())
