@@ -110,6 +110,18 @@ MujocoPlant::MujocoPlant(const MujocoPlantSpec& spec) : spec_(spec) {
     throw ConfigError("plant.model", fmt::format("MuJoCo could not load '{}': {}", spec_.model,
                                                  msg.empty() ? "no model (and no message)" : msg));
   }
+  // A model MuJoCo loaded but this plant refuses (a ConfigError below) is freed here: the
+  // destructor does not run for a constructor that throws.
+  struct FreeOnThrow {
+    mjModel*& model;
+    bool armed = true;
+    ~FreeOnThrow() {
+      if (armed && model) {
+        mj_deleteModel(model);
+        model = nullptr;
+      }
+    }
+  } free_on_throw{model_};
   const mjModel* m = model_;
   nq_ = m->nq;
   nv_ = m->nv;
@@ -280,6 +292,7 @@ MujocoPlant::MujocoPlant(const MujocoPlantSpec& spec) : spec_(spec) {
   check(i.states, "state");
   check(i.inputs, "input");
   check(i.outputs, "output");
+  free_on_throw.armed = false;
 }
 
 MujocoPlant::~MujocoPlant() {
