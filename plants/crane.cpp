@@ -11,25 +11,12 @@
 #include <stdexcept>
 
 #include "core/sim/integrator.hpp"
+#include "plants/mujoco_runtime.hpp"
 
 namespace rlx {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// MuJoCo reports errors through a global callback that by default prints and exits, and
-// warnings by printing and appending to MUJOCO_LOG.TXT in the working directory. rlx installs
-// a throwing error handler and routes warnings to spdlog, once per process (the callbacks are
-// MuJoCo's only global state; bad accelerations are detected per step from mjData.warning).
-void install_mujoco_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_error = [](const char* msg) {
-      throw std::runtime_error(std::string("MuJoCo: ") + msg);
-    };
-    mju_user_warning = [](const char* msg) { spdlog::debug("MuJoCo warning: {}", msg); };
-  });
-}
 
 // The log's axis direction in the world at yaw phi (l_phi = 0: along +y, across the jaw plane
 // at g_phi = 0; docs/plants.md).
@@ -312,7 +299,10 @@ Crane::Crane(const CraneParams& p) : p_(p), info_(static_info()) {
     throw std::runtime_error("crane: MuJoCo VFS is full");
   std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], mjcf_.data(), mjcf_.size());
   char error[1000] = "";
-  model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  {
+    std::lock_guard<std::mutex> lock(mujoco_load_mutex());
+    model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  }
   mj_deleteVFS(vfs.get());
   if (!model_) throw std::runtime_error(std::string("crane: MuJoCo rejected the model: ") + error);
 

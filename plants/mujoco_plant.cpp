@@ -13,30 +13,10 @@
 #include "core/config/names.hpp"
 #include "core/config_error.hpp"
 #include "core/sim/integrator.hpp"
+#include "plants/mujoco_runtime.hpp"
 
 namespace rlx {
 namespace {
-
-// MuJoCo reports errors through a global callback that by default prints and exits, and
-// warnings by printing and appending to MUJOCO_LOG.TXT in the working directory. As for the
-// crane (plants/crane.cpp, which installs the same two handlers): a throwing error handler and
-// warnings to spdlog; bad accelerations are detected per step from mjData.warning.
-void install_mujoco_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_error = [](const char* msg) {
-      throw std::runtime_error(std::string("MuJoCo: ") + msg);
-    };
-    mju_user_warning = [](const char* msg) { spdlog::debug("MuJoCo warning: {}", msg); };
-  });
-}
-
-// MuJoCo's parser is not documented as thread-safe; rlx builds one plant per env, possibly
-// from several threads (--env-threads, --jobs), so loads are serialised.
-std::mutex& load_mutex() {
-  static std::mutex m;
-  return m;
-}
 
 // A MuJoCo name as a name formulas can use: characters other than letters, digits and '_'
 // become '_', a leading digit gets a '_' in front; unnamed objects are <kind><index>.
@@ -96,7 +76,7 @@ MujocoPlant::MujocoPlant(const MujocoPlantSpec& spec) : spec_(spec) {
     throw ConfigError("plant.model", "missing; expected the MJCF file, e.g. model: cartpole.xml");
   char error[1000] = "";
   {
-    std::lock_guard<std::mutex> lock(load_mutex());
+    std::lock_guard<std::mutex> lock(mujoco_load_mutex());
     try {
       model_ = mj_loadXML(spec_.model.c_str(), nullptr, error, sizeof error);
     } catch (const std::runtime_error& e) {
