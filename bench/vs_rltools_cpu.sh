@@ -9,7 +9,9 @@
 #   CASE in sac td3 ppo sac256 (default: all). RLX=path/to/rlx (default build/rlx).
 set -uo pipefail
 anchor=$(cd "$(dirname "$0")/../.." && pwd)/shared/anchors/vs_rltools.sh
-[ -f "$anchor" ] || anchor=/work/shared/anchors/vs_rltools.sh
+# ANCHOR=path/to/vs_rltools.sh when the shared folder is not beside the checkout.
+anchor=${ANCHOR:-$anchor}
+[ -f "$anchor" ] || { echo "no anchor script at $anchor (set ANCHOR=)"; exit 2; }
 here=$(dirname "$anchor")
 RLX=${RLX:-build/rlx}
 N=3; cases=()
