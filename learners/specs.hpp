@@ -9,6 +9,7 @@ LearnerSpec a2c_meur_spec();
 LearnerSpec ddpg_spec();
 LearnerSpec dqn_spec();
 LearnerSpec dqn_continuous_spec();
+LearnerSpec hierarchical_spec();
 LearnerSpec lspi_spec();
 LearnerSpec ppo_spec();
 LearnerSpec q_learning_spec();

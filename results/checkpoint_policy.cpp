@@ -26,6 +26,7 @@ CheckpointPolicy::CheckpointPolicy(const std::string& path, const Env& env) {
   } catch (const std::exception& e) {  // any load failure names the tensor
     throw CheckpointError("'" + path + "': " + e.what());
   }
+  learner_->begin_greedy_episode();  // simulate runs one episode from the start
   learner_name_ = trained.learner.type;
   const bool discrete = env.n_discrete_actions() > 0;
   obs_.resize(env.obs_dim(), 1);

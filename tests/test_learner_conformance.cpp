@@ -81,6 +81,13 @@ const std::vector<std::pair<const char*, const char*>> kSmallOptions = {
     {"target_update_interval", "10"},
     {"samples_per_iteration", "100"},
     {"max_iterations", "3"},
+    // hierarchical: the pendulum's (cos, sin, omega) read as (pitch, one joint, one rate).
+    {"joint_obs", "[1]"},
+    {"rate_obs", "[2]"},
+    {"height_obs", "-1"},
+    {"joint_low", "[-1]"},
+    {"joint_high", "[1]"},
+    {"goal_posture", "[0]"},
 };
 
 std::string list_of(const std::vector<const char*>& v) {

@@ -69,6 +69,9 @@ class Learner {
   virtual void act(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) = 0;
   // Deterministic actions for evaluation.
   virtual void act_greedy(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) = 0;
+  // A greedy episode starts: a learner whose greedy policy follows the episode (the
+  // hierarchical learner's sub-goals) forgets the last one. The default does nothing.
+  virtual void begin_greedy_episode() {}
   // Records one lockstep transition of every env.
   virtual void observe(const TransitionBatch& batch) = 0;
   // Runs whatever updates are due after the last observe(); returns true and fills

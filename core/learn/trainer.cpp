@@ -33,6 +33,7 @@ std::vector<GreedyEpisode> run_greedy_episodes(Env& env, Learner& learner, int e
   Eigen::MatrixXf o(env.obs_dim(), 1), a(discrete ? 1 : env.act_dim(), 1);
   for (int e = 0; e < episodes; ++e) {
     env.reset(rng, obs.data());
+    learner.begin_greedy_episode();
     if (recorder) recorder->on_reset();
     GreedyEpisode ep;
     ep.steps_to_goal = -1;
