@@ -160,7 +160,8 @@ class Hierarchical final : public Learner {
     // Module inputs: pitch, joints, velocities, sub-goal errors.
     std::vector<double> widths;
     if (cfg.pitch_obs >= 0) widths.push_back(cfg.angle_width);
-    for (std::size_t i = 0; i < nj; ++i) widths.push_back(cfg.angle_width);
+    if (cfg.module_input == "full")
+      for (std::size_t i = 0; i < nj; ++i) widths.push_back(cfg.angle_width);
     for (std::size_t i = 0; i < cfg.rate_obs.size(); ++i) widths.push_back(cfg.rate_width);
     for (std::size_t i = 0; i < nj; ++i) widths.push_back(cfg.angle_width);
     const int n_modules = cfg.hierarchy ? n_moves_ + 1 : 1;
@@ -458,7 +459,8 @@ class Hierarchical final : public Learner {
   void module_input(const float* o, const double* goal, double* x) const {
     std::size_t n = 0;
     if (cfg_.pitch_obs >= 0) x[n++] = wrap_pi(static_cast<double>(o[cfg_.pitch_obs]));
-    for (int j = 0; j < joints_; ++j) x[n++] = joint(o, j);
+    if (cfg_.module_input == "full")
+      for (int j = 0; j < joints_; ++j) x[n++] = joint(o, j);
     for (int i : cfg_.rate_obs) x[n++] = static_cast<double>(o[i]);
     for (int j = 0; j < joints_; ++j) x[n++] = goal[j] - joint(o, j);
   }
@@ -708,6 +710,10 @@ const Schema<HierarchicalConfig>& hierarchical_schema() {
              "sigma_0 of the exploration noise before the sigmoid (brief [S]: 0.5)", 0, 1e6);
     t.number("noise_tau", &C::noise_tau, "s",
              "time constant of the low-pass filtered noise, 0 = white (brief [S]: 0.1)", 0, 1e6);
+    t.choice("module_input", &C::module_input, {"relative", "full"},
+             "the modules' input: relative = (pitch, velocities, sub-goal - joints), so a module "
+             "(one displacement) generalises along the lattice; full adds the joint angles "
+             "(brief [S]: angles and velocities with the sub-goal error appended)");
     t.number("angle_width", &C::angle_width, "rad",
              "NGnet width along the angles and sub-goal errors (ours; the brief suggests 1/3 of "
              "each range)",

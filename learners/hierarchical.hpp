@@ -6,7 +6,7 @@
 // a sub-goal posture. The lower level is one Doya continuous-time actor-critic per upper
 // action (plus one that holds the upright posture) on an NGnet whose units are allocated on
 // demand; it learns the torques that reach the chosen sub-goal. hierarchical_spec() is
-// declared in learners/specs.hpp; docs/learners-classic.md describes it.
+// declared in learners/specs.hpp; docs/learners-hierarchical.md describes it.
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,15 +49,16 @@ struct HierarchicalConfig {
   double critic_lr = 0.5;
   double actor_lr = 1.0;
   double noise_sigma = 0.5;
-  double noise_tau = 0.1;        // s
-  double angle_width = 0.6;      // rad: NGnet width along angles and sub-goal errors
-  double rate_width = 3.0;       // rad/s: along the velocities
-  double a_min = 0.4;            // allocation threshold
-  int max_units = 2000;          // per module
-  double reach_reward = 1.0;     // lower level: terminal reward at the sub-goal
-  double timeout_reward = -0.5;  // ... when the upper step times out
-  double fail_reward = -1.0;     // ... when holding the upright posture fails
-  double shaping = 0.1;          // rate -shaping |q_sub - q|^2 [1/(rad^2 s)]
+  double noise_tau = 0.1;                 // s
+  std::string module_input = "relative";  // relative: (pitch, rates, errors); full: + joints
+  double angle_width = 0.6;               // rad: NGnet width along angles and sub-goal errors
+  double rate_width = 3.0;                // rad/s: along the velocities
+  double a_min = 0.4;                     // allocation threshold
+  int max_units = 2000;                   // per module
+  double reach_reward = 1.0;              // lower level: terminal reward at the sub-goal
+  double timeout_reward = -0.5;           // ... when the upper step times out
+  double fail_reward = -1.0;              // ... when holding the upright posture fails
+  double shaping = 0.1;                   // rate -shaping |q_sub - q|^2 [1/(rad^2 s)]
 };
 const Schema<HierarchicalConfig>& hierarchical_schema();
 

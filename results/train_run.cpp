@@ -153,8 +153,16 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
     save_safetensors(dir + "/checkpoint.safetensors",
                      checkpoint_store(s, trainer, learner, seed, scenario_yaml, last_pairs.dump()));
 
-  long successful = 0;
-  for (const auto& e : trainer.episodes()) successful += e.success ? 1 : 0;
+  // Trials to the first success and to ten in a row (000's stand-up: "within 750 trials"),
+  // 1-based training episodes; null while not reached.
+  long successful = 0, run = 0;
+  nlohmann::json first_success = nullptr, streak10 = nullptr;
+  for (const auto& e : trainer.episodes()) {
+    successful += e.success ? 1 : 0;
+    run = e.success ? run + 1 : 0;
+    if (e.success && first_success.is_null()) first_success = e.episode;
+    if (run == 10 && streak10.is_null()) streak10 = e.episode;
+  }
   nlohmann::json summary = {
       {"scenario", s.name},
       {"learner", s.learner.type},
@@ -165,6 +173,8 @@ void write_outputs(const Scenario& s, const std::string& dir, const Trainer& tra
       {"episodes", trainer.episodes().size()},
       {"updates", trainer.updates_done()},
       {"successful_episodes", successful},
+      {"first_success_episode", first_success},
+      {"streak10_episode", streak10},
       {"wall_s", trainer.wall_seconds()},
       {"steps_per_s", trainer.step() / std::max(1e-9, trainer.wall_seconds())},
       {"time_split_s",

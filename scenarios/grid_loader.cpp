@@ -28,8 +28,9 @@ const std::vector<std::string> kGridKeys = {"name", "description", "base",    "s
 const std::vector<std::string> kEvalFields = {"mean_return", "std_return", "success_rate",
                                               "mean_length"};
 const std::vector<std::string> kTrainFields = {
-    "steps",       "episodes",          "successful_episodes", "wall_s",
-    "steps_per_s", "threshold_reached", "steps_to_threshold",  "time_to_threshold"};
+    "steps",       "episodes",          "successful_episodes", "first_success_episode",
+    "streak10_episode", "wall_s", "steps_per_s", "threshold_reached", "steps_to_threshold",
+    "time_to_threshold"};
 // The train.stop_when fields: a grid that asks for them needs the rule in every setting.
 const std::vector<std::string> kStopFields = {"threshold_reached", "steps_to_threshold",
                                               "time_to_threshold"};
