@@ -9,6 +9,7 @@
 #include "plants/meur_longitudinal.hpp"
 #include "plants/pendulum.hpp"
 #include "plants/pendulum_gym.hpp"
+#include "plants/robot_leg.hpp"
 
 namespace rlx {
 
@@ -23,6 +24,7 @@ const std::vector<PlantEntry>& plant_registry() {
       {&MeurLongitudinal::static_info, &MeurLongitudinal::make},
       {&Pendulum::static_info, &Pendulum::make},
       {&PendulumGym::static_info, &PendulumGym::make},
+      {&RobotLeg::static_info, &RobotLeg::make},
   };
   return entries;
 }

@@ -1,0 +1,455 @@
+#include "plants/robot_leg.hpp"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/config_error.hpp"
+#include "core/sim/integrator.hpp"
+#include "plants/mujoco_runtime.hpp"
+
+namespace rlx {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+}  // namespace
+
+struct RobotLeg::Workspace final : PlantWorkspace {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  ~Workspace() override {
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+};
+
+const Schema<RobotLegParams>& RobotLeg::schema() {
+  using P = RobotLegParams;
+  static const Schema<P> s =
+      Schema<P>("plant robot_leg")
+          .number("l1", &P::l1, "m",
+                  "link 1 (shank with the foot): sole to knee; brief's suggestion [S] (the "
+                  "paper's table was not retrievable)",
+                  0.05, 2.0)
+          .number("l2", &P::l2, "m", "link 2 (thigh): knee to hip; brief's suggestion [S]", 0.05,
+                  2.0)
+          .number("l3", &P::l3, "m",
+                  "link 3 (trunk and head): hip to head tip; brief's suggestion [S]", 0.05, 2.0)
+          .number("m1", &P::m1, "kg",
+                  "mass of link 1 (shank and foot), centre of mass at its midpoint, inertia of a "
+                  "uniform rod m l^2/12; brief's suggestion [S]",
+                  0.01, 100)
+          .number("m2", &P::m2, "kg", "mass of link 2 (thigh), as m1; brief's suggestion [S]", 0.01,
+                  100)
+          .number("m3", &P::m3, "kg",
+                  "mass of link 3 (trunk and head), as m1; brief's suggestion [S]", 0.01, 100)
+          .number("foot_length", &P::foot_length, "m",
+                  "length of the flat foot plate, centred under the ankle and rigid with link 1 "
+                  "(no ankle joint); brief's suggestion [S]. The quasi-static check "
+                  "(docs/plants.md) finds no static path from lying to standing at 0.08",
+                  0.0, 1.0)
+          .number("foot_thickness", &P::foot_thickness, "m",
+                  "thickness of the foot plate, inside l1 (the sole is link 1's lower end); ours",
+                  0.001, 0.1)
+          .number("link_radius", &P::link_radius, "m",
+                  "capsule radius of the three links (the foot plate is as wide); ours: 0.04 = "
+                  "half the foot length, so that lying straight on the back (or front) the plate's "
+                  "edge and the links rest on the floor together",
+                  0.005, 0.2)
+          .number("hip_min", &P::hip_min, "deg",
+                  "hip range theta1 >= hip_min (negative: the trunk folds forward); brief's "
+                  "suggestion [S]",
+                  -180, 0)
+          .number("hip_max", &P::hip_max, "deg",
+                  "hip range theta1 <= hip_max (0 = straight); brief's suggestion [S]", 0, 180)
+          .number("knee_min", &P::knee_min, "deg",
+                  "knee range theta2 >= knee_min (0 = straight); brief's suggestion [S]", -180, 180)
+          .number("knee_max", &P::knee_max, "deg",
+                  "knee range theta2 <= knee_max (positive: the shank folds behind the thigh); "
+                  "brief's suggestion [S]",
+                  -180, 180)
+          .number("tau1_max", &P::tau1_max, "N m",
+                  "hip torque limit: input tau1 in [-tau1_max, tau1_max]; brief's suggestion [S]",
+                  0.0, 1000)
+          .number("tau2_max", &P::tau2_max, "N m",
+                  "knee torque limit: input tau2 in [-tau2_max, tau2_max]; brief's suggestion [S]",
+                  0.0, 1000)
+          .number("joint_damping", &P::joint_damping, "N m s/rad",
+                  "viscous friction of the hip and the knee; brief's suggestion [S]", 0.0, 100)
+          .number("friction", &P::friction, "-",
+                  "sliding friction coefficient of the floor contacts; brief's suggestion [S]", 0.0,
+                  5.0)
+          .number("physics_dt", &P::physics_dt, "s",
+                  "MuJoCo time step (semi-implicit Euler); the control period dt is split into "
+                  "round(dt / physics_dt) steps; brief's suggestion [S]",
+                  1e-5, 0.01)
+          .boolean("rk4", &P::rk4,
+                   "MuJoCo's integrator: false (default): MuJoCo's semi-implicit Euler, first "
+                   "order (free flight loses m g^2 t physics_dt / 2 of energy, docs/plants.md); "
+                   "true: RK4 (4 evaluations per step; energy kept to 1e-11 in free flight); ours")
+          .number("contact_timeconst", &P::contact_timeconst, "s",
+                  "floor contact softness (MuJoCo solref time constant, damping ratio 1; at "
+                  "least 2 physics_dt); ours: 0.005 lets the robot at rest sink under 0.5 mm "
+                  "(docs/plants.md)",
+                  1e-4, 1.0)
+          .number("limit_timeconst", &P::limit_timeconst, "s",
+                  "joint-limit softness (MuJoCo solreflimit time constant, damping ratio 1); "
+                  "MuJoCo takes at least 2 physics steps (it stiffens no constraint beyond "
+                  "that); ours: 0.002 = 2 physics_dt, the stiffest stop: a link driven into it "
+                  "at full torque (up to 70 rad/s) passes it by under 2 deg (docs/plants.md)",
+                  1e-4, 1.0)
+          .number("contact_tol", &P::contact_tol, "m",
+                  "a body whose lowest point is within this height of the floor touches it "
+                  "(outputs c_foot, c_shank, c_thigh, c_trunk); ours",
+                  0.0, 0.1)
+          .number("upright_height", &P::upright_height, "-",
+                  "the state t_up counts the time the head height Y stays at or above "
+                  "upright_height x L (a fraction of L); ours",
+                  0.0, 1.0)
+          .boolean("hip_locked", &P::hip_locked,
+                   "the one-joint task (brief section 8 [S]): true: the hip is welded straight "
+                   "(theta1 = 0) and the knee alone acts: no states hip, dhip, warm4 and no input "
+                   "tau1 (the outputs keep their names, theta1 = dtheta1 = 0)");
+  return s;
+}
+
+const PlantInfo& RobotLeg::static_info() {
+  static const PlantInfo info = [] {
+    PlantInfo i;
+    i.name = "robot_leg";
+    i.summary =
+        "three-link, two-joint robot standing up from the floor (000, Morimoto and Doya), MuJoCo";
+    i.equation =
+        "000 slides 8-13 (Morimoto and Doya, RAS 36:37-51, 2001): planar shank with a flat foot, "
+        "thigh and trunk, knee and hip motors, floor contacts of every link; the brief's "
+        "MuJoCo alternative (robot_leg_000.md sections 2-3): M(q) qdd + C qd + G = S^T tau + "
+        "J_c^T f_c - D qd";
+    i.assumptions =
+        "A discrete map: MuJoCo 2.2 (semi-implicit Euler) steps the control period in "
+        "round(dt / physics_dt) steps (integrator 'discrete'). The state is the full simulator "
+        "state (qpos, qvel, qacc_warmstart) and two monitors, t_up and y_peak, updated at the "
+        "end of each control step. Planar in x-z, z up, floor at z = 0; the robot faces -x. "
+        "Every angle turns a link's upper end towards +x when positive (rotation about +y): phi "
+        "is link 1's absolute angle from vertical, knee = theta2 and hip = theta1 relative "
+        "(absolute angles phi, phi + theta2, phi + theta2 + theta1). Upright: phi = theta1 = "
+        "theta2 = 0; lying on the back: phi = +pi/2, theta1 = theta2 = 0 (on the front: -pi/2). "
+        "x, z are the sole centre's position (the root of the model, on link 1; l1 runs from "
+        "the sole to the knee). complete_state sets z so that the lowest point of the body "
+        "rests on the floor, and the warm start to 0: a scenario sets phi, knee, hip (and "
+        "velocities). Capsule links, a box foot, centres of mass at the link midpoints, rod "
+        "inertias; each link collides with the floor, never with another link. The paper's "
+        "parameters are not known: the defaults are the brief's suggestions [S] or ours (each "
+        "parameter says which).";
+    i.states = {
+        {"x", "m", "sole centre (link 1's root), horizontal position (MuJoCo slide x)"},
+        {"z", "m",
+         "sole centre height (MuJoCo slide z); set by complete_state so the body rests on the "
+         "floor"},
+        {"phi", "rad",
+         "link 1 (shank) absolute angle from vertical, positive = its top towards +x (backwards); "
+         "the output theta0; not wrapped",
+         -kPi, kPi},
+        {"knee", "rad", "knee angle theta2 (0 straight, positive = the shank folds behind)", 0.0,
+         150.0 * kPi / 180.0},
+        {"hip", "rad", "hip angle theta1 (0 straight, negative = the trunk folds forward)",
+         -150.0 * kPi / 180.0, 30.0 * kPi / 180.0},
+        {"dx", "m/s", "velocity of x"},
+        {"dz", "m/s", "velocity of z"},
+        {"dphi", "rad/s", "velocity of phi"},
+        {"dknee", "rad/s", "velocity of knee"},
+        {"dhip", "rad/s", "velocity of hip"},
+    };
+    for (int k = 0; k < 5; ++k)
+      i.states.push_back({"warm" + std::to_string(k), "-",
+                          "MuJoCo solver warm start (qacc_warmstart), kept so a resumed run "
+                          "continues bit for bit"});
+    i.states.push_back({"t_up", "s",
+                        "time the head has been continuously upright: Y >= upright_height L at "
+                        "the end of a control step adds dt, else t_up = 0",
+                        0.0, kInf});
+    i.states.push_back(
+        {"y_peak", "m", "the highest head height Y of the episode so far", 0.0, kInf});
+    i.inputs = {
+        {"tau1", "N m", "hip torque (positive turns the trunk towards +x)", -3.0, 3.0},
+        {"tau2", "N m", "knee torque (positive flexes the knee)", -3.0, 3.0},
+    };
+    i.outputs = {
+        {"theta0", "rad", "pitch: link 1's angle from vertical (= phi)"},
+        {"theta1", "rad", "hip angle (= hip; 0 with hip_locked)"},
+        {"theta2", "rad", "knee angle (= knee)"},
+        {"dtheta0", "rad/s", "pitch rate"},
+        {"dtheta1", "rad/s", "hip angular velocity"},
+        {"dtheta2", "rad/s", "knee angular velocity"},
+        {"theta_m", "rad",
+         "atan2(x_com - x, y_com - z): the angle of the line from the sole centre to the centre "
+         "of mass from vertical, 0 = the centre of mass straight above the foot's centre"},
+        {"Y", "m", "head tip height above the floor (L when standing straight on the foot)"},
+        {"L", "m", "total length l1 + l2 + l3"},
+        {"x_com", "m", "centre of mass, horizontal"},
+        {"y_com", "m", "centre of mass height"},
+        {"c_foot", "-", "the foot plate touches the floor (1/0, within contact_tol)", 0, 1},
+        {"c_shank", "-", "the shank capsule touches the floor (1/0)", 0, 1},
+        {"c_thigh", "-", "the thigh touches the floor (1/0)", 0, 1},
+        {"c_trunk", "-", "the trunk or head touches the floor (1/0)", 0, 1},
+    };
+    i.params = schema().describe();
+    i.default_integrator = "discrete";
+    i.default_substeps = 1;
+    i.default_dt = 0.01;  // brief's suggestion: the 10 ms control period
+    i.discrete = true;
+    return i;
+  }();
+  return info;
+}
+
+std::unique_ptr<Plant> RobotLeg::make(const OptionValues& values) {
+  return std::make_unique<RobotLeg>(schema().read(values, "plant.params"));
+}
+
+RobotLeg::RobotLeg(const RobotLegParams& p) : p_(p), info_(static_info()) {
+  if (p_.contact_timeconst < 2.0 * p_.physics_dt)
+    throw ConfigError("plant.params.contact_timeconst",
+                      "must be at least 2 physics_dt (MuJoCo would stiffen it silently)");
+  if (p_.knee_min >= p_.knee_max)
+    throw ConfigError("plant.params.knee_min", "must be below knee_max");
+  if (p_.l1 <= p_.foot_thickness + p_.link_radius)
+    throw ConfigError("plant.params.l1", "must exceed foot_thickness + link_radius");
+  if (p_.l3 <= p_.link_radius) throw ConfigError("plant.params.l3", "must exceed link_radius");
+  const double deg = kPi / 180.0;
+  info_.states[3].lo = p_.knee_min * deg;
+  info_.states[3].hi = p_.knee_max * deg;
+  info_.states[4].lo = p_.hip_min * deg;
+  info_.states[4].hi = p_.hip_max * deg;
+  info_.inputs[0].lo = -p_.tau1_max;
+  info_.inputs[0].hi = p_.tau1_max;
+  info_.inputs[1].lo = -p_.tau2_max;
+  info_.inputs[1].hi = p_.tau2_max;
+  if (p_.hip_locked) {
+    // No hip joint: its position, velocity and warm-start entry and its motor go.
+    auto drop = [this](const std::string& name) {
+      auto& s = info_.states;
+      s.erase(std::remove_if(s.begin(), s.end(), [&](const Quantity& q) { return q.name == name; }),
+              s.end());
+    };
+    for (const char* n : {"hip", "dhip", "warm4"}) drop(n);
+    info_.inputs.erase(info_.inputs.begin());
+    lay_ = Layout{0, 1, 2, 3, -1, 4, 5, 6, 7, -1, 8, 12, 13, 4, 4, 14};
+  }
+
+  install_mujoco_handlers();
+  mjcf_ = robot_leg::mjcf(p_);
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "robot_leg.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf_.size())) != 0)
+    throw std::runtime_error("robot_leg: MuJoCo VFS is full");
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], mjcf_.data(), mjcf_.size());
+  char error[1000] = "";
+  {
+    std::lock_guard<std::mutex> lock(mujoco_load_mutex());
+    model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  }
+  mj_deleteVFS(vfs.get());
+  if (!model_)
+    throw std::runtime_error(std::string("robot_leg: MuJoCo rejected the model: ") + error);
+  if (model_->nq != lay_.nq || model_->nv != lay_.nv || model_->nu != n_inputs() ||
+      model_->na != 0) {
+    mj_deleteModel(model_);
+    model_ = nullptr;
+    throw std::logic_error("robot_leg model: unexpected number of degrees of freedom");
+  }
+  const char* geoms[4] = {"foot", "shank", "thigh", "trunk"};
+  for (int k = 0; k < 4; ++k) geom_[k] = mj_name2id(model_, mjOBJ_GEOM, geoms[k]);
+  head_site_ = mj_name2id(model_, mjOBJ_SITE, "head");
+}
+
+RobotLeg::~RobotLeg() {
+  if (model_) mj_deleteModel(model_);
+}
+
+void RobotLeg::rhs(double, const double*, const double*, double*) const {
+  throw std::logic_error("plant 'robot_leg' is a MuJoCo simulation: use integrator 'discrete'");
+}
+
+std::unique_ptr<PlantWorkspace> RobotLeg::make_workspace() const {
+  auto w = std::make_unique<Workspace>();
+  w->m = mj_copyModel(nullptr, model_);
+  w->d = mj_makeData(w->m);
+  return w;
+}
+
+RobotLeg::Workspace& RobotLeg::workspace(PlantWorkspace* ws,
+                                         std::unique_ptr<PlantWorkspace>& tmp) const {
+  if (!ws) {
+    tmp = make_workspace();
+    ws = tmp.get();
+  }
+  auto* w = dynamic_cast<Workspace*>(ws);
+  if (!w) throw std::logic_error("robot_leg: workspace of another plant");
+  return *w;
+}
+
+// Writes the simulator state of x into the workspace; nothing of a previous call remains.
+void RobotLeg::load(Workspace& w, const double* x) const {
+  mjData* d = w.d;
+  for (int k = 0; k < lay_.nq; ++k) d->qpos[k] = x[k];
+  for (int k = 0; k < lay_.nv; ++k) {
+    d->qvel[k] = x[lay_.dx + k];
+    d->qacc_warmstart[k] = x[lay_.warm + k];
+  }
+  d->time = 0.0;
+  for (int k = 0; k < mjNWARNING; ++k) d->warning[k].number = 0;
+}
+
+// From the workspace's kinematics (mj_kinematics done).
+RobotLeg::Geometry RobotLeg::geometry_at(const Workspace& w) const {
+  const mjModel* m = w.m;
+  const mjData* d = w.d;
+  Geometry out;
+  int n = 0;
+  for (int k = 0; k < 4; ++k) {
+    const int g = geom_[k];
+    const double* c = d->geom_xpos + 3 * g;
+    const double* r = d->geom_xmat + 9 * g;  // row-major: column j is the geom's local axis j
+    const double* s = m->geom_size + 3 * g;
+    if (k == 0) {  // the plate's corners in the x-z plane (its local x and z axes)
+      for (double a : {-1.0, 1.0})
+        for (double b : {-1.0, 1.0}) {
+          out.cx[n] = c[0] + a * r[0] * s[0] + b * r[2] * s[2];
+          out.cz[n] = c[2] + a * r[6] * s[0] + b * r[8] * s[2];
+          out.radius[n] = 0.0;
+          ++n;
+        }
+    } else {  // the capsule's end caps (its local z axis, half-length s[1], radius s[0])
+      for (double a : {-1.0, 1.0}) {
+        out.cx[n] = c[0] + a * r[2] * s[1];
+        out.cz[n] = c[2] + a * r[8] * s[1];
+        out.radius[n] = s[0];
+        ++n;
+      }
+    }
+  }
+  double mass = 0, mx = 0, mz = 0;
+  for (int b = 1; b < m->nbody; ++b) {
+    mass += m->body_mass[b];
+    mx += m->body_mass[b] * d->xipos[3 * b];
+    mz += m->body_mass[b] * d->xipos[3 * b + 2];
+  }
+  out.x_com = mx / mass;
+  out.y_com = mz / mass;
+  return out;
+}
+
+RobotLeg::Support RobotLeg::support_of(const Geometry& g, double tol) {
+  Support out;
+  out.z_min = kInf;
+  for (int k = 0; k < Geometry::kFeatures; ++k)
+    out.z_min = std::min(out.z_min, g.cz[k] - g.radius[k]);
+  out.x_lo = kInf;
+  out.x_hi = -kInf;
+  for (int k = 0; k < Geometry::kFeatures; ++k)
+    if (g.cz[k] - g.radius[k] <= out.z_min + tol) {
+      out.x_lo = std::min(out.x_lo, g.cx[k]);
+      out.x_hi = std::max(out.x_hi, g.cx[k]);
+    }
+  out.x_com = g.x_com;
+  out.y_com = g.y_com;
+  return out;
+}
+
+RobotLeg::Geometry RobotLeg::geometry(PlantWorkspace* ws, const double* x) const {
+  std::unique_ptr<PlantWorkspace> tmp;
+  Workspace& w = workspace(ws, tmp);
+  load(w, x);
+  mj_kinematics(w.m, w.d);
+  return geometry_at(w);
+}
+
+void RobotLeg::discrete_step(const double* x, const double* u, double dt, double* x_next) const {
+  discrete_step_with(nullptr, x, u, dt, x_next);
+}
+
+void RobotLeg::discrete_step_with(PlantWorkspace* ws, const double* x, const double* u, double dt,
+                                  double* x_next) const {
+  std::unique_ptr<PlantWorkspace> tmp;
+  Workspace& w = workspace(ws, tmp);
+  load(w, x);
+  const long n = std::max(1L, std::lround(dt / p_.physics_dt));
+  w.m->opt.timestep = dt / static_cast<double>(n);  // exactly n steps per control period
+  for (int k = 0; k < n_inputs(); ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    w.d->ctrl[k] = clip(u[k], info_.inputs[kk].lo, info_.inputs[kk].hi);
+  }
+  for (long s = 0; s < n; ++s) {
+    mj_step(w.m, w.d);
+    // MuJoCo resets the data silently after a bad acceleration; that is a failed step here.
+    if (w.d->warning[mjWARN_BADQACC].number > 0)
+      throw IntegrationError("robot_leg: MuJoCo met a non-finite or huge acceleration");
+  }
+  const mjData* d = w.d;
+  for (int k = 0; k < lay_.nq; ++k) x_next[k] = d->qpos[k];
+  for (int k = 0; k < lay_.nv; ++k) {
+    x_next[lay_.dx + k] = d->qvel[k];
+    x_next[lay_.warm + k] = d->qacc_warmstart[k];
+  }
+  // The monitors at the new state (mj_step leaves the kinematics of the state before its last
+  // substep).
+  mj_kinematics(w.m, w.d);
+  const double y = d->site_xpos[3 * head_site_ + 2];
+  const double length = p_.l1 + p_.l2 + p_.l3;
+  x_next[lay_.t_up] = y >= p_.upright_height * length ? x[lay_.t_up] + dt : 0.0;
+  x_next[lay_.y_peak] = std::max(x[lay_.y_peak], y);
+}
+
+void RobotLeg::complete_state(double* x) const {
+  for (int k = 0; k < lay_.nv; ++k) x[lay_.warm + k] = 0.0;
+  std::unique_ptr<PlantWorkspace> tmp;
+  Workspace& w = workspace(nullptr, tmp);
+  load(w, x);
+  mj_kinematics(w.m, w.d);
+  const Support s = support_of(geometry_at(w), 0.0);
+  x[lay_.z] -= s.z_min;
+  // The head height at the corrected z: the whole body moved by -z_min.
+  const double y = w.d->site_xpos[3 * head_site_ + 2] - s.z_min;
+  x[lay_.y_peak] = std::max(x[lay_.y_peak], y);
+}
+
+void RobotLeg::outputs(PlantWorkspace* ws, const double* x, double* y) const {
+  std::unique_ptr<PlantWorkspace> tmp;
+  Workspace& w = workspace(ws, tmp);
+  load(w, x);
+  mj_kinematics(w.m, w.d);
+  const mjData* d = w.d;
+  y[kTheta0] = x[lay_.phi];
+  y[kTheta1] = p_.hip_locked ? 0.0 : x[lay_.hip];
+  y[kTheta2] = x[lay_.knee];
+  y[kDtheta0] = x[lay_.dphi];
+  y[kDtheta1] = p_.hip_locked ? 0.0 : x[lay_.dhip];
+  y[kDtheta2] = x[lay_.dknee];
+  const Support s = support_of(geometry_at(w), p_.contact_tol);
+  y[kThetaM] = std::atan2(s.x_com - x[lay_.x], s.y_com - x[lay_.z]);
+  y[kY] = d->site_xpos[3 * head_site_ + 2];
+  y[kL] = p_.l1 + p_.l2 + p_.l3;
+  y[kXCom] = s.x_com;
+  y[kYCom] = s.y_com;
+  // Each part's lowest point against the floor (capsules: the lower end's cap; the plate: its
+  // lowest corner).
+  for (int k = 0; k < 4; ++k) {
+    const int g = geom_[k];
+    const double* r = d->geom_xmat + 9 * g;
+    const double* sz = w.m->geom_size + 3 * g;
+    const double lowest =
+        k == 0 ? d->geom_xpos[3 * g + 2] - std::abs(r[6]) * sz[0] - std::abs(r[8]) * sz[2]
+               : d->geom_xpos[3 * g + 2] - std::abs(r[8]) * sz[1] - sz[0];
+    y[kCFoot + k] = lowest <= p_.contact_tol ? 1.0 : 0.0;
+  }
+}
+
+}  // namespace rlx
