@@ -452,8 +452,9 @@ TEST_CASE("robot_leg: rest poses stay put with zero torque", "[physics][robot_le
   }
   // Upright, straight, on the flat foot: an equilibrium, but an unstable one (an inverted
   // double pendulum on the free hip and the knee's stop): rounding-level asymmetries of the
-  // contact solution grow about 15-fold per 0.1 s. It stands 1 s with zero torque from an exact
-  // start (measured: the hip at -1e-5 rad at 1 s; fallen at 1.8 s); standing longer needs control.
+  // contact solution (1e-12 rad after the first step) grow as e^(15 t): the knee flexes and the
+  // hip folds. It stands 1 s with zero torque from an exact start (measured: the hip at -1e-5
+  // rad at 1 s, fallen at 1.8 s); standing longer needs control.
   {
     auto x = rest_state(leg, 0.0);
     double ymin = 1;
