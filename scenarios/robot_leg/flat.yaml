@@ -1,0 +1,45 @@
+# The non-hierarchical baseline of 000's stand-up (brief section 7, E6): the robot and task
+# of stand_up.yaml, one Doya actor-critic towards the upright posture from the first step
+# (learner.hierarchy: false) on the task's reward and the modules' shaping only.
+name: robot-leg-flat
+description: 000 robot leg stand-up, flat actor-critic baseline (no sub-goals)
+plant:
+  type: robot_leg
+  dt: 0.01   # brief [S]: 10 ms control period, 1 ms physics
+env:
+  max_steps: 2000   # brief [S]: a trial lasts at most 20 s
+  init:
+    # brief [S]: lying on the back, all links on the floor, 1 deg noise (the plant's
+    # complete_state puts the body on the floor; the knee's range starts at 0).
+    phi: normal(pi/2, pi/180)
+    hip: normal(0, pi/180)
+    knee: uniform(0, pi/180)
+  define:
+    hold_time: 6   # the lecture's 2 (T + 1) s with T = T_sub = 2 s (brief section 8)
+    stood: t_up >= hold_time
+    # brief [S]: fallen back after having risen (the head below 0.15 L after once above 0.5 L)
+    fallen: y_peak > 0.5 * L && Y < 0.15 * L
+  # The learner's layout (learner.pitch_obs, joint_obs, rate_obs, height_obs): pitch, the
+  # joints in the inputs' order (hip tau1, knee tau2), their rates, the head height over L.
+  observe: [theta0, theta1, theta2, dtheta0, dtheta1, dtheta2, Y / L]
+  terminate_if: [stood, fallen]
+  success_if: stood
+reward:
+  # The task's reward (lecture): 1 for the main goal; -1 for a fall (brief section 6's
+  # variant, ours to make failing worse than waiting). The supplementary sub-goal reward is
+  # the learner's (learner.subgoal_reward).
+  term: expr
+  formula: "stood ? 1 : (fallen ? -1 : 0)"
+learner:
+  type: hierarchical
+  hierarchy: false
+  joint_low: [-5*pi/6, 0]      # the plant's hip_min, knee_min
+  joint_high: [pi/6, 5*pi/6]   # hip_max, knee_max
+  search_step: 30
+train:
+  episodes: 3000     # trials (the issue's budget; the paper: success within 750)
+  steps: 6000000     # a cap: 3000 trials of at most 20 s
+  seeds: [0]
+  eval: {every: 100000, episodes: 3}
+  # Stop once the last ten trials all stood up (each success returns exactly 1).
+  stop_when: {metric: train_mean_return, at_least: 1, window: 10}

@@ -1,0 +1,40 @@
+# 000's robot leg, the simplified one-joint task (brief section 8 [S]: the hip welded
+# straight, the knee alone acts), with the same two-level learner as stand_up.yaml. The
+# paper used it "for basic properties"; its numbers were not retrievable.
+name: robot-leg-one-joint
+description: 000 robot leg stand-up with the hip locked (knee only), hierarchical RL
+plant:
+  type: robot_leg
+  dt: 0.01
+  params: {hip_locked: true}
+env:
+  max_steps: 2000
+  init:
+    phi: normal(pi/2, pi/180)
+    knee: uniform(0, pi/180)
+  define:
+    hold_time: 6
+    stood: t_up >= hold_time
+    fallen: y_peak > 0.5 * L && Y < 0.15 * L
+  observe: [theta0, theta2, dtheta0, dtheta2, Y / L]
+  terminate_if: [stood, fallen]
+  success_if: stood
+reward:
+  term: expr
+  formula: "stood ? 1 : (fallen ? -1 : 0)"
+learner:
+  type: hierarchical
+  pitch_obs: 0
+  joint_obs: [1]
+  rate_obs: [2, 3]
+  height_obs: 4
+  joint_low: [0]
+  joint_high: [5*pi/6]
+  goal_posture: [0]
+  search_step: 30
+train:
+  episodes: 3000
+  steps: 6000000
+  seeds: [0]
+  eval: {every: 100000, episodes: 3}
+  stop_when: {metric: train_mean_return, at_least: 1, window: 10}
