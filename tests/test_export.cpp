@@ -439,7 +439,14 @@ TEST_CASE("every network learner's policy_graph reproduces its act_greedy", "[ex
                                                           {"high", box_hi},
                                                           {"rbf_centres", bins},
                                                           {"rbf_low", box_lo},
-                                                          {"rbf_high", box_hi}})
+                                                          {"rbf_high", box_hi},
+                                                          // hierarchical's layout
+                                                          {"joint_obs", "[1]"},
+                                                          {"rate_obs", "[2]"},
+                                                          {"height_obs", "-1"},
+                                                          {"joint_low", "[-1]"},
+                                                          {"joint_high", "[1]"},
+                                                          {"goal_posture", "[0]"}})
       if (declares(k)) v.emplace_back(k, val);
     if (declares("normalize_obs")) v.emplace_back("normalize_obs", "true");
     auto learner = test::build_learner(spec.name, v, ctx, 5);

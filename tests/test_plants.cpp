@@ -487,7 +487,7 @@ TEST_CASE("plant registry: sorted, unique, self-consistent", "[unit][plants]") {
   CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
   const std::vector<std::string> expected = {"cartpole", "cartpole_gym", "continuum3",
                                              "crane",    "meur_lateral", "meur_longitudinal",
-                                             "pendulum", "pendulum_gym"};
+                                             "pendulum", "pendulum_gym", "robot_leg"};
   CHECK(names == expected);
 
   const std::set<std::string> methods = {"euler", "rk4",         "dp45",
