@@ -32,6 +32,7 @@ learner:
   joint_high: [5*pi/6]
   goal_posture: [0]
   search_step: 30
+  settle_rate: 100   # ours, as stand_up.yaml (sub-goals passed in motion)
 train:
   episodes: 3000
   steps: 6000000

@@ -38,6 +38,12 @@ learner:
   joint_low: [-5*pi/6, 0]      # the plant's hip_min, knee_min
   joint_high: [pi/6, 5*pi/6]   # hip_max, knee_max
   search_step: 30
+  # Ours (the brief suggests 1 rad/s): a sub-goal counts as reached at any speed. No
+  # quasi-static path joins lying and standing (docs/plants.md, robot_leg), so the last
+  # sub-goals of a stand-up are passed in motion; with the brief's test they could never be
+  # reached there. Measured over 500 trials of seed 0: 58 trials rose above 0.5 L and fell
+  # (39 with 1 rad/s), none stood in either.
+  settle_rate: 100
 train:
   episodes: 3000     # trials (the issue's budget; the paper: success within 750)
   steps: 6000000     # a cap: 3000 trials of at most 20 s
