@@ -16,6 +16,7 @@
 #include "results/statistics.hpp"
 #include "results/table_plot.hpp"
 #include "results/trajectory_plot.hpp"
+#include "results/update_plot.hpp"
 
 namespace rlx::report {
 namespace {
@@ -124,6 +125,28 @@ std::string simulate_section(const fs::path& sim, const std::string& scenario_fi
   }
   return section(html_escape("simulate-" + tag), "Simulation: " + sim.filename().string() + "/",
                  body);
+}
+
+// Runs written before updates.csv existed get no section, a run without any update a note.
+std::string updates_section(const fs::path& dir, const std::vector<fs::path>& seeds) {
+  bool any_file = false, any_row = false;
+  for (const auto& s : seeds)
+    if (fs::exists(s / "updates.csv")) {
+      any_file = true;
+      any_row = any_row || !read_csv_file((s / "updates.csv").string()).rows.empty();
+    }
+  if (!any_file) return "";
+  if (!any_row)
+    return section("updates", "Learner diagnostics",
+                   "<p class=\"note\">No update was made in any seed (updates.csv is empty): "
+                   "the policy is its initialisation. Raise train.steps.</p>\n");
+  const Figure f = update_figure(dir.string(), {}, "learner updates");
+  return section("updates", "Learner diagnostics",
+                 html_png_figure("plot-updates", render_figure(f, PlotFormat::png),
+                                 "Each quantity the learner reported at its recorded updates "
+                                 "(updates.csv; train.updates_every), one line per seed.") +
+                     "<p class=\"note\">Plot it alone: <code>rlx plot updates DIR --out "
+                     "updates.png</code>.</p>\n");
 }
 
 }  // namespace rlx::report

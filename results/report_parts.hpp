@@ -33,6 +33,10 @@ std::vector<fs::path> simulate_dirs(const fs::path& dir);
 // Its metrics.csv as a table and its trajectories as a figure; units from its units.csv,
 // else from `scenario_file` when that exists.
 std::string simulate_section(const fs::path& sim, const std::string& scenario_file);
+// "Learner diagnostics": the learner's own quantities per update (updates.csv) of the run or
+// sweep in `dir`, one panel each, a line per seed (per setting and seed for a sweep); "" when
+// no seed of `seed_dirs` has updates.csv (runs from before it existed).
+std::string updates_section(const fs::path& dir, const std::vector<fs::path>& seed_dirs);
 
 // The body of the page for a train run / a sweep directory.
 std::string train_body(const fs::path& dir);

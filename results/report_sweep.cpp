@@ -69,6 +69,10 @@ std::string sweep_body(const fs::path& dir) {
   }
   const std::vector<LearningCurve> curves = read_learning_curves(dir.string());
   html += section("curves", "Learning curves", curves_figure(curves, name));
+  std::vector<fs::path> seed_dirs;
+  for (const auto& group : sorted_subdirs(dir / "trials"))
+    for (const auto& seed : sorted_subdirs(group)) seed_dirs.push_back(seed);
+  html += updates_section(dir, seed_dirs);
   const fs::path first_config =
       curves.front().seeds.empty()
           ? fs::path()

@@ -18,32 +18,6 @@
 #include "results/update_plot.hpp"
 
 namespace rlx::report {
-namespace {
-
-// The learner's own quantities per update (updates.csv), one panel each; runs written before
-// updates.csv existed get no section, a run without any update a note saying so.
-std::string updates_section(const fs::path& dir, const std::vector<fs::path>& seeds) {
-  bool any_file = false, any_row = false;
-  for (const auto& s : seeds)
-    if (fs::exists(s / "updates.csv")) {
-      any_file = true;
-      any_row = any_row || !read_csv_file((s / "updates.csv").string()).rows.empty();
-    }
-  if (!any_file) return "";
-  if (!any_row)
-    return section("updates", "Learner diagnostics",
-                   "<p class=\"note\">No update was made in any seed (updates.csv is empty): "
-                   "the policy is its initialisation. Raise train.steps.</p>\n");
-  const Figure f = update_figure(dir.string(), {}, "learner updates");
-  return section("updates", "Learner diagnostics",
-                 html_png_figure("plot-updates", render_figure(f, PlotFormat::png),
-                                 "Each quantity the learner reported at its recorded updates "
-                                 "(updates.csv; train.updates_every), one line per seed.") +
-                     "<p class=\"note\">Plot it alone: <code>rlx plot updates DIR --out "
-                     "updates.png</code>.</p>\n");
-}
-
-}  // namespace
 
 std::string train_body(const fs::path& dir) {
   const std::vector<LearningCurve> curves = read_learning_curves(dir.string());

@@ -105,7 +105,8 @@ TEST_CASE("rlx report: one self-contained, deterministic page with every section
   REQUIRE(test::run_rlx("report " + sweep, out) == 0);
   const std::string sh = test::read_file(sweep + "/report.html");
   for (const char* id : {"id=\"table-sweep\"", "id=\"table-results\"", "id=\"plot-curves\"",
-                         "id=\"plot-table-0\"", "id=\"plot-table-3\""})
+                         "id=\"plot-table-0\"", "id=\"plot-table-3\"",
+                         "id=\"plot-updates\""})  // the learner diagnostics of every trial
     CHECK_THAT(sh, Catch::Contains(id));
   CHECK_THAT(sh, Catch::Contains("learning_rate=0.1"));
 }
