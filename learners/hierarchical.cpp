@@ -82,10 +82,8 @@ struct Module {
       for (int j = 0; j < joints; ++j)
         pre[j] += actor[k * static_cast<std::size_t>(joints) + static_cast<std::size_t>(j)] * b[k];
   }
-  // The allocation rule; returns the features of x after it.
-  void features_allocating(const double* x, int joints, std::vector<double>& b) {
-    const double a_max = net.features(x, b);
-    if (a_max >= net.a_min() || net.full()) return;
+  // A new unit at x with the module's current V(x) and A(x) (features b at x) as weights.
+  void add_unit(const double* x, const std::vector<double>& b, int joints) {
     std::vector<double> pre(static_cast<std::size_t>(joints), 0.0);
     const double v = b.empty() ? 0.0 : value(b);
     if (!b.empty()) action_pre(b, joints, pre.data());
@@ -93,8 +91,16 @@ struct Module {
     w.push_back(v);
     actor.insert(actor.end(), pre.begin(), pre.end());
     trace.push_back(0.0);
-    net.features(x, b);
   }
+};
+
+// A module's features at one input, kept while its net is unchanged: act() and update() of
+// one step, and update()'s next state and the next act(), see the same inputs, so each
+// exp() sum is computed once (the same values, bit for bit, as computing them again).
+struct CachedFeatures {
+  int module = -1, units = -1;
+  std::vector<double> x, b;
+  double a_max = 0.0;
 };
 
 // What the greedy policy tracks between calls, per observation column.
@@ -184,8 +190,7 @@ class Hierarchical final : public Learner {
       if (!active_) decide(o, rng);
       module_input(o, goal_.data(), x_.data());
       Module& m = modules_[static_cast<std::size_t>(module_)];
-      m.net.features(x_.data(), b_);
-      m.action_pre(b_, joints_, pre_.data());
+      m.action_pre(features(module_, x_).b, joints_, pre_.data());
       const double innov = std::sqrt(1.0 - rho_ * rho_);
       for (int j = 0; j < joints_; ++j) {
         const auto k = static_cast<std::size_t>(j);
@@ -274,7 +279,11 @@ class Hierarchical final : public Learner {
     // Lower level.
     Module& m = modules_[static_cast<std::size_t>(module_)];
     module_input(o, goal_.data(), x_.data());
-    m.features_allocating(x_.data(), joints_, b_);
+    {
+      const CachedFeatures& f = features(module_, x_);
+      if (f.a_max < m.net.a_min() && !m.net.full()) m.add_unit(x_.data(), f.b, joints_);
+    }
+    b_ = features(module_, x_).b;  // after the allocation
     const double v = m.value(b_);
     double err2 = 0.0;
     for (int j = 0; j < joints_; ++j) {
@@ -289,8 +298,7 @@ class Hierarchical final : public Learner {
     double v_next = 0.0;
     if (!terminated_ && !lower_end) {
       module_input(o2, goal_.data(), x_next_.data());
-      m.net.features(x_next_.data(), b_next_);
-      v_next = m.value(b_next_);
+      v_next = m.value(features(module_, x_next_).b);
     }
     const double delta = r + gamma_l_ * v_next - v;
     for (std::size_t k = 0; k < b_.size(); ++k) {
@@ -410,6 +418,7 @@ class Hierarchical final : public Learner {
     }
     v.vector("greedy.track", g);
     if (!v.loading()) return;
+    for (CachedFeatures& c : cache_) c = CachedFeatures{};  // other centres now
     const std::size_t stride = 4 + static_cast<std::size_t>(joints_);
     if (g.size() % stride != 0) throw std::runtime_error("tensor 'greedy.track' has a bad size");
     greedy_.assign(g.size() / stride, GreedyTrack{});
@@ -553,6 +562,19 @@ class Hierarchical final : public Learner {
     return cfg_.epsilon + f * (cfg_.epsilon_final - cfg_.epsilon);
   }
 
+  const CachedFeatures& features(int module, const std::vector<double>& x) {
+    const Module& m = modules_[static_cast<std::size_t>(module)];
+    for (const CachedFeatures& c : cache_)
+      if (c.module == module && c.units == m.net.size() && c.x == x) return c;
+    CachedFeatures& c = cache_[cache_next_];
+    cache_next_ = 1 - cache_next_;
+    c.module = module;
+    c.units = m.net.size();
+    c.x = x;
+    c.a_max = m.net.features(x.data(), c.b);
+    return c;
+  }
+
   // The next sub-goal from observation o (training): epsilon-greedy over the valid moves.
   void decide(const float* o, Rng& rng) {
     active_ = true;
@@ -616,7 +638,9 @@ class Hierarchical final : public Learner {
   double reward_ = 0.0;
   std::vector<GreedyTrack> greedy_;
   // Scratch.
-  mutable std::vector<double> b_, b_next_, pre_, x_, x_next_;
+  mutable std::vector<double> b_, pre_, x_, x_next_;
+  CachedFeatures cache_[2];
+  int cache_next_ = 0;
 };
 
 std::unique_ptr<Learner> make_hierarchical(const LearnerConfig& cfg, const LearnerContext& ctx,
