@@ -1,4 +1,6 @@
 // rlx: train, compare and reproduce reinforcement-learning controllers from YAML scenarios.
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <iostream>
@@ -6,6 +8,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/logging.hpp"
+#include "cli/option_checks.hpp"
+#include "cli/parse_errors.hpp"
 #include "cli/run_guarded.hpp"
 
 namespace {
@@ -34,7 +38,7 @@ Command add_list(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("what", o->what, "plants | rewards | learners | integrators")
       ->required()
-      ->check(CLI::IsMember({"plants", "rewards", "integrators", "learners"}));
+      ->check(rlx::cli::choice_of("category", {"plants", "rewards", "learners", "integrators"}));
   cmd->add_option("name", o->name, "Show one entry in full");
   return {cmd, [o] { return rlx::cli::run_list(o->what, o->name); }};
 }
@@ -71,7 +75,8 @@ Command add_simulate(CLI::App& app, Overrides& overrides) {
   cmd->add_option("--steps", o->args.steps, "Control steps, >= 1 (default: env.max_steps)")
       ->check(CLI::Range(1, 1000000000));
   cmd->add_option("--seed", o->args.seed, "Seed of the initial-state and goal sampling")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(rlx::cli::seed_value());
   cmd->add_option("--out", o->args.out,
                   "FILE.csv: the trajectory of one policy; DIR: <label>.csv per policy, "
                   "metrics.csv and units.csv (default: summary only)");
@@ -91,7 +96,8 @@ Command add_train(CLI::App& app, Overrides& overrides) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("scenario", o->file, "Scenario YAML file")->required();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
-  cmd->add_option("--seed", o->seeds, "Train only these seeds (repeatable; default train.seeds)");
+  cmd->add_option("--seed", o->seeds, "Train only these seeds (repeatable; default train.seeds)")
+      ->check(rlx::cli::seed_value());
   cmd->add_flag("--resume", o->resume,
                 "Continue the trials in --out from their checkpoints (same scenario required; a "
                 "raised train.steps extends a finished run)");
@@ -175,7 +181,8 @@ Command add_eval(CLI::App& app, Overrides& overrides) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000000));
   cmd->add_option("--seed", o->seed, "Seed of initial states, goals and sensor noise")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(rlx::cli::seed_value());
   cmd->add_option("--out", o->out, "Directory for eval.csv (default: summary only)");
   cmd->add_option("--set", overrides,
                   "Override a key of the stored scenario, e.g. --set env.sensors=[...]");
@@ -198,7 +205,7 @@ Command add_export(CLI::App& app) {
   cmd->add_option("--format", o->format,
                   "c: DIR/<name>.h and DIR/<name>.c with void <name>(const float* obs, float* "
                   "action); npz: DIR/policy.npz with the same arrays")
-      ->check(CLI::IsMember({"c", "npz"}))
+      ->check(rlx::cli::choice_of("format", {"c", "npz"}))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output directory")->required();
   cmd->add_option("--name", o->name,
@@ -256,7 +263,7 @@ Command add_plot(CLI::App& app) {
       "setting");
   fit->add_option("dir", o->dir, "A train run (DIR/seed<k>/) or a sweep (DIR/trials/)")->required();
   fit->add_option("--loss", o->loss, "val_loss (held out, the default) or loss (training)")
-      ->check(CLI::IsMember({"val_loss", "loss"}));
+      ->check(rlx::cli::choice_of("loss", {"val_loss", "loss"}));
   fit->add_option("--fit", o->fit,
                   "Training step of the fit to draw, as fit_curves.csv's train_step (default: "
                   "each seed's last recorded fit)")
@@ -325,18 +332,20 @@ Command add_report(CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Named: CLI11 would otherwise show argv[0], the binary's full path, in --help.
   CLI::App app{"rlx " RLX_VERSION
                ": reproducible reinforcement-learning control experiments from YAML scenarios.\n"
                "Exit codes: 0 success, 1 a difference, failed check or failed trial, 2 bad input,\n"
                "130 interrupted by Ctrl-C, 143 by SIGTERM (train, sweep: checkpointed, continue\n"
-               "with --resume)."};
+               "with --resume).",
+               "rlx"};
   app.require_subcommand(1);
   // Global options, accepted before or after the subcommand (rlx train x.yaml --quiet).
   app.fallthrough();
   std::string log_level = "info";
   bool quiet = false;
   app.add_option("--log-level", log_level, "trace | debug | info | warn | error | off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->check(rlx::cli::choice_of("log level", {"trace", "debug", "info", "warn", "error", "off"}))
       ->capture_default_str();
   app.add_flag("--quiet,-q", quiet, "Warnings and errors only; no progress line");
   app.set_version_flag("--version", std::string("rlx ") + RLX_VERSION);
@@ -359,8 +368,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    rlx::cli::setup_logging("info", false);
+    spdlog::error("{}", rlx::cli::describe_parse_error(app, e, {argv + 1, argv + argc}));
+    return 2;
   }
   rlx::cli::setup_logging(log_level, quiet);
   for (const auto& c : commands)

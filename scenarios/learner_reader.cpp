@@ -9,6 +9,7 @@
 
 #include "core/config/schema.hpp"
 #include "core/config_error.hpp"
+#include "scenarios/section_keys.hpp"
 
 namespace rlx::scenario_detail {
 
@@ -100,9 +101,7 @@ void read_stop_rule(Reader& r, const Entry& e, StopRule& rule) {
 }  // namespace
 
 void read_train(Reader& r, const Entry& section, TrainConfig& tc) {
-  for (const auto& e : r.entries(section.value, section.path,
-                                 {"steps", "episodes", "seeds", "n_envs", "eval",
-                                  "checkpoint_every", "stop_when", "keep_best", "updates_every"})) {
+  for (const auto& e : r.entries(section.value, section.path, kTrainKeys)) {
     if (e.key == "steps") tc.steps = read_count(r, e, 1);
     if (e.key == "episodes") tc.episodes = read_count(r, e, 0);
     if (e.key == "n_envs") {

@@ -20,6 +20,7 @@
 #include "scenarios/plant_reader.hpp"
 #include "scenarios/reward_reader.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/section_keys.hpp"
 #include "scenarios/yaml_overrides.hpp"
 #include "scenarios/yaml_reader.hpp"
 
@@ -33,6 +34,7 @@ using scenario_detail::find_entry;
 using scenario_detail::index_path;
 using scenario_detail::is_identifier;
 using scenario_detail::join_names;
+using scenario_detail::kEnvKeys;
 using scenario_detail::read_learner;
 using scenario_detail::read_plant;
 using scenario_detail::read_reward;
@@ -221,10 +223,7 @@ DisturbanceConfig read_disturbance(Reader& r, const YAML::Node& n, const std::st
 void read_env(Reader& r, const Entry& section, const PlantInfo& info, EnvConfig& env) {
   TakenNames taken(info);
   const auto states = names_of(info.states);
-  for (const auto& e :
-       r.entries(section.value, section.path,
-                 {"max_steps", "init", "goals", "define", "observe", "terminate_if", "success_if",
-                  "error", "normalize_actions", "actions", "sensors", "disturbances"})) {
+  for (const auto& e : r.entries(section.value, section.path, kEnvKeys)) {
     if (e.key == "max_steps") {
       env.max_steps = r.integer(e.value, e.path, 1);
     } else if (e.key == "init") {
