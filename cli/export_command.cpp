@@ -10,6 +10,14 @@
 #include "scenarios/scenario.hpp"
 
 namespace rlx::cli {
+namespace {
+
+// "1 input", "3 observations".
+std::string counted(std::size_t n, const std::string& noun) {
+  return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s");
+}
+
+}  // namespace
 
 int run_export(const std::string& checkpoint, const std::string& format, const std::string& out,
                const std::string& name) {
@@ -27,10 +35,11 @@ int run_export(const std::string& checkpoint, const std::string& format, const s
       2);
   if (code != 0) return code;
   const PolicyGraph& g = r.policy.graph;
-  std::cout << fmt::format(
-      "{} ({} after {} steps): {} observations -> {} inputs, {} layers, {} head",
-      r.policy.scenario_name, r.policy.learner, r.policy.trained_steps, r.policy.obs_names.size(),
-      r.policy.inputs.size(), g.layers.size(), to_string(g.head));
+  std::cout << fmt::format("{} ({} after {} steps): {} -> {}, {}, {} head", r.policy.scenario_name,
+                           r.policy.learner, r.policy.trained_steps,
+                           counted(r.policy.obs_names.size(), "observation"),
+                           counted(r.policy.inputs.size(), "input"),
+                           counted(g.layers.size(), "layer"), to_string(g.head));
   for (const auto& f : r.files) std::cout << (&f == &r.files.front() ? "; wrote " : ", ") << f;
   std::cout << "\n";
   return 0;

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <iostream>
 #include <limits>
 
@@ -24,6 +25,20 @@ std::string range(double lo, double hi) {
 
 void print_options(const std::string& title, const std::vector<OptionInfo>& options);
 
+// `s` padded to `width`, then one space: a column that stays apart from the next even when
+// `s` is longer than the column (a default of 3.141592653589793).
+std::string column(const std::string& s, std::size_t width) {
+  return s + std::string(s.size() < width ? width - s.size() + 1 : 1, ' ');
+}
+
+// The width of a name column: its longest name, at least `least`.
+template <class Entries, class NameOf>
+std::size_t name_width(const Entries& entries, NameOf name, std::size_t least) {
+  std::size_t w = least;
+  for (const auto& e : entries) w = std::max(w, name(e).size());
+  return w;
+}
+
 void print_quantities(const char* title, const std::vector<Quantity>& qs) {
   std::cout << "  " << title << ":\n";
   for (const auto& q : qs)
@@ -31,8 +46,8 @@ void print_quantities(const char* title, const std::vector<Quantity>& qs) {
                              range(q.lo, q.hi), q.doc);
 }
 
-void print_plant(const PlantInfo& p, bool full) {
-  std::cout << fmt::format("{:<18} {}\n", p.name, p.summary);
+void print_plant(const PlantInfo& p, bool full, std::size_t width = 18) {
+  std::cout << column(p.name, width) << p.summary << "\n";
   if (!full) return;
   std::cout << "  implements: " << p.equation << "\n";
   print_quantities("states", p.states);
@@ -75,21 +90,25 @@ std::string option_kind(const OptionInfo& p) {
 }
 
 // One line per option, from its schema: name, kind and range or choices, default, meaning,
-// unit. The same for plant parameters, reward parameters and hyperparameters.
+// unit. The same for plant parameters, reward parameters and hyperparameters. The default's
+// column is as wide as the table's longest default (up to 20 characters).
 void print_options(const std::string& title, const std::vector<OptionInfo>& options) {
   std::cout << "  " << title << ":\n";
+  auto default_of = [](const OptionInfo& p) { return p.required ? "(required)" : p.default_value; };
+  const std::size_t def_width = std::min<std::size_t>(
+      20, name_width(
+              options, [&](const OptionInfo& p) { return default_of(p); }, 12));
   for (const auto& p : options) {
-    const std::string def = p.required ? "(required)" : p.default_value;
     const std::string bracketed = "[" + p.unit + "]";
     const bool in_doc = p.doc.find(bracketed) != std::string::npos;
     const std::string unit = p.unit.empty() || in_doc ? "" : " " + bracketed;
-    std::cout << fmt::format("    {:<24} {:<24} default {:<12} {}{}\n", p.name, option_kind(p), def,
-                             p.doc, unit);
+    std::cout << "    " << column(p.name, 24) << column(option_kind(p), 24) << "default "
+              << column(default_of(p), def_width) << p.doc << unit << "\n";
   }
 }
 
 void print_reward(const RewardSpec& r, bool full) {
-  std::cout << fmt::format("{:<20} {}\n", r.name, r.summary);
+  std::cout << column(r.name, 20) << r.summary << "\n";
   if (!full) return;
   std::cout << "  formula: " << r.formula << "\n";
   if (!r.seed.empty()) std::cout << "  seed: " << r.seed << "\n";
@@ -109,13 +128,15 @@ int run_list(const std::string& what, const std::string& name) {
   if (what == "plants") {
     const auto& reg = plant_registry();
     if (name.empty()) {
-      for (const auto& e : reg) print_plant(e.info(), false);
-      std::cout << fmt::format("{:<18} {}\n", "ode",
-                               "a plant written in the scenario: states, inputs, parameters and "
-                               "derivatives as formulas (docs/extending.md)");
-      std::cout << fmt::format("{:<18} {}\n", "mujoco",
-                               "any MuJoCo model file (MJCF): joints as states, actuators as "
-                               "inputs, sensors as outputs (docs/extending.md)");
+      const std::size_t w = name_width(
+          reg, [](const PlantEntry& e) { return e.info().name; }, 18);
+      for (const auto& e : reg) print_plant(e.info(), false, w);
+      std::cout << column("ode", w)
+                << "a plant written in the scenario: states, inputs, parameters and "
+                   "derivatives as formulas (docs/extending.md)\n";
+      std::cout << column("mujoco", w)
+                << "any MuJoCo model file (MJCF): joints as states, actuators as "
+                   "inputs, sensors as outputs (docs/extending.md)\n";
       std::cout << "\n`rlx list plants NAME` shows states, inputs, parameters and equations;\n"
                    "`rlx list plants SCENARIO.yaml` those of the scenario's plant (an ode or "
                    "mujoco plant too).\n";
@@ -163,9 +184,11 @@ int run_list(const std::string& what, const std::string& name) {
   }
   // learners
   const auto& reg = learner_registry();
+  const std::size_t w = name_width(
+      reg, [](const LearnerSpec& l) { return l.name; }, 10);
   for (const auto& l : reg) {
     if (!name.empty() && l.name != name) continue;
-    std::cout << fmt::format("{:<10} {}\n", l.name, l.summary);
+    std::cout << column(l.name, w) << l.summary << "\n";
     if (name.empty()) continue;
     std::cout << "  follows: " << l.source << "\n";
     std::cout << "  actions: " << (l.continuous_actions ? "continuous" : "discrete")
