@@ -28,9 +28,8 @@ const std::vector<std::string> kGridKeys = {"name", "description", "base",    "s
 const std::vector<std::string> kEvalFields = {"mean_return", "std_return", "success_rate",
                                               "mean_length"};
 const std::vector<std::string> kTrainFields = {
-    "steps",       "episodes",          "successful_episodes", "first_success_episode",
-    "streak10_episode", "wall_s", "steps_per_s", "threshold_reached", "steps_to_threshold",
-    "time_to_threshold"};
+    "steps",  "episodes",    "successful_episodes", "first_success_episode", "streak10_episode",
+    "wall_s", "steps_per_s", "threshold_reached",   "steps_to_threshold",    "time_to_threshold"};
 // The train.stop_when fields: a grid that asks for them needs the rule in every setting.
 const std::vector<std::string> kStopFields = {"threshold_reached", "steps_to_threshold",
                                               "time_to_threshold"};
@@ -63,6 +62,7 @@ std::vector<std::string> read_overrides(Reader& r, const Entry& e) {
 // zip group) and, per step along it, one value text per key.
 struct Axis {
   std::vector<std::string> keys;
+  std::vector<YAML::Node> key_nodes;             // where each key was written (for errors)
   std::vector<std::vector<std::string>> values;  // values[i][k]
   std::vector<YAML::Node> nodes;                 // where step i was written (for errors)
 };
@@ -77,6 +77,7 @@ std::vector<YAML::Node> value_list(Reader& r, const Entry& e) {
 Axis read_grid_axis(Reader& r, const Entry& e) {
   Axis a;
   a.keys = {e.key};
+  a.key_nodes = {e.key_node};
   for (const auto& v : value_list(r, e)) {
     a.values.push_back({flow_text(v)});
     a.nodes.push_back(v);
@@ -100,6 +101,7 @@ Axis read_zip_group(Reader& r, const YAML::Node& group, const std::string& path)
              "lists of equal length in one zip group (they are varied together)");
     }
     a.keys.push_back(e.key);
+    a.key_nodes.push_back(e.key_node);
     for (std::size_t i = 0; i < len; ++i) a.values[i].push_back(flow_text(vs[i]));
   }
   if (a.keys.empty()) r.fail(group, path, "is an empty zip group", "key: [values] entries");
@@ -321,6 +323,15 @@ const Entry* read_seeds_and_metrics(Reader& r, const YAML::Node& root, const std
   return metrics;
 }
 
+// Whether the loader's message `what` says that `key` (its last part) is unknown: "unknown
+// key 'learning_rat'", "unknown q_learning hyperparameter 'learning_rat'".
+bool unknown_key_error(const std::string& what, const std::string& key) {
+  const auto dot = key.find_last_of('.');
+  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+  const auto at = what.find("unknown ");
+  return at != std::string::npos && what.find("'" + leaf + "'", at) != std::string::npos;
+}
+
 // Setting `i` of the cartesian product, the first axis slowest (like nested loops in written
 // order), with its scenario loaded and validated.
 GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
@@ -345,14 +356,16 @@ GridSetting load_setting(Reader& r, const std::string& path, const Grid& g,
   try {
     s.scenario = load_scenario_text(base_text, g.base_file, s.overrides);
   } catch (const ScenarioError& e) {
-    // Point at the grid value the scenario loader blamed ("--set KEY: ..."), else at the
-    // first varied value of the setting.
+    // Point at the grid value the scenario loader blamed ("--set KEY: ..."), or at its key
+    // when the key itself is unknown (a typo), else at the first varied value of the setting.
     const std::string what = e.what();
     std::string where = path;
     for (std::size_t a = 0; a < axes.size(); ++a)
-      for (const auto& k : axes[a].keys)
-        if (where == path && what.find("--set " + k) != std::string::npos)
-          where = r.locate(axes[a].nodes[step[a]], "");
+      for (std::size_t k = 0; k < axes[a].keys.size(); ++k)
+        if (where == path && what.find("--set " + axes[a].keys[k]) != std::string::npos)
+          where = r.locate(unknown_key_error(what, axes[a].keys[k]) ? axes[a].key_nodes[k]
+                                                                    : axes[a].nodes[step[a]],
+                           "");
     if (where == path && !axes.empty()) where = r.locate(axes[0].nodes[step[0]], "");
     const std::string what_text = e.what();
     // Name the base file when the loader's message does not (an override that cannot apply).
@@ -475,7 +488,6 @@ Grid load_grid_text(const std::string& text, const std::string& path,
   fixed.insert(fixed.end(), overrides.begin(), overrides.end());
   const std::vector<Axis> axes = read_axes(r, path, es, fixed, g);
   const Entry* metrics = read_seeds_and_metrics(r, root, es, g);
-  if (const Entry* e = find_entry(es, "table")) read_table(r, *e, g);
 
   std::size_t total = 1;
   for (const auto& a : axes) {
@@ -498,6 +510,9 @@ Grid load_grid_text(const std::string& text, const std::string& path,
       spdlog::info("{}: loaded {} of {} settings", path, i, total);
     g.settings.push_back(load_setting(r, path, g, base_text, axes, fixed, i));
   }
+  // After the settings: a typo in a grid key is reported at that key, not at the table's
+  // baseline or rows that name the key correctly (and so "not a varied key").
+  if (const Entry* e = find_entry(es, "table")) read_table(r, *e, g);
   check_baselines(r, g, es);
   check_evaluation_overrides(r, g, *metrics);
   check_stop_metrics(r, g, *metrics);

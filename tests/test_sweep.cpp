@@ -116,7 +116,16 @@ TEST_CASE("grid errors name the file, line, key and the nearest valid choice", "
       // A varied key the scenario does not know is reported at the grid's line, with the
       // scenario loader's suggestion.
       {"grid:\n  learner.learnin_rate: [0.5, 0.1]\nseeds: 1\nmetrics: eval.mean_return\n",
-       {"grid.yaml:4:", "learning_rate"}},
+       {"grid.yaml:4:3:", "learning_rate"}},
+      // Issue 37: at the key, not at a table baseline that names the key correctly (which
+      // was "not a varied key (did you mean 'learner.learnin_rate'?)").
+      {"grid:\n  learner.learnin_rate: [0.5, 0.1]\nseeds: 1\nmetrics: eval.mean_return\n"
+       "table: {baseline: {learner.learning_rate: 0.5}}\n",
+       {"grid.yaml:4:3:", "unknown q_learning hyperparameter 'learnin_rate'",
+        "did you mean 'learning_rate'"}},
+      // A bad value is still reported at the value.
+      {"grid:\n  learner.learning_rate: [0.5, -1]\nseeds: 1\nmetrics: eval.mean_return\n",
+       {"grid.yaml:4:32:", "out of range"}},
       {"grid: {learner.gamma: [0.9]}\nseeds: 1\nmetrics: eval.mean_return\n"
        "table: {baseline: {learner.gamma: 0.5}}\n",
        {"baseline learner.gamma = 0.5 is not a setting"}},
