@@ -23,23 +23,31 @@ namespace rlx::cli {
 namespace {
 
 // A scripted controller is its own label; a checkpoint runs/sac/seed0/checkpoint.safetensors
-// is "seed0" (its trial directory), or "sac_seed0" when another policy has that name.
+// (or its trial directory runs/sac/seed0) is "seed0", or "sac_seed0" when another policy has
+// that name.
 std::vector<std::string> default_labels(const std::vector<std::string>& policies) {
   namespace fs = std::filesystem;
   const auto& scripted = scripted_policy_names();
   auto is_scripted = [&](const std::string& p) {
     return std::find(scripted.begin(), scripted.end(), p) != scripted.end();
   };
-  std::vector<std::string> labels;
+  std::vector<fs::path> files;  // a trial directory stands for its checkpoint
   for (const auto& p : policies) {
-    const fs::path dir = fs::path(p).parent_path();
-    labels.push_back(is_scripted(p) || dir.empty() ? fs::path(p).stem().string()
-                                                   : dir.filename().string());
+    std::error_code ec;
+    files.push_back(!is_scripted(p) && fs::is_directory(p, ec)
+                        ? (fs::path(p) / "checkpoint.safetensors").lexically_normal()
+                        : fs::path(p));
+  }
+  std::vector<std::string> labels;
+  for (std::size_t i = 0; i < policies.size(); ++i) {
+    const fs::path dir = files[i].parent_path();
+    labels.push_back(is_scripted(policies[i]) || dir.empty() ? files[i].stem().string()
+                                                             : dir.filename().string());
   }
   for (std::size_t i = 0; i < labels.size(); ++i)
     for (std::size_t j = 0; j < labels.size(); ++j)
       if (i != j && labels[i] == labels[j] && !is_scripted(policies[i])) {
-        const fs::path up = fs::path(policies[i]).parent_path().parent_path();
+        const fs::path up = files[i].parent_path().parent_path();
         if (!up.filename().empty()) labels[i] = up.filename().string() + "_" + labels[i];
       }
   return labels;

@@ -3,12 +3,14 @@
 #include "core/config/names.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/checkpoint_format.hpp"
+#include "results/checkpoint_path.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {
 
-CheckpointPolicy::CheckpointPolicy(const std::string& path, const Env& env) {
+CheckpointPolicy::CheckpointPolicy(const std::string& given, const Env& env) {
+  const std::string path = checkpoint_file(given);  // a trial directory's, too
   const TensorStore store = load_safetensors(path);
   const Scenario trained = stored_scenario(store, path, {});
   auto trained_env = make_env(trained);

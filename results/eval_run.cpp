@@ -5,13 +5,15 @@
 #include "core/io/safetensors.hpp"
 #include "core/learn/trainer.hpp"
 #include "results/checkpoint_format.hpp"
+#include "results/checkpoint_path.hpp"
 #include "results/csv.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {
 
-EvalOutcome evaluate_checkpoint(const std::string& checkpoint, const EvalOptions& opt) {
+EvalOutcome evaluate_checkpoint(const std::string& path, const EvalOptions& opt) {
+  const std::string checkpoint = checkpoint_file(path);  // a trial directory's, too
   const TensorStore store = load_safetensors(checkpoint);
   const Scenario s = stored_scenario(store, checkpoint, opt.overrides);
   auto env = make_env(s);

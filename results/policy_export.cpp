@@ -5,6 +5,7 @@
 #include "core/io/safetensors.hpp"
 #include "learners/registry.hpp"
 #include "results/checkpoint_format.hpp"
+#include "results/checkpoint_path.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
 
@@ -27,7 +28,8 @@ std::string exportable_learners() {
   return "a2c, a2c_meur, ddpg, dqn, dqn_continuous, ppo, reinforce, sac, td3";
 }
 
-ExportedPolicy load_exported_policy(const std::string& checkpoint) {
+ExportedPolicy load_exported_policy(const std::string& path) {
+  const std::string checkpoint = checkpoint_file(path);  // a trial directory's, too
   const TensorStore store = load_safetensors(checkpoint);
   const Scenario s = stored_scenario(store, checkpoint);
   const auto env = make_env(s);

@@ -20,7 +20,8 @@
 namespace rlx {
 
 const std::vector<std::string>& scripted_policy_names() {
-  static const std::vector<std::string> names{"zero", "random", "lqr", "pd", "grasp", "grasp_early"};
+  static const std::vector<std::string> names{"zero", "random", "lqr",
+                                              "pd",   "grasp",  "grasp_early"};
   return names;
 }
 
@@ -40,7 +41,7 @@ InputRule make_input_rule(const Scenario& s, Env& env, const SimulateOptions& op
     }
     return [p](Env& e, const std::vector<double>&, Rng& rng, double* u) { p->act(e, rng, u); };
   }
-  if (!std::filesystem::is_regular_file(opt.policy))
+  if (!std::filesystem::is_regular_file(opt.policy) && !std::filesystem::is_directory(opt.policy))
     throw ScenarioError("--policy " + opt.policy + ": " +
                         unknown_name_message("controller", opt.policy, scripted) +
                         ", or the path of a checkpoint.safetensors (no such file)");
