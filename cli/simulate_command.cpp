@@ -95,20 +95,27 @@ std::string cell(double v, const char* spec = "{:.4g}") {
   return std::isnan(v) ? std::string("-") : fmt::format(fmt::runtime(spec), v);
 }
 
-// The summary table on stdout: one row per policy.
+// The summary table on stdout: one row per policy; success (and secure) where the scenario
+// judges them.
 void print_table(const std::vector<std::string>& labels, const std::vector<SimulateResult>& runs) {
   std::size_t w = 6;
   for (const auto& l : labels) w = std::max(w, l.size());
+  const bool success = !runs.empty() && runs.front().success >= 0;
+  const bool secure = !runs.empty() && runs.front().secure >= 0;
+  auto yes_no = [](int v) { return v > 0 ? "yes" : "no"; };
   std::cout << fmt::format(
-      "{:<{}}  {:>10}  {:>5}  {:>10}  {:>11}  {:>10}  {:>10}  {:>10}  {:>10}\n", "policy", w,
-      "return", "steps", "settling/s", "overshoot/%", "rise/s", "IAE", "effort", "peak_input");
+      "{:<{}}  {:>10}  {:>5}  {:>10}  {:>11}  {:>10}  {:>10}  {:>10}  {:>10}{}{}\n", "policy", w,
+      "return", "steps", "settling/s", "overshoot/%", "rise/s", "IAE", "effort", "peak_input",
+      success ? "  success" : "", secure ? "  secure" : "");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SimulateResult& r = runs[i];
     const ControlMetrics& m = r.metrics;
     std::cout << fmt::format(
-        "{:<{}}  {:>10.6g}  {:>5}  {:>10}  {:>11}  {:>10}  {:>10}  {:>10}  {:>10}{}\n", labels[i],
-        w, r.total_reward, r.steps, cell(m.settling_time), cell(m.overshoot, "{:.3g}"),
+        "{:<{}}  {:>10.6g}  {:>5}  {:>10}  {:>11}  {:>10}  {:>10}  {:>10}  {:>10}{}{}{}\n",
+        labels[i], w, r.total_reward, r.steps, cell(m.settling_time), cell(m.overshoot, "{:.3g}"),
         cell(m.rise_time), cell(m.iae), cell(m.effort), cell(m.peak_input),
+        success ? fmt::format("  {:>7}", yes_no(r.success)) : std::string(),
+        secure ? fmt::format("  {:>6}", yes_no(r.secure)) : std::string(),
         r.terminated ? "  (terminated)" : "");
   }
 }

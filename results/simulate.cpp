@@ -132,6 +132,10 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt) {
   }
   if (res.failure.empty()) write_row(false);
   flush();
+  if (env->has_success()) res.success = env->success() ? 1 : 0;
+  const bool defines_secure = std::any_of(s.env.define.begin(), s.env.define.end(),
+                                          [](const auto& d) { return d.first == "secure"; });
+  if (defines_secure) res.secure = env->vars()[env->vars().find("secure")] != 0.0 ? 1 : 0;
   if (!streaming) res.csv = std::move(rows);
   res.final_state = env->state();
   res.metrics = recorder->metrics();
@@ -153,13 +157,19 @@ std::string trajectory_units_csv(const Scenario& s) {
 std::string simulate_metrics_csv(const std::vector<std::string>& labels,
                                  const std::vector<SimulateResult>& runs) {
   std::vector<std::string> header{"policy", "return", "steps", "terminated", "failure"};
+  const bool success = !runs.empty() && runs.front().success >= 0;
+  const bool secure = !runs.empty() && runs.front().secure >= 0;
   for (const auto& n : ControlMetrics::names()) header.push_back(n);
+  if (success) header.push_back("success");
+  if (secure) header.push_back("secure");
   CsvWriter csv(header);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SimulateResult& r = runs[i];
     csv.add(labels[i]).add(r.total_reward).add(r.steps).add(static_cast<long>(r.terminated));
     csv.add(r.failure);
     for (double v : r.metrics.values()) std::isnan(v) ? csv.add(std::string()) : csv.add(v);
+    if (success) csv.add(static_cast<long>(r.success));
+    if (secure) csv.add(static_cast<long>(r.secure));
     csv.end_row();
   }
   return csv.text();

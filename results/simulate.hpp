@@ -39,6 +39,10 @@ struct SimulateResult {
   std::string csv;
   std::vector<double> final_state;
   ControlMetrics metrics;  // of the rollout (the scenario's metrics: section)
+  // env.success_if at the end of the rollout, as training and evaluation judge an episode
+  // (1 or 0), and -1 for a scenario without success_if; `secure` likewise for a variable
+  // named `secure` in env.define (the crane's grasp held by both jaws and the plate).
+  int success = -1, secure = -1;
 };
 
 // Throws ScenarioError for bad settings (e.g. LQR weights of the wrong size, a policy that is
@@ -50,8 +54,9 @@ SimulateResult simulate(const Scenario& s, const SimulateOptions& opt);
 // plant's units) and reward (none).
 std::string trajectory_units_csv(const Scenario& s);
 
-// metrics.csv: one row per rollout: policy, return, steps, terminated, failure, then the
-// control metrics (ControlMetrics::names(), empty where undefined).
+// metrics.csv: one row per rollout: policy, return, steps, terminated, failure, the control
+// metrics (ControlMetrics::names(), empty where undefined), then success and secure (1 or 0),
+// each only where the rollouts have it.
 std::string simulate_metrics_csv(const std::vector<std::string>& labels,
                                  const std::vector<SimulateResult>& runs);
 
