@@ -1,21 +1,16 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string_view>
-#include <utility>
 
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/safetensors.hpp"
+#include "core/io/streamed_file.hpp"
 #include "results/simulate.hpp"
 
 namespace rlx::cli {
@@ -52,44 +47,6 @@ std::vector<std::string> default_labels(const std::vector<std::string>& policies
       }
   return labels;
 }
-
-// A file written in pieces to a temporary beside it and renamed over it by commit(), as
-// write_file_atomic does for a whole string: a reader never sees half a trajectory, and a
-// rollout that fails on bad input leaves nothing behind (the destructor removes the
-// temporary).
-class StreamedFile {
- public:
-  explicit StreamedFile(std::string path)
-      : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
-    file_ = std::fopen(tmp_.c_str(), "wb");
-    if (file_ == nullptr) fail("open");
-  }
-  StreamedFile(const StreamedFile&) = delete;
-  StreamedFile& operator=(const StreamedFile&) = delete;
-  ~StreamedFile() {
-    if (file_ != nullptr) std::fclose(file_);
-    if (!committed_) std::remove(tmp_.c_str());
-  }
-  void write(std::string_view text) {
-    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail("write");
-  }
-  void commit() {
-    if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0) fail("fsync");
-    const int rc = std::fclose(file_);
-    file_ = nullptr;
-    if (rc != 0) fail("close");
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail("rename");
-    committed_ = true;
-  }
-
- private:
-  [[noreturn]] void fail(const char* what) const {
-    throw std::runtime_error("cannot write '" + path_ + "': " + what + ": " + std::strerror(errno));
-  }
-  std::string path_, tmp_;
-  std::FILE* file_ = nullptr;
-  bool committed_ = false;
-};
 
 std::string cell(double v, const char* spec = "{:.4g}") {
   return std::isnan(v) ? std::string("-") : fmt::format(fmt::runtime(spec), v);

@@ -140,6 +140,10 @@ void prepare_directory(const Grid& g, const SweepManifest& m, const SweepOptions
                               n == 1 ? "" : "s");
     return;
   }
+  // A sweep killed while writing sweep.json left only its temporary: nothing of a sweep.
+  if (fs::exists(opt.out_dir) && !fs::is_empty(opt.out_dir) &&
+      holds_only_stale_temporaries(opt.out_dir))
+    remove_stale_temporaries(opt.out_dir);
   if (fs::exists(opt.out_dir) && !fs::is_empty(opt.out_dir))
     throw ScenarioError(opt.out_dir +
                         ": exists and is not empty (and holds no sweep.json); expected a new or "

@@ -551,6 +551,9 @@ void prepare_train_out(const std::string& out_dir, const std::vector<std::uint64
       if (ec) throw IoError("--force: cannot remove '" + dir + "': " + ec.message());
       continue;
     }
+    // A run killed while writing its first file (config.yaml) left only its temporary.
+    if (!resume && !fs::is_empty(dir, ec) && holds_only_stale_temporaries(dir))
+      remove_stale_temporaries(dir);
     if (!resume && !fs::is_empty(dir, ec))
       throw ScenarioError(
           "'" + dir +

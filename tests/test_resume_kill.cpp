@@ -1,7 +1,7 @@
 // Issue 16, "a killed sweep never resumes into wrong results": a run killed at any commit
 // point (right after any rename of the atomic-file layer, through its RLX_TEST_ fault
-// injection, core/io/atomic_file.hpp) and then continued with --resume ends with the bytes of
-// a run never killed; no temporary survives; a full disk (ENOSPC) is a clean exit 2 that
+// injection, core/io/fault_injection.hpp) and then continued with --resume ends with the
+// bytes of a run never killed; no temporary survives; a full disk (ENOSPC) is a clean exit 2 that
 // leaves the last checkpoint intact and is retried by --resume. Before the completion marker,
 // the three kills of the issue resumed into a failed trial, a stale summary taken as final
 // and a run reported finished at step 5500.
