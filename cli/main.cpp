@@ -88,14 +88,16 @@ Command add_train(CLI::App& app, Overrides& overrides) {
   auto* cmd = app.add_subcommand(
       "train", "Train the scenario's learner, one trial per seed of train.seeds, in DIR/seed<k>/");
   struct Opts {
-    std::string file, out = "runs", tensorboard;
+    std::string file, out, tensorboard;
     std::vector<unsigned long long> seeds;
     bool resume = false, force = false;
     int env_threads = 1;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scenario", o->file, "Scenario YAML file")->required();
-  cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->add_option("--out", o->out,
+                  "Output directory (default: runs/<scenario name>, or runs/<name>_2, _3, ... "
+                  "when that holds a run; --resume and --force take the last of them)");
   cmd->add_option("--seed", o->seeds, "Train only these seeds (repeatable; default train.seeds)")
       ->check(rlx::cli::seed_value());
   cmd->add_flag("--resume", o->resume,

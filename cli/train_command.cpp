@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -10,13 +11,14 @@
 #include "cli/logging.hpp"
 #include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
+#include "results/default_out.hpp"
 #include "results/resume_hint.hpp"
 #include "results/statistics.hpp"
 #include "results/train_run.hpp"
 
 namespace rlx::cli {
 int run_train(const std::string& file, const std::vector<std::string>& overrides,
-              const std::string& out, const std::vector<unsigned long long>& seeds, bool resume,
+              const std::string& out_arg, const std::vector<unsigned long long>& seeds, bool resume,
               bool force, int env_threads, const std::string& tensorboard_dir) {
   // Bad input and outputs that cannot be written (disk full, --out a file) exit 2.
   return run_guarded("train", [&] {
@@ -24,7 +26,12 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
       throw ScenarioError("--resume and --force exclude each other: continue or start over");
     Scenario s = load_scenario(file, overrides);
     if (!seeds.empty()) s.train.seeds.assign(seeds.begin(), seeds.end());
+    const std::string name = s.name.empty() ? std::filesystem::path(file).stem().string() : s.name;
+    const std::string out = out_arg.empty() ? default_train_out(name, resume || force) : out_arg;
     prepare_train_out(out, s.train.seeds, resume, force);
+    if (out_arg.empty())
+      spdlog::info("train: writing {}/ (no --out given: runs/<scenario name>, numbered when taken)",
+                   out);
     TrainOptions opt;
     opt.out_dir = out;
     opt.resume = resume;
@@ -34,9 +41,10 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
     opt.env_threads = env_threads;
     opt.tensorboard_dir = tensorboard_dir;
     if (env_threads > s.train.n_envs)
-      spdlog::warn("--env-threads {}: train.n_envs is {}, so {} thread(s) step its envs (raise "
-                   "train.n_envs to use more)",
-                   env_threads, s.train.n_envs, s.train.n_envs);
+      spdlog::warn(
+          "--env-threads {}: train.n_envs is {}, so {} thread(s) step its envs (raise "
+          "train.n_envs to use more)",
+          env_threads, s.train.n_envs, s.train.n_envs);
     int failed = 0;
     std::vector<double> finals;
     for (std::size_t i = 0; i < s.train.seeds.size(); ++i) {
