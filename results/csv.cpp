@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 
 namespace rlx {
 
@@ -48,67 +50,113 @@ void CsvWriter::end_row() {
   cell_ = 0;
 }
 
-CsvTable parse_csv(const std::string& text, const std::string& what) {
-  CsvTable t;
-  std::vector<std::string> row;
-  std::string cell;
-  bool quoted = false, any = false;
-  int line = 1;
-  auto end_row = [&]() {
-    row.push_back(cell);
-    cell.clear();
-    if (t.header.empty()) {
-      t.header = row;
-    } else if (row.size() != t.header.size()) {
-      throw std::runtime_error(what + ":" + std::to_string(line) + ": " +
-                               std::to_string(row.size()) + " cells, the header has " +
-                               std::to_string(t.header.size()));
-    } else {
-      t.rows.push_back(row);
-    }
-    row.clear();
-    any = false;
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
+namespace {
+
+// RFC 4180 text -> CsvTable, fed in pieces (a file is read in 64 KiB chunks), so that what
+// it holds is bounded by kMaxCsvLineBytes and kMaxCsvRows, never by the input's length.
+class CsvParser {
+ public:
+  explicit CsvParser(std::string what) : what_(std::move(what)) {}
+
+  void feed(std::string_view text) {
+    for (const char c : text) take(c);
+  }
+
+  CsvTable finish() {
+    if (quote_pending_) quoted_ = quote_pending_ = false;  // the closing quote ended the text
+    if (quoted_) throw std::runtime_error(what_ + ": unterminated quoted cell");
+    if (any_ || !cell_.empty()) end_row();
+    if (t_.header.empty()) throw std::runtime_error(what_ + ": empty file, expected a CSV header");
+    return std::move(t_);
+  }
+
+ private:
+  void take(char c) {
+    if (++row_bytes_ > kMaxCsvLineBytes)
+      throw std::runtime_error(
+          fmt::format("{}:{}: a line longer than {} MiB (the CSV line limit); expected a CSV table",
+                      what_, line_, kMaxCsvLineBytes >> 20));
+    if (quote_pending_) {  // a '"' inside quotes: "" is a quote, anything else closes them
+      quote_pending_ = false;
+      if (c == '"') {
+        cell_ += '"';
+        return;
       }
-      continue;
+      quoted_ = false;
+    } else if (quoted_) {
+      if (c == '"')
+        quote_pending_ = true;
+      else
+        cell_ += c;
+      return;
     }
     if (c == '"') {
-      quoted = true;
-      any = true;
+      quoted_ = true;
+      any_ = true;
     } else if (c == ',') {
-      row.push_back(cell);
-      cell.clear();
-      any = true;
+      row_.push_back(std::move(cell_));
+      cell_.clear();
+      any_ = true;
     } else if (c == '\n') {
       end_row();
-      ++line;
+      ++line_;
     } else if (c != '\r') {
-      cell += c;
-      any = true;
+      cell_ += c;
+      any_ = true;
     }
   }
-  if (quoted) throw std::runtime_error(what + ": unterminated quoted cell");
-  if (any || !cell.empty()) end_row();
-  if (t.header.empty()) throw std::runtime_error(what + ": empty file, expected a CSV header");
-  return t;
+
+  void end_row() {
+    row_.push_back(std::move(cell_));
+    cell_.clear();
+    row_bytes_ = 0;
+    if (t_.header.empty()) {
+      t_.header = std::move(row_);
+    } else if (row_.size() != t_.header.size()) {
+      throw std::runtime_error(what_ + ":" + std::to_string(line_) + ": " +
+                               std::to_string(row_.size()) + " cells, the header has " +
+                               std::to_string(t_.header.size()));
+    } else if (t_.rows.size() >= kMaxCsvRows) {
+      throw std::runtime_error(fmt::format(
+          "{}: more than {} rows (the CSV row limit); expected a table of at most that many", what_,
+          kMaxCsvRows));
+    } else {
+      t_.rows.push_back(std::move(row_));
+    }
+    row_.clear();
+    any_ = false;
+  }
+
+  std::string what_;
+  CsvTable t_;
+  std::vector<std::string> row_;
+  std::string cell_;
+  bool quoted_ = false, quote_pending_ = false, any_ = false;
+  int line_ = 1;
+  std::size_t row_bytes_ = 0;  // of the row being read, its quoted line breaks included
+};
+
+}  // namespace
+
+CsvTable parse_csv(const std::string& text, const std::string& what) {
+  CsvParser p(what);
+  p.feed(text);
+  return p.finish();
 }
 
 CsvTable read_csv_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error("'" + path + "' is a directory; expected a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_csv(ss.str(), path);
+  CsvParser p(path);
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    p.feed(std::string_view(buf, static_cast<std::size_t>(in.gcount())));
+  }
+  return p.finish();
 }
 
 }  // namespace rlx

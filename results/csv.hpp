@@ -1,6 +1,7 @@
 #pragma once
 // CSV: writing with deterministic number formatting (the shortest decimal that reads back
 // to the same double, fmt's "{}"), so identical runs give identical bytes; and reading back.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,14 @@ struct CsvTable {
   std::vector<std::vector<std::string>> rows;
 };
 
-// Throws std::runtime_error naming the file and line for an unreadable or ragged CSV.
+// What a CSV may hold (docs/reliability.md, input limits): a line (a row, its quoted line
+// breaks included) of at most 1 MiB, and at most 5,000,000 rows below the header, so an
+// endless input (/dev/zero) or a huge one is refused instead of filling memory.
+inline constexpr std::size_t kMaxCsvLineBytes = std::size_t{1} << 20;
+inline constexpr std::size_t kMaxCsvRows = 5000000;
+
+// Throws std::runtime_error naming the file and line for an unreadable or ragged CSV, or
+// one past a limit (naming it).
 CsvTable parse_csv(const std::string& text, const std::string& what);
 CsvTable read_csv_file(const std::string& path);
 

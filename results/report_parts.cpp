@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/io/bounded_read.hpp"
 #include "results/csv_column.hpp"
 #include "results/diff.hpp"
 #include "results/html.hpp"
@@ -30,11 +31,7 @@ const char* const kBandCaption =
 }  // namespace
 
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open '" + p.string() + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_file_bounded(p.string(), kMaxRunFileBytes, "run-file");
 }
 
 nlohmann::json read_json(const fs::path& p) {

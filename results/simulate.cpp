@@ -41,7 +41,7 @@ InputRule make_input_rule(const Scenario& s, Env& env, const SimulateOptions& op
     }
     return [p](Env& e, const std::vector<double>&, Rng& rng, double* u) { p->act(e, rng, u); };
   }
-  if (!std::filesystem::is_regular_file(opt.policy) && !std::filesystem::is_directory(opt.policy))
+  if (std::error_code ec; !std::filesystem::exists(opt.policy, ec))  // a file, a directory
     throw ScenarioError("--policy " + opt.policy + ": " +
                         unknown_name_message("controller", opt.policy, scripted) +
                         ", or the path of a checkpoint.safetensors (no such file)");

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/io/bounded_read.hpp"
+
 namespace rlx {
 
 std::string SweepManifest::setting_dir(std::size_t setting) const {
@@ -77,10 +79,11 @@ std::string manifest_json(const SweepManifest& m) {
 }
 
 SweepManifest read_manifest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read '" + path + "': not a sweep directory");
+  if (!std::ifstream(path))
+    throw std::runtime_error("cannot read '" + path + "': not a sweep directory");
+  const std::string text = read_file_bounded(path, kMaxRunFileBytes, "run-file");
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = nlohmann::json::parse(text);
     SweepManifest m;
     m.name = j.at("name").get<std::string>();
     m.grid_file = j.at("grid").get<std::string>();

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/bounded_read.hpp"
 #include "results/eval_run.hpp"
 #include "results/train_run.hpp"
 
@@ -89,8 +90,8 @@ std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
     opt.env_threads = env_threads;
     const TrialOutcome t = train_trial(setting.scenario, seed, opt);
     if (t.status == "interrupted") return std::nullopt;
-    std::ifstream in(t.dir + "/summary.json");
-    const nlohmann::json summary = nlohmann::json::parse(in);
+    const nlohmann::json summary = nlohmann::json::parse(
+        read_file_bounded(t.dir + "/summary.json", kMaxRunFileBytes, "run-file"));
     r.wall_s = summary.at("wall_s").get<double>();
     if (t.status != "ok") {
       r.status = one_line(t.status);
@@ -138,10 +139,10 @@ void write_trial_result(const std::string& path, const TrialResult& r,
 
 std::optional<TrialResult> read_trial_result(const std::string& path,
                                              const std::vector<MetricSpec>& metrics) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
+  if (!std::ifstream(path)) return std::nullopt;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j =
+        nlohmann::json::parse(read_file_bounded(path, kMaxRunFileBytes, "run-file"));
     TrialResult r;
     r.trial = j.at("trial").get<std::size_t>();
     r.status = j.at("status").get<std::string>();

@@ -13,6 +13,7 @@
 
 #include "core/config_error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/bounded_read.hpp"
 #include "core/io/safetensors.hpp"
 #include "learners/registry.hpp"
 #include "results/checkpoint_format.hpp"
@@ -99,10 +100,7 @@ std::vector<double> read_timing(const std::string& path) {
 // completion marker, written after the last commit, is on disk (write_completion_marker), and
 // --resume rewrites them all from the checkpoint otherwise.
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+  return read_file_bounded(path, kMaxRunFileBytes, "run-file");
 }
 
 // A checkpoint: the learner's and the trainer's state, with the scenario and run metadata.
@@ -312,7 +310,7 @@ LearnerMetrics restore_trial(const std::string& ckpt_path, const std::string& di
   try {
     walls = read_timing(dir + "/timing.csv");
     if (!walls.empty()) elapsed = walls.back();
-    std::ifstream sj(dir + "/summary.json");
+    const std::string sj = read_file_bounded(dir + "/summary.json", kMaxRunFileBytes, "run-file");
     elapsed = std::max(elapsed, nlohmann::json::parse(sj).value("wall_s", elapsed));
   } catch (const std::exception&) {
   }

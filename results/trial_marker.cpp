@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/bounded_read.hpp"
 #include "core/io/safetensors.hpp"
 
 namespace rlx {
@@ -17,10 +18,10 @@ void write_trial_marker(const std::string& trial_dir, const TrialMarker& m) {
 
 std::optional<TrialMarker> read_trial_marker(const std::string& trial_dir) {
   const std::string path = trial_marker_path(trial_dir);
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
+  if (!std::ifstream(path)) return std::nullopt;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j =
+        nlohmann::json::parse(read_file_bounded(path, kMaxRunFileBytes, "run-file"));
     return TrialMarker{j.at("status").get<std::string>(), j.at("steps").get<long>()};
   } catch (const std::exception& e) {
     // Written atomically, so only a hand edit or a damaged disk gets here.

@@ -1,13 +1,17 @@
 #include "core/io/safetensors.hpp"
 
+#include <fmt/format.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/bounded_read.hpp"
 
 namespace rlx {
 namespace {
@@ -81,6 +85,17 @@ std::string serialize_safetensors(const TensorStore& store) {
   return out + json + data;
 }
 
+namespace {
+
+std::string header_over_limit(const std::string& what, std::uint64_t n) {
+  return fmt::format(
+      "'{}' is not a valid rlx checkpoint: header length {} is over the {}-byte header limit "
+      "of the safetensors format",
+      what, n, kMaxSafetensorsHeaderBytes);
+}
+
+}  // namespace
+
 TensorStore parse_safetensors(const std::string& bytes, const std::string& what) {
   auto fail = [&](const std::string& why) -> void {
     throw CheckpointError("'" + what + "' is not a valid rlx checkpoint: " + why);
@@ -96,6 +111,7 @@ TensorStore parse_safetensors(const std::string& bytes, const std::string& what)
     throw CheckpointError("'" + what +
                           "' is not a safetensors file (no JSON header after the 8-byte length; "
                           "expected a checkpoint.safetensors written by rlx train)");
+  if (n > kMaxSafetensorsHeaderBytes) throw CheckpointError(header_over_limit(what, n));
   if (n > bytes.size() - 8)
     fail("header length " + std::to_string(n) + " exceeds the file (truncated)");
   nlohmann::json header;
@@ -174,11 +190,49 @@ void save_safetensors(const std::string& path, const TensorStore& store) {
 }
 
 TensorStore load_safetensors(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw CheckpointError("'" + path + "' is a directory; expected a checkpoint.safetensors");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError("cannot open checkpoint '" + path + "': " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_safetensors(ss.str(), path);
+  // Up to `n` more bytes onto `bytes`, in pieces (a short file ends the reading early).
+  std::string bytes;
+  auto read_more = [&](std::uint64_t n) {
+    char buf[1 << 16];
+    while (n > 0 && in) {
+      in.read(buf, static_cast<std::streamsize>(std::min<std::uint64_t>(n, sizeof buf)));
+      const auto got = static_cast<std::size_t>(in.gcount());
+      bytes.append(buf, got);
+      n -= got;
+    }
+  };
+  read_more(9);  // the length and the header's first byte
+  if (bytes.size() < 9 || bytes[8] != '{') return parse_safetensors(bytes, path);  // its message
+  std::uint64_t n = 0;
+  for (int i = 0; i < 8; ++i)
+    n |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[static_cast<std::size_t>(i)]))
+         << (8 * i);
+  if (n == 0) return parse_safetensors(bytes, path);  // no header: its message
+  if (n > kMaxSafetensorsHeaderBytes) throw CheckpointError(header_over_limit(path, n));
+  read_more(n - 1);
+  if (bytes.size() < 8 + n) return parse_safetensors(bytes, path);  // truncated
+  // The tensor bytes the header declares: the end of the last tensor.
+  std::uint64_t declared = 0;
+  try {
+    const nlohmann::json header = nlohmann::json::parse(bytes.substr(8, n));
+    for (const auto& [name, info] : header.items())
+      if (name != "__metadata__")
+        declared = std::max(declared, info.at("data_offsets").at(1).get<std::uint64_t>());
+  } catch (const nlohmann::json::exception&) {
+    return parse_safetensors(bytes, path);  // names what is wrong with the header
+  }
+  if (declared > kMaxCheckpointDataBytes)
+    throw CheckpointError(fmt::format(
+        "'{}' is not a valid rlx checkpoint: its header declares {} bytes of tensors, over the "
+        "{} checkpoint limit",
+        path, declared, size_text(kMaxCheckpointDataBytes)));
+  read_more(declared + 1);  // one byte past them: a longer file fails the checksum
+  return parse_safetensors(bytes, path);
 }
 
 }  // namespace rlx

@@ -8,6 +8,7 @@
 // checksum (checkpoint formats 1 and 2, results/checkpoint_format.hpp) still load; a file
 // whose "rlx.format" is kFirstFormatWithHeaderCrc or later must have it. Neither checksum
 // key is in the store that parse_safetensors returns.
+#include <cstddef>
 #include <string>
 
 #include "core/io/tensor_store.hpp"
@@ -16,6 +17,13 @@ namespace rlx {
 
 // The checkpoint format (results/checkpoint_format.hpp) that added "rlx.header_crc32".
 inline constexpr int kFirstFormatWithHeaderCrc = 3;
+
+// What a checkpoint may declare (docs/reliability.md, input limits): a JSON header of at
+// most 100,000,000 bytes (the safetensors format's own limit) and tensors of at most 16 GiB
+// in all (a replay buffer of 10^7 transitions of the crane is about 1.7 GB). A file is read
+// by these declared sizes, so /dev/zero or an endless pipe never fills memory.
+inline constexpr std::size_t kMaxSafetensorsHeaderBytes = 100000000;
+inline constexpr std::size_t kMaxCheckpointDataBytes = std::size_t{16} << 30;
 
 class CheckpointError : public std::runtime_error {
  public:
@@ -26,7 +34,8 @@ std::string serialize_safetensors(const TensorStore& store);
 // Throws CheckpointError naming `what` (the file) on any inconsistency.
 TensorStore parse_safetensors(const std::string& bytes, const std::string& what);
 
-// Atomic write (temporary file, fsync, rename) and read.
+// Atomic write (temporary file, fsync, rename) and read: the 8-byte length, the header,
+// then exactly the tensor bytes it declares.
 void save_safetensors(const std::string& path, const TensorStore& store);
 TensorStore load_safetensors(const std::string& path);
 
