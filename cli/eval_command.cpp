@@ -29,9 +29,9 @@ int run_eval(const std::string& checkpoint, const std::vector<std::string>& over
       },
       2);
   if (code != 0) return code;
-  std::cout << fmt::format("{} ({} after {} steps): {} episodes, return {:.6g} +- {:.3g} (std)",
-                           r.scenario_name, r.learner, r.trained_steps, r.episodes, r.mean_return,
-                           r.std_return);
+  std::cout << fmt::format("{} ({} after {} steps): {} episode{}, return {:.6g} +- {:.3g} (std)",
+                           r.scenario_name, r.learner, r.trained_steps, r.episodes,
+                           r.episodes == 1 ? "" : "s", r.mean_return, r.std_return);
   if (r.success_rate >= 0) std::cout << fmt::format(", success {:.0f}%", 100 * r.success_rate);
   if (r.has_error)
     std::cout << fmt::format(", mean final error {:.4g} (mean square {:.4g}, rms {:.4g})",

@@ -62,9 +62,10 @@ int run_train(const std::string& file, const std::vector<std::string>& overrides
       if (t.status != "ok") ++failed;
       if (t.status == "ok") finals.push_back(t.final_eval.mean_return);
       std::cout << fmt::format(
-          "seed {}: {}{}, {} steps, final eval {:.6g} +- {:.3g} (std over {} episodes){} -> {}\n",
+          "seed {}: {}{}, {} steps, final eval {:.6g} +- {:.3g} (std over {} episode{}){} -> {}\n",
           t.seed, t.status, t.skipped ? " (already finished)" : "", t.steps,
           t.final_eval.mean_return, t.final_eval.std_return, s.train.eval.episodes,
+          s.train.eval.episodes == 1 ? "" : "s",
           t.final_eval.success_rate >= 0
               ? fmt::format(", success {:.0f}%", 100 * t.final_eval.success_rate)
               : std::string(),

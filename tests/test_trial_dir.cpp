@@ -32,6 +32,9 @@ TEST_CASE("a trial directory stands for its checkpoint; a run directory names on
   CHECK(out == by_file);
   CHECK(run_rlx("eval " + run + "/seed0/ --episodes 2", out) == 0);
   CHECK(out == by_file);
+  // Issue 37, item 9: counts agree with their nouns.
+  CHECK(run_rlx("eval " + run + "/seed0 --episodes 1", out) == 0);
+  CHECK_THAT(out, Catch::Contains(" 1 episode, return"));
 
   CHECK(run_rlx("eval " + run + " --episodes 2", out) == 2);
   CHECK_THAT(out, Catch::Contains("'" + run +
