@@ -31,7 +31,7 @@ int run_export(const std::string& checkpoint, const std::string& format, const s
 
 int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, int jobs, bool resume, const std::string& shard,
-              int env_threads);
+              int env_threads, const std::string& tensorboard_dir);
 int run_merge(const std::vector<std::string>& dirs, const std::string& out);
 
 int run_diff(const std::string& a, const std::string& b, double rtol, double atol,

@@ -124,7 +124,7 @@ Command add_sweep(CLI::App& app, Overrides& overrides) {
       "Run every (setting, seed) of a grid file in parallel; write results.csv (one row per "
       "trial), table.csv and table.md (grouped by setting)");
   struct Opts {
-    std::string file, out, shard;
+    std::string file, out, shard, tensorboard;
     int jobs = 0, env_threads = 1;
     bool resume = false;
   };
@@ -146,12 +146,15 @@ Command add_sweep(CLI::App& app, Overrides& overrides) {
                   std::string(kEnvThreadsHelp) + "; per trial, so --jobs x this threads in all")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--tensorboard", o->tensorboard,
+                  "Also write every trial's TensorBoard events to DIR/trials/<setting>/seed<k>/ "
+                  "(as rlx train --tensorboard; point TensorBoard at DIR)");
   cmd->add_option("--set", overrides,
                   "Override a key of the base scenario for every trial, "
                   "e.g. --set train.steps=2000 (repeatable)");
   return {cmd, [o, &overrides] {
             return rlx::cli::run_sweep(o->file, overrides, o->out, o->jobs, o->resume, o->shard,
-                                       o->env_threads);
+                                       o->env_threads, o->tensorboard);
           }};
 }
 

@@ -43,7 +43,7 @@ bool parse_shard(const std::string& text, int& k, int& n) {
 
 int run_sweep(const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out, int jobs, bool resume, const std::string& shard,
-              int env_threads) {
+              int env_threads, const std::string& tensorboard_dir) {
   // Bad input and outputs that cannot be written (disk full, --out a file) exit 2.
   return run_guarded("sweep", [&] {
     SweepOptions opt;
@@ -60,6 +60,7 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
     opt.tty = ::isatty(STDERR_FILENO) != 0;
     opt.stop_requested = install_interrupt_handler();
     opt.env_threads = env_threads;
+    opt.tensorboard_dir = tensorboard_dir;
     const SweepSummary s = run_sweep(g, opt);
     if (s.interrupted) {
       std::vector<std::string> extra;

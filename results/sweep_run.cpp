@@ -240,7 +240,10 @@ bool run_pool(const Grid& g, const SweepManifest& m, const SweepOptions& opt, un
       const std::size_t slot = progress.started();
       std::optional<TrialResult> r = run_sweep_trial(
           g, trial, dir, opt.stop_requested,
-          [&progress, slot](double f) { progress.advance(slot, f); }, opt.env_threads);
+          [&progress, slot](double f) { progress.advance(slot, f); }, opt.env_threads,
+          opt.tensorboard_dir.empty()
+              ? std::string()
+              : opt.tensorboard_dir + "/" + m.setting_dir(m.setting_of(trial)));
       if (r) {
         write_trial_result(trial_result_path(dir, m.seed_of(trial)), *r, g.metrics);
       } else {

@@ -21,6 +21,9 @@ struct SweepOptions {
   bool tty = false;                      // overwrite one progress line
   const volatile int* stop_requested = nullptr;  // Ctrl-C: checkpoint running trials, stop
   int env_threads = 1;                           // threads per trial for its envs
+  // `rlx sweep --tensorboard DIR`: each trial's events in DIR/trials/<setting>/seed<k>/, so one
+  // TensorBoard log directory shows every setting and seed.
+  std::string tensorboard_dir;
 };
 
 struct SweepSummary {

@@ -74,8 +74,8 @@ std::string trial_result_path(const std::string& setting_dir, std::uint64_t seed
 std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
                                            const std::string& setting_dir,
                                            const volatile int* stop_requested,
-                                           std::function<void(double)> on_progress,
-                                           int env_threads) {
+                                           std::function<void(double)> on_progress, int env_threads,
+                                           const std::string& tensorboard_dir) {
   const GridSetting& setting = g.settings[trial / g.seeds.size()];
   const std::uint64_t seed = g.seeds[trial % g.seeds.size()];
   TrialResult r;
@@ -88,6 +88,7 @@ std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
     opt.stop_requested = stop_requested;
     opt.on_progress = std::move(on_progress);
     opt.env_threads = env_threads;
+    opt.tensorboard_dir = tensorboard_dir;
     const TrialOutcome t = train_trial(setting.scenario, seed, opt);
     if (t.status == "interrupted") return std::nullopt;
     const nlohmann::json summary = nlohmann::json::parse(

@@ -22,12 +22,14 @@ struct TrialResult {
 // Trains trial `trial` of the grid in `setting_dir`/seed<k> (continuing from a checkpoint
 // found there) and evaluates its metrics. Exceptions of the trial become a failed status.
 // Returns nullopt when `stop_requested` interrupted it (checkpointed; rerun to continue).
-// `on_progress` (may be empty) hears the fraction of the training budget done.
+// `on_progress` (may be empty) hears the fraction of the training budget done. With
+// `tensorboard_dir` the trial also writes TensorBoard events to tensorboard_dir/seed<k>/.
 std::optional<TrialResult> run_sweep_trial(const Grid& g, std::size_t trial,
                                            const std::string& setting_dir,
                                            const volatile int* stop_requested,
                                            std::function<void(double)> on_progress = {},
-                                           int env_threads = 1);
+                                           int env_threads = 1,
+                                           const std::string& tensorboard_dir = "");
 
 // result.json beside the trial's files.
 std::string trial_result_path(const std::string& setting_dir, std::uint64_t seed);

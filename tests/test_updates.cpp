@@ -273,6 +273,29 @@ TEST_CASE("tensorboard: CRC-32C of the check string, and the event file decodes"
   CHECK_FALSE(fs::exists(tmp / "bad" / "seed0"));
 }
 
+TEST_CASE("rlx sweep --tensorboard: every trial's events under DIR/trials/<setting>/seed<k>",
+          "[updates][tensorboard][sweep]") {
+  test::TempDir tmp("tensorboard_sweep");
+  std::string out;
+  REQUIRE(test::run_rlx("sweep " + std::string(RLX_SOURCE_DIR) +
+                            "/scenarios/ci/golden_grid.yaml --quiet --jobs 2 --out " + tmp.str() +
+                            "/sweep --tensorboard " + tmp.str() + "/tb",
+                        out) == 0);
+  long files = 0;
+  for (const auto& setting : fs::directory_iterator(tmp / "sweep" / "trials"))
+    for (const auto& seed : fs::directory_iterator(setting.path())) {
+      const fs::path events =
+          tmp / "tb" / "trials" / setting.path().filename() / seed.path().filename();
+      INFO(events);
+      std::string version;
+      const std::vector<Scalar> scalars = read_events(only_file_in(events), version);
+      CHECK(version == "brain.Event:2");
+      CHECK_FALSE(scalars.empty());
+      ++files;
+    }
+  CHECK(files == 6);  // 2 settings x 3 seeds
+}
+
 TEST_CASE("rlx plot updates: one panel per quantity, one line per seed", "[unit][updates][plot]") {
   test::TempDir tmp("updates_plot");
   const Scenario s = tiny_ppo(128);
