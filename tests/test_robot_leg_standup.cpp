@@ -28,7 +28,7 @@
 //   trajectories (shank rates up to 27 rad/s, the body briefly airborne). One stood for 6 s in
 //   a scratch copy of the model but not in the plant (a last-bit difference in the initial
 //   height suffices); 0 of 20 runs succeed with +-0.1 deg on the keyframes.
-// - Searched on the plant itself, the best (second test case below): crouch at 2.49 s, head
+// - Searched on the plant itself, the best (kept here, not as a test: it is chaotic): crouch at 2.49 s, head
 //   peak 0.653 m (1.004 L), upright only 0.33 s, then falls; under +-0.3 deg perturbations its
 //   peak is typically 0.30 m (0.17-0.57 m over 20 runs).
 // - Searches scoring the mean over 3 perturbed copies (initial pitch +-0.3 deg, Kp +-1 %):
@@ -71,9 +71,9 @@
 // than about 1 in 6. Peak torques: saturated (4 resp. 5 N m) in the rise. Time: the law takes
 // over at 3.24-3.76 s, the head first reaches 0.9 L at 3.3-3.6 s, 6 s upright at 9.6-9.8 s.
 //
-// The first test case asserts the robust half (stand-up law from three crouches); the second
-// documents the best from-lying script at the defaults, [!mayfail] because its numbers are
-// chaotic; the last two assert the two-phase stand-up at foot 0.10 m / 4 N m (the first
+// The first test case asserts the robust half (stand-up law from three crouches); the best
+// from-lying script at the defaults is described above, not tested (its numbers are chaotic:
+// any change to the plant or to MuJoCo moves them); the other two assert the two-phase stand-up at foot 0.10 m / 4 N m (the first
 // candidate, in the order foot 0.10, 0.12, 0.14 x torque 3, 4, 5, that stands from >= 16 of
 // 20 perturbed starts) and at 0.14 m / 5 N m (also with keyframe noise).
 #include <algorithm>
@@ -237,32 +237,6 @@ TEST_CASE("robot_leg: from a crouch on the flat foot the stand-up law stands and
   }
 }
 
-TEST_CASE("robot_leg: the best scripted stand-up from lying found (gets up, does not stay)",
-          "[robot_leg][standup][!mayfail]") {
-  // Documents the search's best plant-exact script from lying on the back at the default
-  // parameters (header): it reaches the crouch at 2.49 s, the head passes 0.9 L (peak 0.653 m
-  // = 1.004 L) but stays up only 0.33 s. The trajectory is chaotic: +-0.3 deg on a keyframe
-  // or on the initial pitch drops the peak to about 0.3 m (sitting). Any change to the plant or
-  // to MuJoCo changes these numbers, hence [!mayfail].
-  const RobotLeg leg;
-  const double length = leg.params().l1 + leg.params().l2 + leg.params().l3;
-  Script c;
-  c.keys = {{-81.59766931977147, 126.12768421290971, 0.66369244098887004},
-            {-91.691866940863761, 91.648220967337508, 0.10970994520399206},
-            {-150, 58.351602836365004, 0.77499852594281349},
-            {21.116399430585837, 66.39215582820998, 0.74461253030282937},
-            {-130.01871621836483, 31.141357973817168, 0.71454778258650775}};
-  c.kp = 47.919598139631027;
-  c.kd = 0.13551938019694379;
-  const Outcome o = run_script(leg, c, 20.0, std::getenv("STANDUP_PRINT") != nullptr);
-  std::printf("standup from lying (best found): crouch at %.2f s, head first at 0.9 L at %.2f s, "
-              "longest upright %.2f s, peak head %.3f m (%.3f L), peak |tau| hip %.2f knee %.2f "
-              "N m\n",
-              o.t_crouch, o.t_first_up, o.up_longest, o.y_peak, o.y_peak / length, o.tau_hip_peak,
-              o.tau_knee_peak);
-  CHECK(o.y_peak >= 0.9 * length);
-  CHECK(o.up_longest < 6.0);  // it falls: no stand-up from lying was found (header)
-}
 
 namespace {
 
