@@ -6,7 +6,8 @@ description: 000 robot leg stand-up with the hip locked (knee only), hierarchica
 plant:
   type: robot_leg
   dt: 0.01
-  params: {hip_locked: true}
+  # Ours, as stand_up.yaml: a 0.14 m foot and 5 N m torques.
+  params: {hip_locked: true, foot_length: 0.14, tau2_max: 5}
 env:
   max_steps: 2000
   init:
