@@ -34,11 +34,14 @@ env:
   terminate_if: [stood, fallen]
   success_if: stood
 reward:
-  # The task's reward (lecture): 1 for the main goal; -1 for a fall (brief section 6's
-  # variant, ours to make failing worse than waiting). The supplementary sub-goal reward is
-  # the learner's (learner.subgoal_reward).
+  # The task's reward (lecture): 1 for the main goal, 0 otherwise; a fall ends the trial with
+  # 0 (the brief's r_fail = 0). Ours, measured: with -1 for a fall (the brief's variant) the
+  # first seed of reproduce.yaml stood up in 0 of 1,900 trials and its policy learned to stay
+  # on the floor (head at 0.14-0.20 L in 6 stochastic rollouts at 3e6 steps): rising risks -1,
+  # lying costs nothing. The supplementary sub-goal reward is the learner's
+  # (learner.subgoal_reward).
   term: expr
-  formula: "stood ? 1 : (fallen ? -1 : 0)"
+  formula: "stood ? 1 : 0"
 learner:
   type: hierarchical
   joint_low: [-5*pi/6, 0]      # the plant's hip_min, knee_min
