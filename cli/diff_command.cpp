@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "results/diff.hpp"
+#include "results/table/diff.hpp"
 
 namespace rlx::cli {
 

@@ -4,9 +4,9 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "results/csv.hpp"
 #include "results/learning_curves.hpp"
 #include "results/plot_output.hpp"
+#include "results/table/csv.hpp"
 #include "results/table_plot.hpp"
 #include "results/trajectory_plot.hpp"
 #include "results/update_plot.hpp"

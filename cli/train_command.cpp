@@ -13,7 +13,7 @@
 #include "core/io/safetensors.hpp"
 #include "results/default_out.hpp"
 #include "results/resume_hint.hpp"
-#include "results/statistics.hpp"
+#include "results/table/statistics.hpp"
 #include "results/train_run.hpp"
 
 namespace rlx::cli {

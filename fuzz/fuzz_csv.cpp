@@ -1,11 +1,11 @@
-// Fuzz target: the CSV reader (results/csv: what rlx diff, merge and report read). Text ->
+// Fuzz target: the CSV reader (results/table/csv: what rlx diff, merge and report read). Text ->
 // CsvTable; a table that parses must survive a write (csv_escape) / read round trip
 // unchanged. Expected error: the reader's std::runtime_error naming the input (ragged row,
 // unterminated quote, empty file); a subclass of it or any other type is a finding.
 #include <typeinfo>
 
 #include "fuzz/fuzz_support.hpp"
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   rlx::fuzz::silence();

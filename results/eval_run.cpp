@@ -6,7 +6,7 @@
 #include "core/learn/trainer.hpp"
 #include "results/checkpoint_format.hpp"
 #include "results/checkpoint_path.hpp"
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
 

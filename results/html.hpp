@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 
 namespace rlx {
 

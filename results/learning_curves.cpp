@@ -8,9 +8,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "results/csv_column.hpp"
-#include "results/statistics.hpp"
 #include "results/sweep_manifest.hpp"
+#include "results/table/csv_column.hpp"
+#include "results/table/statistics.hpp"
 
 namespace rlx {
 namespace fs = std::filesystem;

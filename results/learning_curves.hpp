@@ -19,7 +19,7 @@ struct CurvePoint {
   double steps = 0.0;
   int n = 0;          // seeds with an evaluation at this step
   double mean = 0.0;  // mean over those seeds
-  // mean -/+ t_{0.975, n-1} s / sqrt(n) (results/statistics.hpp); lo = hi = mean for n = 1.
+  // mean -/+ t_{0.975, n-1} s / sqrt(n) (results/table/statistics.hpp); lo = hi = mean for n = 1.
   double lo = 0.0, hi = 0.0;
 };
 

@@ -7,12 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "results/csv_column.hpp"
-#include "results/diff.hpp"
 #include "results/html.hpp"
 #include "results/plot_figure.hpp"
 #include "results/report_parts.hpp"
-#include "results/statistics.hpp"
+#include "results/table/csv_column.hpp"
+#include "results/table/diff.hpp"
+#include "results/table/statistics.hpp"
 #include "results/table_plot.hpp"
 #include "results/trajectory_plot.hpp"
 

@@ -14,7 +14,7 @@
 #include "core/control/scripted_policy.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/checkpoint_policy.hpp"
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {

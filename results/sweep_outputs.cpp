@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
-#include "results/csv.hpp"
 #include "results/sweep_table.hpp"
+#include "results/table/csv.hpp"
 
 namespace rlx {
 namespace {

@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "core/random/rng.hpp"
-#include "results/csv.hpp"
-#include "results/statistics.hpp"
+#include "results/table/csv.hpp"
+#include "results/table/statistics.hpp"
 
 namespace rlx {
 namespace {

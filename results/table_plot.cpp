@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "core/config/names.hpp"
-#include "results/csv_column.hpp"
+#include "results/table/csv_column.hpp"
 
 namespace rlx {
 

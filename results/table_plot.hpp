@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "results/csv.hpp"
 #include "results/plot_figure.hpp"
+#include "results/table/csv.hpp"
 
 namespace rlx {
 

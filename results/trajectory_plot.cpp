@@ -6,7 +6,7 @@
 
 #include "core/sim/plant.hpp"
 #include "plants/registry.hpp"
-#include "results/csv_column.hpp"
+#include "results/table/csv_column.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 

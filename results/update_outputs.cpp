@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 
 namespace rlx {
 

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "results/csv.hpp"
 #include "results/learning_curves.hpp"
+#include "results/table/csv.hpp"
 
 namespace rlx {
 namespace {

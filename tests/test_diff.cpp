@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "results/csv.hpp"
-#include "results/diff.hpp"
+#include "results/table/csv.hpp"
+#include "results/table/diff.hpp"
 
 using namespace rlx;
 

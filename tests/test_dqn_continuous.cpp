@@ -18,7 +18,7 @@
 #include "core/env/env.hpp"
 #include "learners/dqn_continuous.hpp"
 #include "learners/registry.hpp"
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"

@@ -10,9 +10,9 @@
 
 #include "core/config/schema.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/csv.hpp"
 #include "results/eval_run.hpp"
 #include "results/sweep_table.hpp"
+#include "results/table/csv.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"
 #include "scenarios/scenario.hpp"

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "results/csv.hpp"
 #include "results/eval_run.hpp"
 #include "results/simulate.hpp"
+#include "results/table/csv.hpp"
 #include "results/train_run.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 #include "tests/cli_helpers.hpp"
 
 using rlx::test::run_rlx;

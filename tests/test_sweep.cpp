@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "results/diff.hpp"
+#include "results/table/diff.hpp"
 #include "scenarios/grid.hpp"
 #include "tests/cli_helpers.hpp"
 

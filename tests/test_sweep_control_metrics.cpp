@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "results/csv.hpp"
 #include "results/eval_run.hpp"
+#include "results/table/csv.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"
 

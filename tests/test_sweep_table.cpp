@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "results/diff.hpp"
-#include "results/statistics.hpp"
 #include "results/sweep_table.hpp"
+#include "results/table/diff.hpp"
+#include "results/table/statistics.hpp"
 
 using namespace rlx;
 

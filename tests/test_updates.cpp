@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "core/learn/update_log.hpp"
-#include "results/csv.hpp"
 #include "results/report_html.hpp"
+#include "results/table/csv.hpp"
 #include "results/tensorboard.hpp"
 #include "results/train_run.hpp"
 #include "results/update_plot.hpp"

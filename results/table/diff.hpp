@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 
 namespace rlx {
 

@@ -1,4 +1,4 @@
-#include "results/statistics.hpp"
+#include "results/table/statistics.hpp"
 
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>

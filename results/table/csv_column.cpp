@@ -1,4 +1,4 @@
-#include "results/csv_column.hpp"
+#include "results/table/csv_column.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "results/diff.hpp"
+#include "results/table/diff.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "results/csv.hpp"
+#include "results/table/csv.hpp"
 
 #include <fmt/format.h>
 
