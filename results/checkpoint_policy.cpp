@@ -2,8 +2,8 @@
 
 #include "core/config/names.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/checkpoint_format.hpp"
-#include "results/checkpoint_path.hpp"
+#include "results/checkpoint/checkpoint_format.hpp"
+#include "results/checkpoint/checkpoint_path.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"
 

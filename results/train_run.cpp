@@ -16,7 +16,7 @@
 #include "core/io/bounded_read.hpp"
 #include "core/io/safetensors.hpp"
 #include "learners/registry.hpp"
-#include "results/checkpoint_format.hpp"
+#include "results/checkpoint/checkpoint_format.hpp"
 #include "results/progress_line.hpp"
 #include "results/run_log.hpp"
 #include "results/table/csv.hpp"

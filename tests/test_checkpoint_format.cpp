@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/io/safetensors.hpp"
-#include "results/checkpoint_format.hpp"
+#include "results/checkpoint/checkpoint_format.hpp"
 
 using namespace rlx;
 

@@ -27,7 +27,7 @@
 #include "core/io/safetensors.hpp"
 #include "core/learn/policy_graph.hpp"
 #include "learners/registry.hpp"
-#include "results/checkpoint_format.hpp"
+#include "results/checkpoint/checkpoint_format.hpp"
 #include "results/policy_export.hpp"
 #include "results/train_run.hpp"
 #include "scenarios/build_env.hpp"

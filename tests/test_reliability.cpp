@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "core/io/safetensors.hpp"
-#include "results/checkpoint_format.hpp"
+#include "results/checkpoint/checkpoint_format.hpp"
 #include "results/resume_hint.hpp"
 #include "tests/cli_helpers.hpp"
 

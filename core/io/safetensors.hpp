@@ -5,9 +5,9 @@
 // `safetensors.numpy.load_file`. rlx adds metadata "rlx.crc32" over the data section and
 // "rlx.header_crc32" over the JSON header (as nlohmann::json dumps it, without that one key),
 // so truncation and corruption of either are detected on load. Files without the header
-// checksum (checkpoint formats 1 and 2, results/checkpoint_format.hpp) still load; a file
-// whose "rlx.format" is kFirstFormatWithHeaderCrc or later must have it. Neither checksum
-// key is in the store that parse_safetensors returns.
+// checksum (checkpoint formats 1 and 2, results/checkpoint/checkpoint_format.hpp) still load; a
+// file whose "rlx.format" is kFirstFormatWithHeaderCrc or later must have it. Neither checksum key
+// is in the store that parse_safetensors returns.
 #include <cstddef>
 #include <string>
 
@@ -15,7 +15,7 @@
 
 namespace rlx {
 
-// The checkpoint format (results/checkpoint_format.hpp) that added "rlx.header_crc32".
+// The checkpoint format (results/checkpoint/checkpoint_format.hpp) that added "rlx.header_crc32".
 inline constexpr int kFirstFormatWithHeaderCrc = 3;
 
 // What a checkpoint may declare (docs/reliability.md, input limits): a JSON header of at

@@ -1,4 +1,4 @@
-#include "results/checkpoint_format.hpp"
+#include "results/checkpoint/checkpoint_format.hpp"
 
 #include <fmt/format.h>
 

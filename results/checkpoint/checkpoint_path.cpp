@@ -1,4 +1,4 @@
-#include "results/checkpoint_path.hpp"
+#include "results/checkpoint/checkpoint_path.hpp"
 
 #include <fmt/format.h>
 
