@@ -10,9 +10,9 @@
 #include "cli/logging.hpp"
 #include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/resume_hint.hpp"
 #include "results/sweep_merge.hpp"
 #include "results/sweep_run.hpp"
+#include "results/train/resume_hint.hpp"
 
 namespace rlx::cli {
 namespace {

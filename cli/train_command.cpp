@@ -11,10 +11,10 @@
 #include "cli/logging.hpp"
 #include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/default_out.hpp"
-#include "results/resume_hint.hpp"
 #include "results/table/statistics.hpp"
-#include "results/train_run.hpp"
+#include "results/train/default_out.hpp"
+#include "results/train/resume_hint.hpp"
+#include "results/train/train_run.hpp"
 
 namespace rlx::cli {
 int run_train(const std::string& file, const std::vector<std::string>& overrides,

@@ -6,7 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
 #include "results/sweep_run.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"
 #include "scenarios/scenario.hpp"

@@ -5,7 +5,7 @@
 #include "core/config_error.hpp"
 #include "core/random/rng.hpp"
 #include "fuzz/fuzz_support.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 

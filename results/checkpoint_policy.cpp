@@ -4,7 +4,7 @@
 #include "core/io/safetensors.hpp"
 #include "results/checkpoint/checkpoint_format.hpp"
 #include "results/checkpoint/checkpoint_path.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {

@@ -7,7 +7,7 @@
 #include "results/checkpoint/checkpoint_format.hpp"
 #include "results/checkpoint/checkpoint_path.hpp"
 #include "results/table/csv.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/yaml_diff.hpp"
 #include "scenarios/yaml_reader.hpp"

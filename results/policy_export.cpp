@@ -6,7 +6,7 @@
 #include "learners/registry.hpp"
 #include "results/checkpoint/checkpoint_format.hpp"
 #include "results/checkpoint/checkpoint_path.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {

@@ -14,11 +14,11 @@
 
 #include "core/io/atomic_file.hpp"
 #include "results/grid_change.hpp"
-#include "results/progress_line.hpp"
 #include "results/sweep_manifest.hpp"
 #include "results/sweep_outputs.hpp"
 #include "results/sweep_trial.hpp"
-#include "results/train_run.hpp"
+#include "results/train/progress_line.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 
 namespace rlx {

@@ -5,7 +5,7 @@
 // itself is not used, so a test sees every transition), greedy evaluation, checkpoint
 // comparison and the "save mid-run, reload into a fresh learner, continue in lockstep" resume
 // check. Running the rlx binary is tests/cli_helpers.hpp's job; what every learner must do
-// through the real trial runner (results/train_run) is tests/test_learner_conformance.cpp's.
+// through the real trial runner (results/train/train_run) is tests/test_learner_conformance.cpp's.
 #include <Eigen/Dense>
 #include <chrono>
 #include <cstdint>

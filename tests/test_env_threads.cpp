@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/learn/worker_pool.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"

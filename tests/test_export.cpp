@@ -29,7 +29,7 @@
 #include "learners/registry.hpp"
 #include "results/checkpoint/checkpoint_format.hpp"
 #include "results/policy_export.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"

@@ -1,5 +1,5 @@
 // One conformance test for every entry of learner_registry(), run through `rlx train`'s own
-// trial runner (results/train_run: scenario text -> loader -> make_env / make_learner ->
+// trial runner (results/train/train_run: scenario text -> loader -> make_env / make_learner ->
 // Trainer -> episodes.csv, evals.csv, checkpoint.safetensors), so a new learner is covered as
 // soon as it is registered:
 //  (a) act() and act_greedy() give act_dim x n actions: continuous entries in [-1, 1],
@@ -28,7 +28,7 @@
 
 #include "core/io/safetensors.hpp"
 #include "learners/registry.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"

@@ -15,7 +15,7 @@
 #include "core/random/rng.hpp"
 #include "core/sim/integrator.hpp"
 #include "plants/mujoco_plant.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"

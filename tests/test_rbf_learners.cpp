@@ -19,7 +19,7 @@
 #include "learners/rbf_features.hpp"
 #include "learners/registry.hpp"
 #include "learners/td_rbf.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/learner_harness.hpp"
 

@@ -16,7 +16,7 @@
 
 #include "core/io/safetensors.hpp"
 #include "results/checkpoint/checkpoint_format.hpp"
-#include "results/resume_hint.hpp"
+#include "results/train/resume_hint.hpp"
 #include "tests/cli_helpers.hpp"
 
 using namespace rlx;

@@ -8,7 +8,7 @@
 #include "results/eval_run.hpp"
 #include "results/simulate.hpp"
 #include "results/table/csv.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"
 

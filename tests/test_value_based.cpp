@@ -24,7 +24,7 @@
 #include "learners/sarsa.hpp"
 #include "learners/specs.hpp"
 #include "learners/tabular.hpp"
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/learner_harness.hpp"
 

@@ -1,4 +1,4 @@
-#include "results/train_run.hpp"
+#include "results/train/train_run.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -17,11 +17,11 @@
 #include "core/io/safetensors.hpp"
 #include "learners/registry.hpp"
 #include "results/checkpoint/checkpoint_format.hpp"
-#include "results/progress_line.hpp"
-#include "results/run_log.hpp"
 #include "results/table/csv.hpp"
-#include "results/trial_marker.hpp"
-#include "results/update_outputs.hpp"
+#include "results/train/progress_line.hpp"
+#include "results/train/run_log.hpp"
+#include "results/train/trial_marker.hpp"
+#include "results/train/update_outputs.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/yaml_diff.hpp"
 

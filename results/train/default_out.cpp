@@ -1,4 +1,4 @@
-#include "results/default_out.hpp"
+#include "results/train/default_out.hpp"
 
 #include <filesystem>
 

@@ -1,4 +1,4 @@
-#include "results/run_log.hpp"
+#include "results/train/run_log.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/spdlog.h>

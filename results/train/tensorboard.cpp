@@ -1,4 +1,4 @@
-#include "results/tensorboard.hpp"
+#include "results/train/tensorboard.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>

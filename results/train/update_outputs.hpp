@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/learn/trainer.hpp"
-#include "results/tensorboard.hpp"
+#include "results/train/tensorboard.hpp"
 
 namespace rlx {
 

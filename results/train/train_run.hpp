@@ -8,7 +8,7 @@
 //   summary.json  final and best evaluation, steps/s, status
 //   config.yaml   the fully resolved scenario
 //   checkpoint.safetensors  weights, optimiser and loop state, scenario in the metadata
-//   complete.json the completion marker, written last (results/trial_marker.hpp): only a
+//   complete.json the completion marker, written last (results/train/trial_marker.hpp): only a
 //                 trial that has one is finished for --resume
 #include <cstdint>
 #include <functional>

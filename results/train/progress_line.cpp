@@ -1,4 +1,4 @@
-#include "results/progress_line.hpp"
+#include "results/train/progress_line.hpp"
 
 #include <ostream>
 

@@ -1,4 +1,4 @@
-#include "results/update_outputs.hpp"
+#include "results/train/update_outputs.hpp"
 
 #include <algorithm>
 #include <cmath>

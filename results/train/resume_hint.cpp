@@ -1,4 +1,4 @@
-#include "results/resume_hint.hpp"
+#include "results/train/resume_hint.hpp"
 
 namespace rlx {
 

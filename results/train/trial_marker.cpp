@@ -1,4 +1,4 @@
-#include "results/trial_marker.hpp"
+#include "results/train/trial_marker.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
