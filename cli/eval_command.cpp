@@ -7,7 +7,7 @@
 #include "cli/run_guarded.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/eval_run.hpp"
+#include "results/eval/eval_run.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace rlx::cli {

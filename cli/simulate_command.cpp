@@ -11,7 +11,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/safetensors.hpp"
 #include "core/io/streamed_file.hpp"
-#include "results/simulate.hpp"
+#include "results/eval/simulate.hpp"
 
 namespace rlx::cli {
 

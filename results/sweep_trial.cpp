@@ -7,7 +7,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/bounded_read.hpp"
-#include "results/eval_run.hpp"
+#include "results/eval/eval_run.hpp"
 #include "results/train/train_run.hpp"
 
 namespace rlx {

@@ -12,7 +12,7 @@
 #include "cli_helpers.hpp"
 #include "core/config_error.hpp"
 #include "core/env/env.hpp"
-#include "results/simulate.hpp"
+#include "results/eval/simulate.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/double_integrator_plant.hpp"

@@ -10,7 +10,7 @@
 
 #include "core/config/schema.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/eval_run.hpp"
+#include "results/eval/eval_run.hpp"
 #include "results/sweep_table.hpp"
 #include "results/table/csv.hpp"
 #include "scenarios/build_env.hpp"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "results/simulate.hpp"
+#include "results/eval/simulate.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"
 #include "tests/cli_helpers.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "results/eval_run.hpp"
-#include "results/simulate.hpp"
+#include "results/eval/eval_run.hpp"
+#include "results/eval/simulate.hpp"
 #include "results/table/csv.hpp"
 #include "results/train/train_run.hpp"
 #include "tests/cli_helpers.hpp"

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "results/eval_run.hpp"
+#include "results/eval/eval_run.hpp"
 #include "results/table/csv.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/learner_harness.hpp"

@@ -1,4 +1,4 @@
-#include "results/checkpoint_policy.hpp"
+#include "results/eval/checkpoint_policy.hpp"
 
 #include "core/config/names.hpp"
 #include "core/io/safetensors.hpp"

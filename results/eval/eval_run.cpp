@@ -1,4 +1,4 @@
-#include "results/eval_run.hpp"
+#include "results/eval/eval_run.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "results/simulate.hpp"
+#include "results/eval/simulate.hpp"
 
 #include <fmt/format.h>
 
@@ -13,7 +13,7 @@
 #include "core/config_error.hpp"
 #include "core/control/scripted_policy.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/checkpoint_policy.hpp"
+#include "results/eval/checkpoint_policy.hpp"
 #include "results/table/csv.hpp"
 #include "scenarios/build_env.hpp"
 
