@@ -10,8 +10,8 @@
 #include "cli/logging.hpp"
 #include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/sweep_merge.hpp"
-#include "results/sweep_run.hpp"
+#include "results/sweep/sweep_merge.hpp"
+#include "results/sweep/sweep_run.hpp"
 #include "results/train/resume_hint.hpp"
 
 namespace rlx::cli {

@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
-#include "results/sweep_run.hpp"
+#include "results/sweep/sweep_run.hpp"
 #include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"

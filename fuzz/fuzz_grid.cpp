@@ -8,7 +8,7 @@
 
 #include "core/config_error.hpp"
 #include "fuzz/fuzz_support.hpp"
-#include "results/sweep_run.hpp"
+#include "results/sweep/sweep_run.hpp"
 #include "scenarios/grid.hpp"
 
 namespace {

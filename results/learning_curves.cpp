@@ -8,7 +8,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "results/sweep_manifest.hpp"
+#include "results/sweep/sweep_manifest.hpp"
 #include "results/table/csv_column.hpp"
 #include "results/table/statistics.hpp"
 

@@ -1,7 +1,7 @@
 // describe_grid_change: the phrase of a refused `rlx sweep --resume` names what was edited.
 #include <catch2/catch.hpp>
 
-#include "results/grid_change.hpp"
+#include "results/sweep/grid_change.hpp"
 
 using namespace rlx;
 

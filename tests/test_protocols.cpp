@@ -11,7 +11,7 @@
 #include "core/config/schema.hpp"
 #include "core/io/safetensors.hpp"
 #include "results/eval/eval_run.hpp"
-#include "results/sweep_table.hpp"
+#include "results/sweep/sweep_table.hpp"
 #include "results/table/csv.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/grid.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "results/sweep_table.hpp"
+#include "results/sweep/sweep_table.hpp"
 #include "results/table/diff.hpp"
 #include "results/table/statistics.hpp"
 

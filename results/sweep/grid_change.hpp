@@ -4,7 +4,7 @@
 // trials, 0.9 now"), so that the user knows which edit or --set value to undo.
 #include <string>
 
-#include "results/sweep_manifest.hpp"
+#include "results/sweep/sweep_manifest.hpp"
 #include "scenarios/grid.hpp"
 
 namespace rlx {

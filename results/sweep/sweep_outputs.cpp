@@ -1,4 +1,4 @@
-#include "results/sweep_outputs.hpp"
+#include "results/sweep/sweep_outputs.hpp"
 
 #include <cstdlib>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
-#include "results/sweep_table.hpp"
+#include "results/sweep/sweep_table.hpp"
 #include "results/table/csv.hpp"
 
 namespace rlx {

@@ -1,12 +1,12 @@
-#include "results/sweep_merge.hpp"
+#include "results/sweep/sweep_merge.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
 
 #include "core/io/atomic_file.hpp"
-#include "results/sweep_manifest.hpp"
-#include "results/sweep_outputs.hpp"
+#include "results/sweep/sweep_manifest.hpp"
+#include "results/sweep/sweep_outputs.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace rlx {

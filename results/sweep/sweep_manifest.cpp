@@ -1,4 +1,4 @@
-#include "results/sweep_manifest.hpp"
+#include "results/sweep/sweep_manifest.hpp"
 
 #include <fmt/format.h>
 

@@ -2,14 +2,14 @@
 // The files a finished sweep (or shard, or merge) writes from its trial results:
 //   results.csv  trial, every varied key, seed, each metric, status   (deterministic)
 //   timing.csv   trial, every varied key, seed, time metrics, wall_s  (wall clock)
-//   table.csv, table.md  grouped by setting (results/sweep_table.hpp)
+//   table.csv, table.md  grouped by setting (results/sweep/sweep_table.hpp)
 // Everything is derived from the trial results alone, so a merge of shards writes the same
 // bytes as one machine that ran them all.
 #include <string>
 #include <vector>
 
-#include "results/sweep_manifest.hpp"
-#include "results/sweep_trial.hpp"
+#include "results/sweep/sweep_manifest.hpp"
+#include "results/sweep/sweep_trial.hpp"
 
 namespace rlx {
 

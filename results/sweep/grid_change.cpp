@@ -1,4 +1,4 @@
-#include "results/grid_change.hpp"
+#include "results/sweep/grid_change.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

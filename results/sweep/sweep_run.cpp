@@ -1,4 +1,4 @@
-#include "results/sweep_run.hpp"
+#include "results/sweep/sweep_run.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -13,10 +13,10 @@
 #include <thread>
 
 #include "core/io/atomic_file.hpp"
-#include "results/grid_change.hpp"
-#include "results/sweep_manifest.hpp"
-#include "results/sweep_outputs.hpp"
-#include "results/sweep_trial.hpp"
+#include "results/sweep/grid_change.hpp"
+#include "results/sweep/sweep_manifest.hpp"
+#include "results/sweep/sweep_outputs.hpp"
+#include "results/sweep/sweep_trial.hpp"
 #include "results/train/progress_line.hpp"
 #include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"

@@ -1,4 +1,4 @@
-#include "results/sweep_trial.hpp"
+#include "results/sweep/sweep_trial.hpp"
 
 #include <cmath>
 #include <filesystem>

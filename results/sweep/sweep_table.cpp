@@ -1,4 +1,4 @@
-#include "results/sweep_table.hpp"
+#include "results/sweep/sweep_table.hpp"
 
 #include <fmt/format.h>
 
