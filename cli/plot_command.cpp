@@ -4,12 +4,12 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "results/learning_curves.hpp"
-#include "results/plot_output.hpp"
+#include "results/plot/learning_curves.hpp"
+#include "results/plot/plot_output.hpp"
+#include "results/plot/table_plot.hpp"
+#include "results/plot/trajectory_plot.hpp"
+#include "results/plot/update_plot.hpp"
 #include "results/table/csv.hpp"
-#include "results/table_plot.hpp"
-#include "results/trajectory_plot.hpp"
-#include "results/update_plot.hpp"
 
 namespace rlx::cli {
 namespace {

@@ -10,14 +10,14 @@
 
 #include "core/io/bounded_read.hpp"
 #include "results/html.hpp"
-#include "results/plot_figure.hpp"
+#include "results/plot/plot_figure.hpp"
+#include "results/plot/table_plot.hpp"
+#include "results/plot/trajectory_plot.hpp"
+#include "results/plot/update_plot.hpp"
 #include "results/report_parts.hpp"
 #include "results/table/csv_column.hpp"
 #include "results/table/diff.hpp"
 #include "results/table/statistics.hpp"
-#include "results/table_plot.hpp"
-#include "results/trajectory_plot.hpp"
-#include "results/update_plot.hpp"
 
 namespace rlx::report {
 namespace {

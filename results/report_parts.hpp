@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "results/learning_curves.hpp"
+#include "results/plot/learning_curves.hpp"
 
 namespace rlx::report {
 

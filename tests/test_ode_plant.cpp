@@ -11,7 +11,7 @@
 #include "plants/cartpole.hpp"
 #include "plants/meur_lateral.hpp"
 #include "plants/ode_plant.hpp"
-#include "results/trajectory_plot.hpp"
+#include "results/plot/trajectory_plot.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"

@@ -7,11 +7,11 @@
 #include <fstream>
 
 #include "results/html.hpp"
-#include "results/learning_curves.hpp"
-#include "results/plot_figure.hpp"
-#include "results/plot_output.hpp"
-#include "results/table_plot.hpp"
-#include "results/trajectory_plot.hpp"
+#include "results/plot/learning_curves.hpp"
+#include "results/plot/plot_figure.hpp"
+#include "results/plot/plot_output.hpp"
+#include "results/plot/table_plot.hpp"
+#include "results/plot/trajectory_plot.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/png_pixels.hpp"
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "results/learning_curves.hpp"
+#include "results/plot/learning_curves.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/report_fixture.hpp"
 

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "core/learn/update_log.hpp"
+#include "results/plot/update_plot.hpp"
 #include "results/report_html.hpp"
 #include "results/table/csv.hpp"
 #include "results/train/tensorboard.hpp"
 #include "results/train/train_run.hpp"
-#include "results/update_plot.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/tiny_scenarios.hpp"

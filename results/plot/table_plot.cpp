@@ -1,4 +1,4 @@
-#include "results/table_plot.hpp"
+#include "results/plot/table_plot.hpp"
 
 #include <algorithm>
 #include <stdexcept>

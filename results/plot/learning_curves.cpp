@@ -1,4 +1,4 @@
-#include "results/learning_curves.hpp"
+#include "results/plot/learning_curves.hpp"
 
 #include <fmt/format.h>
 

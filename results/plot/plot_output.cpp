@@ -1,4 +1,4 @@
-#include "results/plot_output.hpp"
+#include "results/plot/plot_output.hpp"
 
 #include <filesystem>
 

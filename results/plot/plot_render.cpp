@@ -10,7 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "results/plot_figure.hpp"
+#include "results/plot/plot_figure.hpp"
 
 namespace rlx {
 namespace {

@@ -1,4 +1,4 @@
-#include "results/trajectory_plot.hpp"
+#include "results/plot/trajectory_plot.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,10 +1,10 @@
-#include "results/update_plot.hpp"
+#include "results/plot/update_plot.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
-#include "results/learning_curves.hpp"
+#include "results/plot/learning_curves.hpp"
 #include "results/table/csv.hpp"
 
 namespace rlx {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "results/plot_figure.hpp"
+#include "results/plot/plot_figure.hpp"
 
 namespace rlx {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "results/plot_figure.hpp"
+#include "results/plot/plot_figure.hpp"
 #include "results/table/csv.hpp"
 
 namespace rlx {
