@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "core/io/atomic_file.hpp"
-#include "results/report_html.hpp"
+#include "results/report/report_html.hpp"
 
 namespace rlx::cli {
 

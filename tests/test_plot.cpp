@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "results/html.hpp"
 #include "results/plot/learning_curves.hpp"
 #include "results/plot/plot_figure.hpp"
 #include "results/plot/plot_output.hpp"
 #include "results/plot/table_plot.hpp"
 #include "results/plot/trajectory_plot.hpp"
+#include "results/report/html.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/png_pixels.hpp"
 

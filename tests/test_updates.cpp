@@ -14,7 +14,7 @@
 
 #include "core/learn/update_log.hpp"
 #include "results/plot/update_plot.hpp"
-#include "results/report_html.hpp"
+#include "results/report/report_html.hpp"
 #include "results/table/csv.hpp"
 #include "results/train/tensorboard.hpp"
 #include "results/train/train_run.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The pieces rlx report's train and sweep pages share: files read as text or JSON, HTML
-// sections, the learning-curve figure, simulate outputs. Internal to results/report_*.cpp.
+// sections, the learning-curve figure, simulate outputs. Internal to results/report/.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>

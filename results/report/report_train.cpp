@@ -7,12 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "results/html.hpp"
 #include "results/plot/plot_figure.hpp"
 #include "results/plot/table_plot.hpp"
 #include "results/plot/trajectory_plot.hpp"
 #include "results/plot/update_plot.hpp"
-#include "results/report_parts.hpp"
+#include "results/report/html.hpp"
+#include "results/report/report_parts.hpp"
 #include "results/table/csv_column.hpp"
 #include "results/table/diff.hpp"
 #include "results/table/statistics.hpp"

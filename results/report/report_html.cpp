@@ -1,10 +1,10 @@
-#include "results/report_html.hpp"
+#include "results/report/report_html.hpp"
 
 #include <filesystem>
 #include <stdexcept>
 
-#include "results/html.hpp"
-#include "results/report_parts.hpp"
+#include "results/report/html.hpp"
+#include "results/report/report_parts.hpp"
 
 namespace rlx {
 namespace {

@@ -1,4 +1,4 @@
-#include "results/html.hpp"
+#include "results/report/html.hpp"
 
 #include <fmt/format.h>
 
