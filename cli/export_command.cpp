@@ -6,7 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/run_guarded.hpp"
 #include "core/io/safetensors.hpp"
-#include "results/export_run.hpp"
+#include "results/export/export_run.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace rlx::cli {

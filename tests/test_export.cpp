@@ -28,7 +28,7 @@
 #include "core/learn/policy_graph.hpp"
 #include "learners/registry.hpp"
 #include "results/checkpoint/checkpoint_format.hpp"
-#include "results/policy_export.hpp"
+#include "results/export/policy_export.hpp"
 #include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"

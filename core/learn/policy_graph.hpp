@@ -1,6 +1,6 @@
 #pragma once
 // A learner's greedy policy (act_greedy) written down as data, so it can be exported and run
-// without rlx (results/export_c.hpp, results/export_npz.hpp; docs/export.md):
+// without rlx (results/export/export_c.hpp, results/export/export_npz.hpp; docs/export.md):
 //   x   = obs (float), or clip((obs - mean) / sqrt(var + eps), -clip, clip) computed in double
 //         and rounded to float (core/learn/running_mean_std.hpp, normalize_obs)
 //   y_l = f_l(W_l y_{l-1} + b_l)                (the layers, W as [out, in] row-major)

@@ -1,4 +1,4 @@
-#include "results/export_c.hpp"
+#include "results/export/export_c.hpp"
 
 #include <fmt/format.h>
 

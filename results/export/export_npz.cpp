@@ -1,4 +1,4 @@
-#include "results/export_npz.hpp"
+#include "results/export/export_npz.hpp"
 
 #include <zlib.h>
 

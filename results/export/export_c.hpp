@@ -4,7 +4,7 @@
 // input (docs/export.md). The text depends only on the policy (same checkpoint, same bytes).
 #include <string>
 
-#include "results/policy_export.hpp"
+#include "results/export/policy_export.hpp"
 
 namespace rlx {
 

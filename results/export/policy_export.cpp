@@ -1,4 +1,4 @@
-#include "results/policy_export.hpp"
+#include "results/export/policy_export.hpp"
 
 #include <cstdlib>
 

@@ -1,12 +1,12 @@
-#include "results/export_run.hpp"
+#include "results/export/export_run.hpp"
 
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
 
 #include "core/io/atomic_file.hpp"
-#include "results/export_c.hpp"
-#include "results/export_npz.hpp"
+#include "results/export/export_c.hpp"
+#include "results/export/export_npz.hpp"
 
 namespace rlx {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "results/policy_export.hpp"
+#include "results/export/policy_export.hpp"
 
 namespace rlx {
 
