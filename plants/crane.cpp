@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "core/sim/integrator.hpp"
-#include "plants/mujoco_runtime.hpp"
+#include "plants/mujoco/mujoco_runtime.hpp"
 
 namespace rlx {
 namespace {

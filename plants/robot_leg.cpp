@@ -12,7 +12,7 @@
 
 #include "core/config_error.hpp"
 #include "core/sim/integrator.hpp"
-#include "plants/mujoco_runtime.hpp"
+#include "plants/mujoco/mujoco_runtime.hpp"
 
 namespace rlx {
 namespace {

@@ -1,7 +1,7 @@
 #include "scenarios/build_env.hpp"
 
 #include "core/config_error.hpp"
-#include "plants/mujoco_plant.hpp"
+#include "plants/mujoco/mujoco_plant.hpp"
 #include "plants/ode_plant.hpp"
 #include "plants/registry.hpp"
 

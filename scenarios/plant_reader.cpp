@@ -11,7 +11,7 @@
 
 #include "core/config/schema.hpp"
 #include "core/config_error.hpp"
-#include "plants/mujoco_plant.hpp"
+#include "plants/mujoco/mujoco_plant.hpp"
 #include "plants/ode_plant.hpp"
 
 namespace rlx::scenario_detail {

@@ -15,7 +15,7 @@
 #include "core/learn/train_config.hpp"
 #include "core/sim/integrator.hpp"
 #include "learners/registry.hpp"
-#include "plants/mujoco_plant.hpp"
+#include "plants/mujoco/mujoco_plant.hpp"
 #include "plants/ode_plant.hpp"
 #include "rewards/registry.hpp"
 

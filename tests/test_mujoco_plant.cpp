@@ -1,6 +1,6 @@
-// plant.type: mujoco (plants/mujoco_plant.*): the MJCF cart-pole of scenarios/own_plant against
-// the ode cart-pole, its outputs, determinism, checkpoint / resume, --env-threads, the resolved
-// config from another directory, and the errors of a bad model file.
+// plant.type: mujoco (plants/mujoco/mujoco_plant.*): the MJCF cart-pole of scenarios/own_plant
+// against the ode cart-pole, its outputs, determinism, checkpoint / resume, --env-threads, the
+// resolved config from another directory, and the errors of a bad model file.
 #include <sys/wait.h>
 
 #include <Eigen/Dense>
@@ -14,7 +14,7 @@
 #include "core/control/lqr.hpp"
 #include "core/random/rng.hpp"
 #include "core/sim/integrator.hpp"
-#include "plants/mujoco_plant.hpp"
+#include "plants/mujoco/mujoco_plant.hpp"
 #include "results/train/train_run.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"

@@ -1,4 +1,4 @@
-#include "plants/mujoco_runtime.hpp"
+#include "plants/mujoco/mujoco_runtime.hpp"
 
 #include <mujoco/mujoco.h>
 #include <spdlog/spdlog.h>

@@ -1,6 +1,6 @@
 #pragma once
-// What every MuJoCo plant (plants/crane.cpp, plants/mujoco_plant.cpp) shares of the library's
-// process-wide state, set up once here so that the two cannot disagree.
+// What every MuJoCo plant (plants/crane.cpp, plants/mujoco/mujoco_plant.cpp) shares of the
+// library's process-wide state, set up once here so that the two cannot disagree.
 #include <mutex>
 
 namespace rlx {

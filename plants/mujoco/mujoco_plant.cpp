@@ -1,4 +1,4 @@
-#include "plants/mujoco_plant.hpp"
+#include "plants/mujoco/mujoco_plant.hpp"
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
@@ -13,7 +13,7 @@
 #include "core/config/names.hpp"
 #include "core/config_error.hpp"
 #include "core/sim/integrator.hpp"
-#include "plants/mujoco_runtime.hpp"
+#include "plants/mujoco/mujoco_runtime.hpp"
 
 namespace rlx {
 namespace {
