@@ -1,4 +1,4 @@
-// Microseconds per control step of the MuJoCo stand-up robot (plants/robot_leg*, default
+// Microseconds per control step of the MuJoCo stand-up robot (plants/robot_leg/, default
 // parameters: 0.01 s control period = 10 MuJoCo steps of 1 ms): the plant alone lying on the
 // floor at zero torque (every link in contact), the plant under random full-range torques
 // (flailing, contacts coming and going), the outputs (kinematics and the floor-contact flags,
@@ -14,7 +14,7 @@
 #include "core/random/distribution.hpp"
 #include "core/random/rng.hpp"
 #include "core/sim/integrator.hpp"
-#include "plants/robot_leg.hpp"
+#include "plants/robot_leg/robot_leg.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "plants/meur_longitudinal.hpp"
 #include "plants/pendulum.hpp"
 #include "plants/pendulum_gym.hpp"
-#include "plants/robot_leg.hpp"
+#include "plants/robot_leg/robot_leg.hpp"
 
 namespace rlx {
 

@@ -1,4 +1,4 @@
-// The MuJoCo stand-up robot (plants/robot_leg*): its layout and kinematics, the energy balance
+// The MuJoCo stand-up robot (plants/robot_leg/): its layout and kinematics, the energy balance
 // in free flight, the joint limits under full torque, rest poses, the quasi-static check of
 // brief robot_leg_000.md section 2 (no static path joins lying and standing), determinism and
 // checkpoint / resume. Measured numbers are printed and quoted in docs/plants.md.
@@ -16,7 +16,7 @@
 #include "core/random/distribution.hpp"
 #include "core/random/rng.hpp"
 #include "core/sim/integrator.hpp"
-#include "plants/robot_leg.hpp"
+#include "plants/robot_leg/robot_leg.hpp"
 
 namespace {
 

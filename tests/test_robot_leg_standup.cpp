@@ -1,4 +1,4 @@
-// Is the stand-up of the robot_leg plant (plants/robot_leg*, default RobotLegParams: 0.2/0.2/
+// Is the stand-up of the robot_leg plant (plants/robot_leg/, default RobotLegParams: 0.2/0.2/
 // 0.25 m, 0.5/0.5/1.0 kg, 8 cm rigid foot, +-3 N m) possible with a scripted controller? Answer
 // so far: NO ROBUST SCRIPT WAS FOUND from lying on the back; the second half (crouch -> stand ->
 // stay) is easy and robust. About 75 minutes of search, summarised here.
@@ -86,7 +86,7 @@
 #include <random>
 #include <vector>
 
-#include "plants/robot_leg.hpp"
+#include "plants/robot_leg/robot_leg.hpp"
 
 namespace {
 

@@ -4,9 +4,9 @@
 // x_next = F(x, u, dt) over the full simulator state, the crane's pattern (plants/crane.hpp).
 //
 // Planar in the x-z plane; link 1 = shank with a rigid flat foot, knee (theta2), link 2 =
-// thigh, hip (theta1), link 3 = trunk + head. Signs (plants/robot_leg_model.hpp, docs/plants.md):
-// every angle is a rotation about +y, positive turning a link's upper end towards +x (the
-// robot's back; it faces -x); upright is phi = theta1 = theta2 = 0, lying on the back is
+// thigh, hip (theta1), link 3 = trunk + head. Signs (plants/robot_leg/robot_leg_model.hpp,
+// docs/plants.md): every angle is a rotation about +y, positive turning a link's upper end towards
+// +x (the robot's back; it faces -x); upright is phi = theta1 = theta2 = 0, lying on the back is
 // phi = +pi/2 with theta1 = theta2 = 0.
 //
 // State (MuJoCo's qpos order, then qvel, then the warm start, then two monitors):
@@ -24,7 +24,7 @@
 #include <string>
 
 #include "core/sim/plant.hpp"
-#include "plants/robot_leg_model.hpp"
+#include "plants/robot_leg/robot_leg_model.hpp"
 
 struct mjModel_;
 

@@ -1,4 +1,4 @@
-#include "plants/robot_leg_model.hpp"
+#include "plants/robot_leg/robot_leg_model.hpp"
 
 #include <fmt/format.h>
 

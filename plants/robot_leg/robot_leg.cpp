@@ -1,4 +1,4 @@
-#include "plants/robot_leg.hpp"
+#include "plants/robot_leg/robot_leg.hpp"
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
