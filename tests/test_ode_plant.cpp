@@ -9,7 +9,7 @@
 
 #include "core/control/lqr.hpp"
 #include "plants/cartpole.hpp"
-#include "plants/meur_lateral.hpp"
+#include "plants/meur/meur_lateral.hpp"
 #include "plants/ode_plant.hpp"
 #include "results/plot/trajectory_plot.hpp"
 #include "scenarios/build_env.hpp"

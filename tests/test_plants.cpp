@@ -11,8 +11,8 @@
 
 #include "plants/cartpole.hpp"
 #include "plants/continuum3.hpp"
-#include "plants/meur_lateral.hpp"
-#include "plants/meur_longitudinal.hpp"
+#include "plants/meur/meur_lateral.hpp"
+#include "plants/meur/meur_longitudinal.hpp"
 #include "plants/pendulum.hpp"
 #include "plants/pendulum_gym.hpp"
 #include "plants/registry.hpp"

@@ -1,5 +1,5 @@
 # The MEUR unicycle's roll axis (002 eqs. 2.9-2.10, Table 2.1), the built-in `meur_lateral`
-# (plants/meur_lateral.cpp, nonlinear), written as a plant of the scenario; the task is
+# (plants/meur/meur_lateral.cpp, nonlinear), written as a plant of the scenario; the task is
 # scenarios/meur/lateral.yaml's. tests/test_ode_plant.cpp checks that it matches the
 # built-in plant over 500 steps and that its LQR gains match.
 name: meur-lateral-ode

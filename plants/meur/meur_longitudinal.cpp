@@ -1,8 +1,8 @@
-#include "plants/meur_longitudinal.hpp"
+#include "plants/meur/meur_longitudinal.hpp"
 
 #include <cmath>
 
-#include "plants/meur_axis.hpp"
+#include "plants/meur/meur_axis.hpp"
 
 namespace rlx {
 
