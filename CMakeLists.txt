@@ -27,7 +27,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Boost REQUIRED)  # header-only parts (Boost.Math's distributions)
 find_package(Threads REQUIRED)
-# MuJoCo (the crane plant, plants/crane*): Debian's libmujoco-dev; its package config needs
+# MuJoCo (the crane plant, plants/crane/): Debian's libmujoco-dev; its package config needs
 # libqhull-dev installed.
 find_package(mujoco REQUIRED)
 # PLplot (rlx plot, rlx report) ships no CMake package config on Debian, only pkg-config.

@@ -4,7 +4,7 @@
 #include "plants/cartpole.hpp"
 #include "plants/cartpole_gym.hpp"
 #include "plants/continuum3.hpp"
-#include "plants/crane.hpp"
+#include "plants/crane/crane.hpp"
 #include "plants/meur/meur_lateral.hpp"
 #include "plants/meur/meur_longitudinal.hpp"
 #include "plants/pendulum.hpp"

@@ -1,4 +1,4 @@
-// The MuJoCo crane (plants/crane*) against Table 4.2 computed independently, its joint
+// The MuJoCo crane (plants/crane/) against Table 4.2 computed independently, its joint
 // ranges, the hanging grapple, random actions, determinism and checkpoint / resume.
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -12,7 +12,7 @@
 #include "core/env/env.hpp"
 #include "core/random/distribution.hpp"
 #include "core/random/rng.hpp"
-#include "plants/crane.hpp"
+#include "plants/crane/crane.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 // a discrete map x_next = F(x, u, dt) that steps MuJoCo round(dt / timestep) times, the
 // model's <option timestep> shortened so that exactly that many steps fill the control period.
 //
-// The state vector is the simulator state, as for the crane (plants/crane.hpp): qpos and qvel
+// The state vector is the simulator state, as for the crane (plants/crane/crane.hpp): qpos and qvel
 // named after the model's joints (a hinge or slide joint `j`: j and dj; a ball joint:
 // j_qw..j_qz and dj_wx..dj_wz; a free joint: j_x, j_y, j_z, j_qw..j_qz and dj_vx..dj_wz), the
 // actuators' activations (act_<actuator>), MuJoCo's solver warm start (warm_<velocity>) and,

@@ -1,5 +1,5 @@
 #pragma once
-// What every MuJoCo plant (plants/crane.cpp, plants/mujoco/mujoco_plant.cpp) shares of the
+// What every MuJoCo plant (plants/crane/crane.cpp, plants/mujoco/mujoco_plant.cpp) shares of the
 // library's process-wide state, set up once here so that the two cannot disagree.
 #include <mutex>
 

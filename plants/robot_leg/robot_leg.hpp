@@ -1,7 +1,7 @@
 #pragma once
 // Morimoto and Doya's three-link, two-joint stand-up robot (lecture 000, slides 8-13; brief
 // robot_leg_000.md sections 2, 3 and 8), simulated with MuJoCo: a discrete map
-// x_next = F(x, u, dt) over the full simulator state, the crane's pattern (plants/crane.hpp).
+// x_next = F(x, u, dt) over the full simulator state, the crane's pattern (plants/crane/crane.hpp).
 //
 // Planar in the x-z plane; link 1 = shank with a rigid flat foot, knee (theta2), link 2 =
 // thigh, hip (theta1), link 3 = trunk + head. Signs (plants/robot_leg/robot_leg_model.hpp,

@@ -1,4 +1,4 @@
-#include "plants/crane_model.hpp"
+#include "plants/crane/crane_model.hpp"
 
 #include <fmt/format.h>
 
@@ -135,7 +135,7 @@ std::string mjcf(const CraneParams& p) {
   // The ground and the supports resist the log's rolling: condim 6 on them (a contact's condim
   // and each friction coefficient are the larger of its two geoms', so only contacts with the
   // world get it) and the rolling coefficient on the log, rolling_resistance x d/2, set per
-  // diameter in plants/crane.cpp. rolling_resistance = 0 keeps MuJoCo's default condim 3
+  // diameter in plants/crane/crane.cpp. rolling_resistance = 0 keeps MuJoCo's default condim 3
   // (sliding friction only, the model before issue 29).
   const std::string world_friction =
       p.rolling_resistance > 0 ? fmt::format(R"(condim="6" friction="{:.17g} 0.005 0")", p.friction)
@@ -229,7 +229,7 @@ std::string mjcf(const CraneParams& p) {
 
   // The log: a free body lying along its local y axis. A capsule of the log's radius and
   // overall length (rounded ends: analytic, fast collisions); mass and inertia are a solid
-  // cylinder's, set per episode in plants/crane.cpp. margin = gap = contact_tol: parts within
+  // cylinder's, set per episode in plants/crane/crane.cpp. margin = gap = contact_tol: parts within
   // that distance are reported as touching but exert no force until they penetrate.
   {
     const double r = 0.5 * p.log_diameter, h = 0.5 * p.log_length - r;

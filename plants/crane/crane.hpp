@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/sim/plant.hpp"
-#include "plants/crane_model.hpp"
+#include "plants/crane/crane_model.hpp"
 
 struct mjModel_;
 

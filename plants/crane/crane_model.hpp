@@ -1,7 +1,7 @@
 #pragma once
 // The forestry crane of seed 001 chapter 4 as data: the DH table (Table 4.2), the joint ranges
 // (Table 4.1), the parameters the thesis leaves open, and the MJCF text generated from them.
-// No MuJoCo here: this file only writes XML (plants/crane.cpp loads it).
+// No MuJoCo here: this file only writes XML (plants/crane/crane.cpp loads it).
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
@@ -9,7 +9,7 @@
 namespace rlx {
 
 // Every quantity the thesis does not give, with its default; the reasons are in the schema
-// docs (plants/crane.cpp) and docs/plants.md.
+// docs (plants/crane/crane.cpp) and docs/plants.md.
 struct CraneParams {
   double base_height = 1.5;  // F0 above the ground [m]
   // Table 4.4: q1 = pi/2 - l_theta + rand(); true: the episode's q1 is that offset rand().
@@ -88,7 +88,7 @@ inline constexpr std::array<double, 8> kUpper = {3.71, 1.56, 4.6, 4.47, 1.57, 2.
 
 // The MJCF of the crane (fixed base F0 at base_height above the ground plane), the log (a free
 // body) and, with supports, two mocap support bars; the log's size is the default diameter
-// (plants/crane.cpp resizes it per episode).
+// (plants/crane/crane.cpp resizes it per episode).
 std::string mjcf(const CraneParams& p);
 
 // The start over the log (CraneParams::start_over_log): q2, q3 and q5 of q (the others kept) so

@@ -1,4 +1,4 @@
-#include "plants/crane.hpp"
+#include "plants/crane/crane.hpp"
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
