@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/control/scripted_policy.hpp"
 #include "core/learn/worker_pool.hpp"
+#include "plants/scripted_policies.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/control/scripted_policy.hpp"
+#include "plants/scripted_policies.hpp"
 #include "scenarios/build_env.hpp"
 #include "scenarios/scenario.hpp"
 

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
-#include "core/control/grasp_policy.hpp"
 #include "core/control/lqr.hpp"
 
 namespace rlx {
@@ -117,16 +116,13 @@ class PdPolicy final : public ScriptedPolicy {
 
 }  // namespace
 
-std::unique_ptr<ScriptedPolicy> make_scripted_policy(const std::string& name, Env& env,
-                                                     const ControlConfig& cfg) {
+std::unique_ptr<ScriptedPolicy> make_generic_scripted_policy(const std::string& name, Env& env,
+                                                             const ControlConfig& cfg) {
   if (name == "zero") return std::make_unique<ZeroPolicy>();
   if (name == "random") return std::make_unique<RandomPolicy>();
   if (name == "lqr") return std::make_unique<LqrPolicy>(env, cfg.lqr);
   if (name == "pd") return std::make_unique<PdPolicy>(env, cfg.pd);
-  if (name == "grasp") return std::make_unique<GraspPolicy>(env, false);
-  if (name == "grasp_early") return std::make_unique<GraspPolicy>(env, true);
-  throw std::invalid_argument("unknown policy '" + name +
-                              "'; expected zero, random, lqr, pd, grasp or grasp_early");
+  return nullptr;
 }
 
 }  // namespace rlx

@@ -16,10 +16,10 @@ class ScriptedPolicy {
   virtual void act(const Env& env, Rng& rng, double* u) = 0;
 };
 
-// name: zero | random | lqr | pd | grasp | grasp_early (the crane's scripted grasp,
-// core/control/grasp_policy.hpp). Throws ConfigError("control....", ...) on a bad setting and
-// std::invalid_argument for an unknown name.
-std::unique_ptr<ScriptedPolicy> make_scripted_policy(const std::string& name, Env& env,
-                                                     const ControlConfig& cfg);
+// name: zero | random | lqr | pd; nullptr for another name. Throws ConfigError("control....",
+// ...) on a bad setting. A plant's own controllers (the crane's grasp) live with the plant;
+// plants/scripted_policies.hpp lists them all by name.
+std::unique_ptr<ScriptedPolicy> make_generic_scripted_policy(const std::string& name, Env& env,
+                                                             const ControlConfig& cfg);
 
 }  // namespace rlx

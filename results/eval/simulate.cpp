@@ -11,8 +11,8 @@
 #include <utility>
 
 #include "core/config_error.hpp"
-#include "core/control/scripted_policy.hpp"
 #include "core/io/safetensors.hpp"
+#include "plants/scripted_policies.hpp"
 #include "results/eval/checkpoint_policy.hpp"
 #include "results/table/csv.hpp"
 #include "scenarios/build_env.hpp"

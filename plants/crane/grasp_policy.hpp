@@ -1,8 +1,9 @@
 #pragma once
 // The scripted log grasp of the forestry crane (001 chapter 4, plant `crane`): rise to a hover
 // height, approach over the log with open jaws and the yaw aligned, descend until the upper plate
-// is on the log, close, lift 0.6 m while squeezing. Reads the plant's outputs by name, so core
-// stays free of the simulator. `close_early` closes the jaws during the approach (a failure case).
+// is on the log, close, lift 0.6 m while squeezing. Reads the plant's outputs by name, so it
+// knows no MuJoCo. `close_early` closes the jaws during the approach (a failure case).
+// `rlx simulate --policy grasp | grasp_early` reaches it through plants/scripted_policies.hpp.
 #include "core/control/scripted_policy.hpp"
 
 namespace rlx {

@@ -1,7 +1,7 @@
 // The scripted grasp of the forestry crane (001 chapter 4): move over the log, align the yaw,
 // open, descend, close, lift. It reads the crane plant's outputs by name (g_x.. l_phi, t1..t3)
 // and knows no MuJoCo: the baseline row, and the proof that the contact model holds a log.
-#include "core/control/grasp_policy.hpp"
+#include "plants/crane/grasp_policy.hpp"
 
 #include <algorithm>
 #include <cmath>
