@@ -86,6 +86,11 @@ class Env {
   void compute_outputs();
   void evaluate_defines();
   void observe(Rng& rng, double* obs, bool first);
+  // sensors_and_disturbances.cpp: sensors_ and disturbances_ from cfg_ (ConfigError on a bad
+  // entry), and x_measured_ from x_ through the sensors.
+  void build_sensors(const PlantInfo& info);
+  void build_disturbances(const PlantInfo& info);
+  void measure_states(Rng& rng, bool first);
 
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Integrator> integrator_;
