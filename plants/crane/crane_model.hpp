@@ -9,7 +9,7 @@
 namespace rlx {
 
 // Every quantity the thesis does not give, with its default; the reasons are in the schema
-// docs (plants/crane/crane.cpp) and docs/plants.md.
+// docs (plants/crane/crane_info.cpp) and docs/plants.md.
 struct CraneParams {
   double base_height = 1.5;  // F0 above the ground [m]
   // Table 4.4: q1 = pi/2 - l_theta + rand(); true: the episode's q1 is that offset rand().
