@@ -3,7 +3,7 @@
 // 8-13; brief robot_leg_000.md sections 2, 3 and 8) as data: its parameters and the MJCF text
 // generated from them. No MuJoCo here: this file only writes XML (plants/robot_leg/robot_leg.cpp
 // loads it). The paper's parameter table was not retrievable; every default is the brief's
-// suggestion [S] or ours (each parameter's doc in plants/robot_leg/robot_leg.cpp says which).
+// suggestion [S] or ours (each parameter's doc in plants/robot_leg/robot_leg_info.cpp says which).
 //
 // Geometry and signs (one convention everywhere, docs/plants.md):
 // - Planar in the world x-z plane, z up, the floor at z = 0. The robot faces -x: its front
