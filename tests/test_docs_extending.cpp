@@ -40,7 +40,7 @@ long find_piece(const std::vector<std::string>& file, const std::vector<std::str
 
 void parse(const std::vector<std::string>& doc, std::vector<Excerpt>& excerpts,
            std::vector<std::string>& commands) {
-  const std::regex names_file("`([a-z_]+/[a-z_0-9]+\\.(hpp|cpp))`");
+  const std::regex names_file("`([a-z_]+(/[a-z_0-9]+)+\\.(hpp|cpp))`");
   std::string current_file;  // the last file named in prose before a code block
   for (std::size_t i = 0; i < doc.size(); ++i) {
     const std::string& line = doc[i];
