@@ -1,10 +1,14 @@
 // The figures of rlx plot / rlx report on numbers: the learning-curve band against
 // hand-computed Student-t intervals, trajectory panels and units, the table dot chart, and
 // rendering that gives the same bytes for the same figure.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
+#include <set>
 
 #include "results/plot/learning_curves.hpp"
 #include "results/plot/plot_figure.hpp"
@@ -121,6 +125,79 @@ TEST_CASE("trajectory figure: one panel per state and input, units from units.cs
   CHECK_THROWS_WITH(
       trajectory_figure({{kFixtures + "pd.csv", "pd"}}, opt),
       Catch::Contains("pd.csv: no column 'omgea'") && Catch::Contains("did you mean 'omega'"));
+}
+
+TEST_CASE("palette slots follow the names in alphabetical order, not their order", "[unit][plot]") {
+  CHECK(palette_slots({"lqr", "seed0"}) == std::vector<int>{0, 1});
+  CHECK(palette_slots({"seed0", "lqr"}) == std::vector<int>{1, 0});
+  CHECK(palette_slots({"zero", "pd", "zero"}) == std::vector<int>{1, 0, 1});
+  CHECK(palette_slots({}).empty());
+
+  // A trajectory's lines keep their policy's slot in every panel, whatever the file order.
+  TrajectoryPlotOptions opt;
+  const Figure ab =
+      trajectory_figure({{kFixtures + "pd.csv", "pd"}, {kFixtures + "zero.csv", "zero"}}, opt);
+  const Figure ba =
+      trajectory_figure({{kFixtures + "zero.csv", "zero"}, {kFixtures + "pd.csv", "pd"}}, opt);
+  REQUIRE(ab.panels.size() == ba.panels.size());
+  for (std::size_t i = 0; i < ab.panels.size(); ++i) {
+    REQUIRE(ab.panels[i].series.size() == 2);
+    REQUIRE(ba.panels[i].series.size() == 2);
+    CHECK(ab.panels[i].series[0].label == "pd");
+    CHECK(ab.panels[i].series[0].slot == 0);
+    CHECK(ab.panels[i].series[1].slot == 1);
+    CHECK(ba.panels[i].series[0].label == "zero");
+    CHECK(ba.panels[i].series[0].slot == 1);
+    CHECK(ba.panels[i].series[1].slot == 0);
+  }
+}
+
+namespace {
+
+// The stroke colour of every data line (a <polyline> of more than two points) of a PLplot
+// SVG, by its points.
+std::map<std::string, std::string> line_colours(const std::string& svg) {
+  std::map<std::string, std::string> out;
+  const std::regex line_re("<polyline[^>]*stroke=\"(#[0-9A-F]{6})\"[^>]*points=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line_re);
+       it != std::sregex_iterator(); ++it) {
+    const std::string points = (*it)[2];
+    if (std::count(points.begin(), points.end(), ',') > 2) out[points] = (*it)[1];
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("rlx plot trajectory colours each policy by name, as the report does", "[cli][plot]") {
+  test::TempDir dir("palette");
+  std::string out;
+  const std::string pd = kFixtures + "pd.csv", zero = kFixtures + "zero.csv";
+  REQUIRE(test::run_rlx("plot trajectory " + zero + " " + pd + " --vars theta --out " +
+                            (dir / "zero_pd.svg").string(),
+                        out) == 0);
+  REQUIRE(test::run_rlx("plot trajectory " + pd + " " + zero + " --vars theta --out " +
+                            (dir / "pd_zero.svg").string(),
+                        out) == 0);
+  const auto a = line_colours(test::read_file((dir / "zero_pd.svg").string()));
+  const auto b = line_colours(test::read_file((dir / "pd_zero.svg").string()));
+  // The same data line (the same points: the axes do not depend on the order) has the same
+  // colour in both; the two policies have two colours, the palette's first two.
+  std::set<std::string> colours;
+  int common = 0;
+  for (const auto& [points, colour] : a) {
+    const auto it = b.find(points);
+    if (it == b.end()) continue;
+    ++common;
+    CHECK(it->second == colour);
+    colours.insert(colour);
+  }
+  CHECK(common == 2);
+  CHECK(colours == std::set<std::string>{"#0072B2", "#D55E00"});
+  // The report lists a simulate directory's files alphabetically: pd first, as slot 0 here.
+  const Figure f =
+      trajectory_figure({{zero, "zero"}, {pd, "pd"}}, TrajectoryPlotOptions{{"theta"}, {}, ""});
+  CHECK(f.panels.at(0).series.at(1).slot == 0);
 }
 
 TEST_CASE("table dot chart: mean and ci95 per setting; an unknown metric names the nearest",

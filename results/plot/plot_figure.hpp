@@ -11,6 +11,9 @@ struct PlotSeries {
   std::string label;           // legend entry; "" = none
   std::vector<double> x, y;    // a non-finite y breaks the line (e.g. the blank last input)
   std::vector<double> lo, hi;  // empty, or one per point: a shaded band (lines) or error bar
+  // Its slot in the palette (the colour, and past the palette's colours a dash pattern);
+  // -1: its place in the panel. Trajectories take theirs from the file's name (palette_slots).
+  int slot = -1;
 };
 
 struct PlotPanel {
@@ -29,6 +32,12 @@ struct Figure {
   int width = 960;
   int panel_height = 420;
 };
+
+// A palette slot per name (a policy, a trajectory file): the distinct names in alphabetical
+// order take slots 0, 1, 2, ..., and a repeated name its first one, so a name's colour does
+// not depend on the order the names come in: `rlx plot trajectory sim/seed0.csv sim/lqr.csv`
+// colours lqr and seed0 as the report of that directory does.
+std::vector<int> palette_slots(const std::vector<std::string>& names);
 
 enum class PlotFormat { svg, png };
 

@@ -40,6 +40,10 @@ int line_colour(std::size_t i) { return kFirstLine + static_cast<int>(i % kColou
 // to 64 series stay distinguishable.
 int line_style(std::size_t i) { return 1 + static_cast<int>((i / kColourCount) % 8); }
 int band_colour(std::size_t i) { return kFirstBand + static_cast<int>(i % kColourCount); }
+// The palette slot of series k of a panel: its own, or its place.
+std::size_t slot_of(const PlotPanel& p, std::size_t k) {
+  return p.series[k].slot >= 0 ? static_cast<std::size_t>(p.series[k].slot) : k;
+}
 
 // '#' starts a PLplot text escape (#gm = Greek mu); written text must not trigger one.
 std::string plplot_text(const std::string& s) {
@@ -116,10 +120,10 @@ void draw_legend(const PlotPanel& p, const Box& box, double text_scale) {
   for (std::size_t j = 0; j < entries.size(); ++j) {
     const std::size_t k = entries[j];
     PLFLT y = 1.0 - (static_cast<double>(j) + 0.5) * row;
-    plcol0(line_colour(k));
+    plcol0(line_colour(slot_of(p, k)));
     plwidth(2.0);
     if (p.categories.empty()) {
-      pllsty(line_style(k));
+      pllsty(line_style(slot_of(p, k)));
       PLFLT xs[2] = {0.0, sample}, ys[2] = {y, y};
       plline(2, xs, ys);
       pllsty(1);
@@ -152,7 +156,7 @@ void draw_lines(const PlotPanel& p) {
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const auto& s = p.series[k];
     if (!has_band(s)) continue;
-    plcol0(band_colour(k));
+    plcol0(band_colour(slot_of(p, k)));
     for (auto [a, b] : finite_runs(s, true)) {
       std::vector<PLFLT> px, py;
       for (std::size_t i = a; i < b; ++i) px.push_back(s.x[i]), py.push_back(s.lo[i]);
@@ -162,8 +166,8 @@ void draw_lines(const PlotPanel& p) {
   }
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const auto& s = p.series[k];
-    plcol0(line_colour(k));
-    pllsty(line_style(k));
+    plcol0(line_colour(slot_of(p, k)));
+    pllsty(line_style(slot_of(p, k)));
     plwidth(2.0);
     for (auto [a, b] : finite_runs(s, false)) {
       const auto n = static_cast<PLINT>(b - a);
@@ -196,7 +200,7 @@ void draw_dots(const PlotPanel& p) {
   const double spread = p.series.size() > 1 ? 0.5 / static_cast<double>(p.series.size()) : 0.0;
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const auto& s = p.series[k];
-    plcol0(line_colour(k));
+    plcol0(line_colour(slot_of(p, k)));
     plwidth(2.0);
     const double offset =
         spread * (static_cast<double>(k) - 0.5 * static_cast<double>(p.series.size() - 1));
@@ -296,6 +300,17 @@ void draw_figure(const Figure& f) {
 }
 
 }  // namespace
+
+std::vector<int> palette_slots(const std::vector<std::string>& names) {
+  std::vector<std::string> sorted = names;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  std::vector<int> slots;
+  for (const auto& n : names)
+    slots.push_back(
+        static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), n) - sorted.begin()));
+  return slots;
+}
 
 PlotFormat plot_format_of(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();

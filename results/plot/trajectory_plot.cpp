@@ -66,6 +66,12 @@ Figure trajectory_figure(const std::vector<TrajectoryFile>& files,
           vars.push_back(c);
   if (vars.empty()) throw std::runtime_error(files[0].path + ": no state or input columns");
 
+  // Each file's colour follows its label (the policy: seed0, lqr, ...), not its place, so
+  // the report and `rlx plot trajectory` in any file order agree.
+  std::vector<std::string> labels;
+  for (const auto& f : files) labels.push_back(f.label);
+  const std::vector<int> slots = palette_slots(labels);
+
   Figure fig;
   fig.title = options.title;
   fig.panel_height = 300;
@@ -85,6 +91,7 @@ Figure trajectory_figure(const std::vector<TrajectoryFile>& files,
         (void)column_index(t, v, files[k].path);
       PlotSeries s;
       s.label = files.size() > 1 ? files[k].label : "";
+      s.slot = slots[k];
       if (!has(v)) {  // kept empty, so file k has the same colour in every panel
         panel.series.push_back(std::move(s));
         continue;

@@ -32,8 +32,10 @@ struct TrajectoryPlotOptions {
   std::string title;
 };
 
-// Throws std::runtime_error naming the file when one lacks a t column or a requested
-// variable (with the nearest column), or has no rows.
+// Each file's lines take the palette colour of its label (palette_slots: the labels in
+// alphabetical order), whatever the order of `files`. Throws std::runtime_error naming the
+// file when one lacks a t column or a requested variable (with the nearest column), or has
+// no rows.
 Figure trajectory_figure(const std::vector<TrajectoryFile>& files,
                          const TrajectoryPlotOptions& options);
 
