@@ -77,7 +77,8 @@ std::string table_cell(const std::string& cell) {
 
 std::string html_table(const std::string& id, const std::vector<std::string>& header,
                        const std::vector<std::vector<std::string>>& rows) {
-  std::string out = "<table class=\"data\" id=\"" + html_escape(id) + "\">\n<thead><tr>";
+  std::string out = "<div class=\"table-wrap\">\n<table class=\"data\" id=\"" + html_escape(id) +
+                    "\">\n<thead><tr>";
   for (const auto& h : header) out += "<th>" + html_escape(h) + "</th>";
   out += "</tr></thead>\n<tbody>\n";
   for (const auto& row : rows) {
@@ -85,7 +86,7 @@ std::string html_table(const std::string& id, const std::vector<std::string>& he
     for (const auto& cell : row) out += table_cell(cell);
     out += "</tr>\n";
   }
-  return out + "</tbody>\n</table>\n";
+  return out + "</tbody>\n</table>\n</div>\n";
 }
 
 std::string html_table(const std::string& id, const CsvTable& table) {

@@ -15,7 +15,9 @@ std::string html_escape(const std::string& text);
 std::string base64_encode(const std::string& bytes);
 
 // <table class="data" id="ID"> with a header row and one row per CSV row, cells escaped;
-// long numbers shown to 6 significant digits, the exact value in the cell's title.
+// long numbers shown to 6 significant digits, the exact value in the cell's title. Inside a
+// <div class="table-wrap">, which scrolls sideways when the table is wider than the page
+// (the 18 control-metric columns of the crane), so no column is cut off.
 std::string html_table(const std::string& id, const std::vector<std::string>& header,
                        const std::vector<std::vector<std::string>>& rows);
 std::string html_table(const std::string& id, const CsvTable& table);

@@ -12,6 +12,7 @@ namespace {
 constexpr const char* kStyle =
     R"(body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#111}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
+.table-wrap{max-width:100%;overflow-x:auto}
 table.data{border-collapse:collapse;font-size:.85em;margin:.5em 0}
 table.data th,table.data td{border:1px solid #bbb;padding:.2em .5em;text-align:right}
 table.data th{background:#eee}table.data td:first-child{text-align:left}
