@@ -45,11 +45,15 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
-#include "learners/ngnet.hpp"
+#include "learners/ngnet_module.hpp"
 #include "learners/number_list.hpp"
+#include "learners/subgoal_lattice.hpp"
 
 namespace rlx {
 namespace {
+
+using hierarchical_detail::CachedFeatures;
+using hierarchical_detail::Module;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -60,47 +64,6 @@ double wrap_pi(double a) {
   if (a < 0) a += 2.0 * kPi;
   return a - kPi;
 }
-
-// One continuous actor-critic of the lower level.
-struct Module {
-  AllocatingNgnet net;
-  std::vector<double> w;      // critic weights, one per unit
-  std::vector<double> actor;  // actor weights, unit-major: J per unit
-  std::vector<double> trace;  // critic eligibility, one per unit
-  Module(std::vector<double> widths, double a_min, int max_units)
-      : net(std::move(widths), a_min, max_units) {}
-
-  double value(const std::vector<double>& b) const {
-    double v = 0.0;
-    for (std::size_t k = 0; k < b.size(); ++k) v += w[k] * b[k];
-    return v;
-  }
-  void action_pre(const std::vector<double>& b, int joints, double* pre) const {
-    for (int j = 0; j < joints; ++j) pre[j] = 0.0;
-    for (std::size_t k = 0; k < b.size(); ++k)
-      for (int j = 0; j < joints; ++j)
-        pre[j] += actor[k * static_cast<std::size_t>(joints) + static_cast<std::size_t>(j)] * b[k];
-  }
-  // A new unit at x with the module's current V(x) and A(x) (features b at x) as weights.
-  void add_unit(const double* x, const std::vector<double>& b, int joints) {
-    std::vector<double> pre(static_cast<std::size_t>(joints), 0.0);
-    const double v = b.empty() ? 0.0 : value(b);
-    if (!b.empty()) action_pre(b, joints, pre.data());
-    net.add_unit(x);
-    w.push_back(v);
-    actor.insert(actor.end(), pre.begin(), pre.end());
-    trace.push_back(0.0);
-  }
-};
-
-// A module's features at one input, kept while its net is unchanged: act() and update() of
-// one step, and update()'s next state and the next act(), see the same inputs, so each
-// exp() sum is computed once (the same values, bit for bit, as computing them again).
-struct CachedFeatures {
-  int module = -1, units = -1;
-  std::vector<double> x, b;
-  double a_max = 0.0;
-};
 
 // What the greedy policy tracks between calls, per observation column.
 struct GreedyTrack {
@@ -133,27 +96,14 @@ class Hierarchical final : public Learner {
         throw ConfigError(std::string("learner.") + entry.second,
                           fmt::format("needs {} entries (one per joint of learner.joint_obs)", nj));
     step_ = cfg.search_step * kPi / 180.0;
-    for (std::size_t i = 0; i < nj; ++i) {
-      if (!(goal_posture_[i] >= low_[i] && goal_posture_[i] <= high_[i]))
-        throw ConfigError("learner.goal_posture",
-                          fmt::format("entry {} lies outside [joint_low, joint_high]", i));
-      k_min_.push_back(static_cast<int>(std::ceil((low_[i] - goal_posture_[i]) / step_ - 1e-9)));
-      k_max_.push_back(static_cast<int>(std::floor((high_[i] - goal_posture_[i]) / step_ + 1e-9)));
+    try {
+      lattice_ = SubgoalLattice(cfg.pitch_obs >= 0, step_, low_, high_, goal_posture_);
+    } catch (const std::invalid_argument& e) {
+      const bool goal = std::string(e.what()).find("outside") != std::string::npos;
+      throw ConfigError(goal ? "learner.goal_posture" : "learner.search_step", e.what());
     }
-    n_pitch_ = cfg.pitch_obs >= 0 ? static_cast<int>(std::ceil(2.0 * kPi / step_ - 1e-9)) : 1;
-    n_cells_ = n_pitch_;
-    for (std::size_t i = 0; i < nj; ++i) n_cells_ *= k_max_[i] - k_min_[i] + 1;
-    if (n_cells_ > 2'000'000)
-      throw ConfigError("learner.search_step", "gives more than 2e6 upper-level cells");
-    // Displacements {-1, 0, 1}^J without 0, in lexicographic order.
-    int combos = 1;
-    for (int j = 0; j < joints_; ++j) combos *= 3;
-    for (int c = 0; c < combos; ++c) {
-      std::vector<int> d;
-      for (int j = 0, r = c; j < joints_; ++j, r /= 3) d.push_back(r % 3 - 1);
-      if (std::any_of(d.begin(), d.end(), [](int x) { return x != 0; })) moves_.push_back(d);
-    }
-    n_moves_ = static_cast<int>(moves_.size());
+    n_cells_ = lattice_.cells();
+    n_moves_ = lattice_.moves();
     q_.assign(static_cast<std::size_t>(n_cells_) * static_cast<std::size_t>(n_moves_), 0.0);
     q_trace_.assign(q_.size(), 0.0);
     gamma_l_ = 1.0 - dt_ / cfg.tau;
@@ -475,53 +425,13 @@ class Hierarchical final : public Learner {
 
   // The upper-level cell of an observation: the pitch bin and each joint's lattice point.
   long cell_of(const float* o) const {
-    long cell = 0;
-    if (cfg_.pitch_obs >= 0) {
-      const double p = wrap_pi(static_cast<double>(o[cfg_.pitch_obs])) + kPi;
-      cell =
-          std::clamp(static_cast<long>(std::floor(p / step_)), 0L, static_cast<long>(n_pitch_ - 1));
-    }
-    for (int j = 0; j < joints_; ++j) cell = cell * lattice_size(j) + lattice_index(o, j);
-    return cell;
+    joint_scratch_.resize(static_cast<std::size_t>(joints_));
+    for (int j = 0; j < joints_; ++j) joint_scratch_[static_cast<std::size_t>(j)] = joint(o, j);
+    return lattice_.cell_of(cfg_.pitch_obs >= 0 ? static_cast<double>(o[cfg_.pitch_obs]) : 0.0,
+                            joint_scratch_.data());
   }
-  long lattice_size(int j) const {
-    const auto k = static_cast<std::size_t>(j);
-    return k_max_[k] - k_min_[k] + 1;
-  }
-  // The nearest lattice point goal + k Delta of joint j, as 0 .. lattice_size - 1.
-  long lattice_index(const float* o, int j) const {
-    const auto k = static_cast<std::size_t>(j);
-    const long i = std::lround((joint(o, j) - goal_posture_[k]) / step_);
-    return std::clamp(i, static_cast<long>(k_min_[k]), static_cast<long>(k_max_[k])) - k_min_[k];
-  }
-  // The joint lattice indices of a cell (innermost joint last).
-  void cell_joints(long cell, std::vector<long>& idx) const {
-    idx.assign(static_cast<std::size_t>(joints_), 0);
-    for (int j = joints_ - 1; j >= 0; --j) {
-      idx[static_cast<std::size_t>(j)] = cell % lattice_size(j);
-      cell /= lattice_size(j);
-    }
-  }
-  // false when move a leaves the lattice from this cell.
-  bool move_valid(long cell, int a) const {
-    std::vector<long> idx;
-    cell_joints(cell, idx);
-    for (int j = 0; j < joints_; ++j) {
-      const long k = idx[static_cast<std::size_t>(j)] +
-                     moves_[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)];
-      if (k < 0 || k >= lattice_size(j)) return false;
-    }
-    return true;
-  }
-  void subgoal_of(long cell, int a, double* goal) const {
-    std::vector<long> idx;
-    cell_joints(cell, idx);
-    for (int j = 0; j < joints_; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      const long i = idx[k] + k_min_[k] + moves_[static_cast<std::size_t>(a)][k];
-      goal[j] = goal_posture_[k] + static_cast<double>(i) * step_;
-    }
-  }
+  bool move_valid(long cell, int a) const { return lattice_.move_valid(cell, a); }
+  void subgoal_of(long cell, int a, double* goal) const { lattice_.subgoal_of(cell, a, goal); }
   double q_at(long cell, int a) const {
     return q_[static_cast<std::size_t>(cell) * static_cast<std::size_t>(n_moves_) +
               static_cast<std::size_t>(a)];
@@ -616,11 +526,10 @@ class Hierarchical final : public Learner {
   HierarchicalConfig cfg_;
   LearnerContext ctx_;
   double dt_ = 0.0, step_ = 0.0, gamma_l_ = 0.0, gl_l_ = 0.0, rho_ = 0.0;
-  int joints_ = 0, n_pitch_ = 1, n_moves_ = 0, hold_module_ = 0;
+  int joints_ = 0, n_moves_ = 0, hold_module_ = 0;
   long n_cells_ = 1, timeout_steps_ = 1;
   std::vector<double> low_, high_, goal_posture_;
-  std::vector<int> k_min_, k_max_;
-  std::vector<std::vector<int>> moves_;
+  SubgoalLattice lattice_{false, 1.0, {}, {}, {}};
   std::vector<double> q_, q_trace_;
   std::vector<Module> modules_;
   // The training episode.
@@ -637,7 +546,7 @@ class Hierarchical final : public Learner {
   double reward_ = 0.0;
   std::vector<GreedyTrack> greedy_;
   // Scratch.
-  mutable std::vector<double> b_, pre_, x_, x_next_;
+  mutable std::vector<double> b_, pre_, x_, x_next_, joint_scratch_;
   CachedFeatures cache_[2];
   int cache_next_ = 0;
 };
