@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -61,6 +62,16 @@ int run_sweep(const std::string& file, const std::vector<std::string>& overrides
     opt.stop_requested = install_interrupt_handler();
     opt.env_threads = env_threads;
     opt.tensorboard_dir = tensorboard_dir;
+    if (!tensorboard_dir.empty()) {
+      // Before the sweep writes anything: an unusable --tensorboard is bad input (exit 2).
+      std::error_code ec;
+      std::filesystem::create_directories(tensorboard_dir, ec);
+      if (ec || ::access(tensorboard_dir.c_str(), W_OK) != 0) {
+        spdlog::error("--tensorboard {}: cannot create or write the directory{}", tensorboard_dir,
+                      ec ? ": " + ec.message() : std::string());
+        return 2;
+      }
+    }
     const SweepSummary s = run_sweep(g, opt);
     if (s.interrupted) {
       std::vector<std::string> extra;

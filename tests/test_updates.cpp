@@ -294,6 +294,14 @@ TEST_CASE("rlx sweep --tensorboard: every trial's events under DIR/trials/<setti
       ++files;
     }
   CHECK(files == 6);  // 2 settings x 3 seeds
+
+  // An unwritable --tensorboard is bad input: exit 2, and the sweep writes nothing.
+  CHECK(test::run_rlx("sweep " + std::string(RLX_SOURCE_DIR) +
+                          "/scenarios/ci/golden_grid.yaml --quiet --out " + tmp.str() +
+                          "/bad --tensorboard /proc/rlx_no_such_dir",
+                      out) == 2);
+  CHECK_THAT(out, Catch::Contains("/proc/rlx_no_such_dir"));
+  CHECK_FALSE(fs::exists(tmp / "bad"));
 }
 
 TEST_CASE("rlx plot updates: one panel per quantity, one line per seed", "[unit][updates][plot]") {
