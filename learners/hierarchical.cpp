@@ -6,7 +6,8 @@
 // each joint at its nearest lattice point goal + k Delta within [low, high]. An action is a
 // displacement in {-Delta, 0, +Delta}^J other than 0 (8 for the two-joint robot); the sub-goal
 // is the cell's joint lattice point plus it, and an action whose sub-goal leaves the range is
-// not offered. Watkins's Q(lambda) with replacing traces, per upper step k:
+// not offered (learners/subgoal_lattice.hpp). Watkins's Q(lambda) with replacing traces, per upper
+// step k:
 //   delta_k = R_k + gamma_u max_a' Q(z_{k+1}, a') - Q(z_k, a_k)   (no bootstrap at a terminal)
 //   e(z_k, .) = 0, e(z_k, a_k) = 1;  Q += alpha delta_k e;  e *= gamma_u lambda_u
 // and e = 0 after an exploratory choice. R_k sums the env's rewards during the step, plus the
@@ -20,9 +21,9 @@
 // the failure the env rewards) or the head drops below hold_exit * L.
 //
 // Lower level (Doya 2000, brief section 5). One module per upper action and one hold module,
-// each V(x) = w . b(x) and A(x) = W b(x) on its own NGnet (learners/ngnet.hpp) over
-// x = (pitch, joints, velocities, sub-goal - joints). As in learners/td_rbf.cpp, Doya's
-// backward-Euler TD error times dt is
+// each V(x) = w . b(x) and A(x) = W b(x) on its own NGnet (learners/ngnet_module.hpp) over
+// x = (pitch, velocities, sub-goal - joints), with the joints too for module_input: full. As in
+// learners/td_rbf.cpp, Doya's backward-Euler TD error times dt is
 //   delta = r dt + gamma V(x') - V(x),  gamma = 1 - dt / tau,
 // with the critic trace e <- gamma lambda e + b(x) (gamma lambda = 1 - dt / kappa),
 // w += critic_lr delta e, and the actor W += actor_lr delta (sigma n) b(x)^T along the applied
