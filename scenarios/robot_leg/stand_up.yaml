@@ -50,8 +50,9 @@ learner:
   # Ours (the brief suggests 1 rad/s): a sub-goal counts as reached at any speed. No
   # quasi-static path joins lying and standing (docs/plants.md, robot_leg), so the last
   # sub-goals of a stand-up are passed in motion; with the brief's test they could never be
-  # reached there. Measured over 500 trials of seed 0: 58 trials rose above 0.5 L and fell
-  # (39 with 1 rad/s), none stood in either.
+  # reached there. Measured over 500 trials of seed 0 on the brief's body (0.08 m foot,
+  # 3 N m) with -1 for a fall: 58 trials rose above 0.5 L and fell (39 with 1 rad/s), none
+  # stood in either.
   settle_rate: 100
 train:
   episodes: 3000     # trials (the issue's budget; the paper: success within 750)
