@@ -27,14 +27,8 @@ double fold_half_turn(double a) { return a - kPi * std::floor(a / kPi + 0.5); }
 
 }  // namespace
 
-struct Crane::Workspace final : PlantWorkspace {
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
+struct Crane::Workspace final : MujocoWorkspace {
   double diameter = -1.0;  // the log size m was last set to
-  ~Workspace() override {
-    if (d) mj_deleteData(d);
-    if (m) mj_deleteModel(m);
-  }
 };
 
 std::unique_ptr<Plant> Crane::make(const OptionValues& values) {

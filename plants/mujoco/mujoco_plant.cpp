@@ -61,14 +61,7 @@ std::string sensor_unit(int type) {
 
 }  // namespace
 
-struct MujocoPlant::Workspace final : PlantWorkspace {
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
-  ~Workspace() override {
-    if (d) mj_deleteData(d);
-    if (m) mj_deleteModel(m);
-  }
-};
+struct MujocoPlant::Workspace final : MujocoWorkspace {};
 
 MujocoPlant::MujocoPlant(const MujocoPlantSpec& spec) : spec_(spec) {
   install_mujoco_handlers();

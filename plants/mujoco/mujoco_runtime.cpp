@@ -18,6 +18,11 @@ void install_mujoco_handlers() {
   });
 }
 
+MujocoWorkspace::~MujocoWorkspace() {
+  if (d) mj_deleteData(d);
+  if (m) mj_deleteModel(m);
+}
+
 std::mutex& mujoco_load_mutex() {
   static std::mutex m;
   return m;

@@ -3,7 +3,20 @@
 // library's process-wide state, set up once here so that the two cannot disagree.
 #include <mutex>
 
+#include "core/sim/plant.hpp"
+
+struct mjModel_;
+struct mjData_;
+
 namespace rlx {
+
+// A MuJoCo plant's scratch memory: its own copy of the model and the mjData stepped in it
+// (plants/mujoco/mujoco_plant.cpp, plants/crane, plants/robot_leg), freed with the workspace.
+struct MujocoWorkspace : PlantWorkspace {
+  mjModel_* m = nullptr;
+  mjData_* d = nullptr;
+  ~MujocoWorkspace() override;
+};
 
 // MuJoCo reports errors through a global callback that by default prints and exits, and
 // warnings by printing and appending to MUJOCO_LOG.TXT in the working directory. This

@@ -21,14 +21,7 @@ constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 
-struct RobotLeg::Workspace final : PlantWorkspace {
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
-  ~Workspace() override {
-    if (d) mj_deleteData(d);
-    if (m) mj_deleteModel(m);
-  }
-};
+struct RobotLeg::Workspace final : MujocoWorkspace {};
 
 std::unique_ptr<Plant> RobotLeg::make(const OptionValues& values) {
   return std::make_unique<RobotLeg>(schema().read(values, "plant.params"));
